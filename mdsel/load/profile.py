@@ -1,0 +1,109 @@
+"""The load profile of one axis over one cycle: what the model consumes.
+
+Every load (motion law + mechanism, winch, CSV) ends up as a :class:`Profile`:
+samples of the reducer-output speed, acceleration and load torque over one period
+``t_c``. Cycle averages use trapezoidal weights, so piecewise profiles sampled at their
+segment boundaries integrate exactly for piecewise-linear quantities.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from mdsel.exceptions import ProfileError
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Load at the reducer output shaft over one cycle.
+
+    Parameters
+    ----------
+    t : sample times, strictly increasing, ``t[0] = 0``, ``t[-1] = t_c`` [s]
+    omega_l : load-shaft speed ω_l [rad/s]
+    omega_l_dot : load-shaft acceleration ω̇_l [rad/s²]
+    L : load torque at the reducer output, Eq. 3 (C_1 = L) [N·m]
+    name : label used in reports
+    source : how the profile was built (for reports)
+    """
+
+    t: np.ndarray
+    omega_l: np.ndarray
+    omega_l_dot: np.ndarray
+    L: np.ndarray
+    name: str = ""
+    source: str = ""
+    w: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self):
+        t = np.asarray(self.t, dtype=float)
+        arrays = {
+            "t": t,
+            "omega_l": np.asarray(self.omega_l, dtype=float),
+            "omega_l_dot": np.asarray(self.omega_l_dot, dtype=float),
+            "L": np.asarray(self.L, dtype=float),
+        }
+        where = f"profile {self.name!r}" if self.name else "profile"
+        if t.ndim != 1 or t.size < 2:
+            raise ProfileError("needs at least two time samples", where)
+        for key, a in arrays.items():
+            if a.shape != t.shape:
+                raise ProfileError(f"{key} has {a.size} samples, t has {t.size}", where)
+            if not np.all(np.isfinite(a)):
+                i = int(np.flatnonzero(~np.isfinite(a))[0])
+                raise ProfileError(f"{key} is not finite at sample {i}", where)
+        dt = np.diff(t)
+        if np.any(dt <= 0):
+            i = int(np.flatnonzero(dt <= 0)[0]) + 1
+            raise ProfileError(f"time is not increasing at sample {i} (t={t[i]:g} s)", where)
+        for key, a in arrays.items():
+            object.__setattr__(self, key, a)
+        # trapezoidal quadrature weights: integral(x) = w @ x
+        w = np.zeros_like(t)
+        w[:-1] += dt / 2
+        w[1:] += dt / 2
+        object.__setattr__(self, "w", w)
+
+    @property
+    def t_c(self) -> float:
+        """Cycle time t_c [s]."""
+        return float(self.t[-1] - self.t[0])
+
+    @property
+    def n(self) -> int:
+        return int(self.t.size)
+
+    def integral(self, x: np.ndarray) -> np.ndarray:
+        """∫_0^t_c x dt along the last axis (broadcasts over leading axes)."""
+        return np.asarray(x) @ self.w
+
+    def mean(self, x: np.ndarray) -> np.ndarray:
+        return self.integral(x) / self.t_c
+
+    def rms(self, x: np.ndarray) -> np.ndarray:
+        """RMS over the cycle, Eq. 25."""
+        x = np.asarray(x)
+        return np.sqrt(self.mean(x * x))
+
+    @property
+    def omega_l_rms(self) -> float:
+        return float(self.rms(self.omega_l))
+
+    @property
+    def L_rms(self) -> float:
+        return float(self.rms(self.L))
+
+    @property
+    def load_power(self) -> np.ndarray:
+        """Power the load takes from the reducer, L·ω_l [W] (sign used by Eq. 2)."""
+        return self.L * self.omega_l
+
+    @property
+    def E_m(self) -> float:
+        """Net mechanical energy per cycle at the load shaft, ∫ L ω_l dt [J] (Table 3)."""
+        return float(self.integral(self.load_power))
+
+
+__all__ = ["Profile"]
