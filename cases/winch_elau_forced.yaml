@@ -1,0 +1,26 @@
+name: Sonar winch (Sec. 4.1), ELAU SH forced-ventilated motors (Table 5)
+description: >
+  Electric winch for sonar positioning of Meoni & Carricato (2018), Sec. 4.1, Table 1.
+  Motion rebuilt exactly (trapezoidal speed laws at 1 m/s2; drop 20 m in air at 1.5 m/s,
+  224 m under water at 3.9 m/s; lift at 4.5 m/s, 1.5 m/s in air; no dwell): t_c = 141.32 s.
+  Drag opposes the motion (Eq. 30 prints it without a sign; docs/validation.md). Energies
+  are counted without regeneration (a battery-fed helicopter winch dumps braking energy in
+  a resistor): this reading is the one the paper's pair-to-pair differences support
+  (docs/validation.md). ELAU forced data completed by the rule elau_forced (winding data of Table 6).
+catalogs:
+  motors: ../catalogs/elau_sh_forced.csv
+  reducers: ../catalogs/lenze_gfl06.csv
+  inverters: ../catalogs/br_acoposmulti_5kHz.csv
+  direct_drive: false
+bus:
+  f_s_Hz: 5000
+  regeneration: none
+objective: energy
+thermal: rms_torque
+axes:
+  - name: winch
+    mechanism: winch (Eq. 29-31)
+    load:
+      type: winch
+      drag: opposing
+      dt_s: 0.01

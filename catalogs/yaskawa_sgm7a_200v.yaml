@@ -1,0 +1,22 @@
+kind: motor
+family: yaskawa_sgm7a_200v
+manufacturer: Yaskawa Electric
+series: Sigma-7 SGM7A (low inertia, high speed), 200 V
+cooling: self
+winding: 3000 rpm (200 V class)
+motor_type: PMSM
+supply_voltage_V: 200
+source: "Yaskawa Sigma-7 rotary servomotor product manual, 5.2.4 Ratings SGM7A-15 to -70; copy at manualshive.com (https://manualshive.com/en/manual/yaskawa/sgmmv/907516?page=82); transcribed in ../shared/data/datasheets/yaskawa_sigma7_SGM7A_15A-70A_200V.csv"
+description: >
+  SGM7A-15A to SGM7A-50A (1.5-5.0 kW), self-cooled, IP67 per the table's note.
+  supply_voltage_V is the 200 V (AC) servo-drive class. The table gives rated torque, speed
+  and current, instantaneous maximum torque and current, maximum speed (with a footnote *9
+  in the manual whose text is not transcribed), k_T [N m/A rms] and J without brake.
+  NOT given: winding resistance R, stall point (M_0, I_0), mass, any second point of the
+  continuous-service curve. Sheet quantities not transcribed: rated output (= M_n omega_n),
+  rated power rate and angular acceleration (used as transcription checks of M_n and J in
+  tools/datasheet_stats.py), J with brake.
+provenance:
+  default: "datasheet:https://manualshive.com/en/manual/yaskawa/sgmmv/907516?page=82"
+  columns:
+    n_max_rpm: "datasheet:https://manualshive.com/en/manual/yaskawa/sgmmv/907516?page=82 (value carries footnote *9 in the manual)"

@@ -1,0 +1,341 @@
+"""Completion rules: fill the motor quantities a catalog does not publish.
+
+The paper's catalogs (Tables 4-7) lack, per motor, several quantities the model needs
+(R, stall and peak points, n_max, mass). Each rule below is named; every value it fills
+carries the provenance ``estimated:<rule>(<what>)``; values computed by the paper's
+equations from others carry ``derived:Eq.N``. How well each rule reproduces the values
+that are known is in ``docs/validation.md`` (and tested in ``tests/catalog``).
+
+Rules (named in a family's sidecar ``completion:`` list):
+
+``elau_selfcooled``  Table 6 gives k_t1, k_t2, k_f1. Stall point M_0 = r_0 M_n with the
+                     SH100/30 ratio r_0 = 10/7.9 (Sec. 2.3); R from footnote 5 read
+                     backwards, R = k_f1 ω_n / (d_r (I_0² − I_n²)); n_max = 2 n_n
+                     (SH100/30, Fig. 3); M_max = 3 M_n (median of 40 datasheet motors,
+                     docs/datasheet_families.md); mass from the Table 5 mass-inertia law.
+``elau_forced``      Table 5 motors are the forced-ventilated versions of Table 6 motors
+                     (same names, same inertia): winding data (k_t1, k_t2, R, k_f1, M_max,
+                     n_max) are taken from the completed self-cooled family; the thermal
+                     limit follows from the forced rated point, P* = d_r R I_n² + k_f1 ω_n
+                     (Eq. 16 at the rated point), and M_0 from Eq. 17/6.
+``phase_u3``         Table 4 gives k_T: linear law (k_t1 = k_T, k_t2 = 0); I_n = M_n/k_T.
+                     R from the motor constant k_m = k_T/√(d_r R), taken from the power law
+                     k_m(M_n) of the completed ELAU forced family (same cooling class);
+                     both windings of a frame then have the same copper loss at equal
+                     torque, as physics requires. Iron loss ∝ iron mass (Steinmetz: the
+                     hysteresis loss is proportional to volume and frequency): k_f1 = c·m
+                     with c the ELAU SH median of k_f1/m; k_f2 = 0 (Sec. 4.1). P* from
+                     Eq. 16 at the rated point, I_0 from Eq. 17. Peak ratio, n_max as above.
+``br_8lsa``          Table 7 gives only M_n, J_m, n_n: k_t1 from the ELAU self-cooled
+                     product k_t1·ω_n (≈ constant for one supply voltage), k_t2 from the
+                     ELAU median of k_t2 I_n/k_t1, k_m and the rated iron-loss fraction
+                     k_f1 ω_n/(M_n ω_n) from power laws over the ELAU self-cooled family;
+                     stall, peak, n_max and mass as for ELAU.
+
+After the rules, :func:`derive` applies the paper's equations to whatever is missing:
+Eq. 6/8 between torques and currents, Eq. 7 for k_t1/k_t2, Eq. 17 for P*, Eq. 18 or
+footnote 5 for k_f1/k_f2.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from mdsel.catalog.io import Catalog, load_catalog
+from mdsel.exceptions import CatalogError
+from mdsel.model.motor import (
+    current_from_torque,
+    fit_iron_loss,
+    fit_torque_current,
+    p_star,
+    torque_from_current,
+    torque_vertex,
+)
+
+# Sec. 2.3 / Fig. 3, ELAU SH100/30: M_0 = 10 N·m, M_n = 7.9 N·m, n_max = 6000 rpm at n_n = 3000 rpm
+STALL_RATIO = 10.0 / 7.9
+SPEED_RATIO = 6000.0 / 3000.0
+# median M_max/M_n of the 40 datasheet motors with both (Yaskawa, TECO, Siemens):
+# docs/datasheet_families.md, tools/datasheet_stats.py
+PEAK_RATIO = 3.0
+
+# what the model needs of every motor (after completion)
+NEEDED = (
+    "M_n_Nm",
+    "omega_n_rad_s",
+    "J_m_kgm2",
+    "k_t1",
+    "k_t2",
+    "R_ohm",
+    "d_r",
+    "k_f1",
+    "k_f2",
+    "P_star_W",
+    "M_0_Nm",
+    "I_0_A",
+    "I_n_A",
+    "M_max_Nm",
+    "I_max_A",
+    "omega_max_rad_s",
+    "d_m",
+    "mass_kg",
+)
+
+RULES: dict[str, Callable[[Catalog], None]] = {}
+
+
+def rule(name: str):
+    def deco(fn):
+        RULES[name] = fn
+        return fn
+
+    return deco
+
+
+def _power_law(x, y):
+    """Least-squares y = c1 x^c2 in log-log space; returns (c1, c2)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = (x > 0) & (y > 0) & np.isfinite(x) & np.isfinite(y)
+    c2, logc1 = np.polyfit(np.log(x[ok]), np.log(y[ok]), 1)
+    return float(np.exp(logc1)), float(c2)
+
+
+def _sibling(cat: Catalog, stem: str) -> Catalog:
+    """A completed reference family shipped next to ``cat``'s file."""
+    base = cat.path.parent if cat.path else Path("catalogs")
+    path = base / f"{stem}.csv"
+    if not path.exists():
+        raise CatalogError(f"completion needs the reference family {path.name}", str(cat.path))
+    return complete_motors(load_catalog(path))
+
+
+def _fill_common(cat: Catalog, tag: str) -> None:
+    """Stall, peak and speed ratios shared by the rules (see module docstring)."""
+    d = cat.data
+    cat.set("M_0_Nm", STALL_RATIO * d["M_n_Nm"], f"estimated:{tag}(M_0=10/7.9 M_n, SH100/30)")
+    cat.set(
+        "omega_max_rad_s",
+        SPEED_RATIO * d["omega_n_rad_s"],
+        f"estimated:{tag}(n_max=2 n_n, SH100/30)",
+    )
+    cat.set("M_max_Nm", PEAK_RATIO * d["M_n_Nm"], f"estimated:{tag}(M_max=3 M_n, datasheets)")
+
+
+def _mass_from_inertia(cat: Catalog, tag: str) -> None:
+    """Mass from the Table 5 (ELAU SH) power law m(J_m), for families without masses."""
+    ref = load_catalog((cat.path.parent if cat.path else Path("catalogs")) / "elau_sh_forced.csv")
+    c1, c2 = _power_law(ref.data["J_m_kgm2"], ref.data["mass_kg"])
+    cat.set("mass_kg", c1 * cat.data["J_m_kgm2"] ** c2, f"estimated:{tag}(mass-inertia law, Table 5)")
+
+
+@rule("elau_selfcooled")
+def _elau_selfcooled(cat: Catalog) -> None:
+    tag = "elau_selfcooled"
+    d = cat.data
+    _fill_common(cat, tag)
+    cat.set("d_r", 1.5, "estimated:line-to-line R (d_r=3/2, Sec. 2.2.2)")
+    I_0 = current_from_torque(d["M_0_Nm"], d["k_t1"], d["k_t2"])
+    I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])
+    # footnote 5 read backwards: k_f1 = d_r R (I_0² − I_n²)/ω_n  =>  R
+    R = d["k_f1"] * d["omega_n_rad_s"] / (d["d_r"] * (I_0**2 - I_n**2))
+    cat.set("R_ohm", R, f"estimated:{tag}(R from footnote 5 and k_f1)")
+    _mass_from_inertia(cat, tag)
+
+
+@rule("elau_forced")
+def _elau_forced(cat: Catalog) -> None:
+    tag = "elau_forced"
+    ref = _sibling(cat, "elau_sh_selfcooled")
+    missing = [n for n in cat.names if n not in ref.data.index]
+    if missing:
+        raise CatalogError(f"{missing[0]} has no self-cooled twin in Table 6", str(cat.path))
+    same = f"estimated:{tag}(same winding as Table 6)"
+    for col in ("k_t1", "k_t2", "R_ohm", "d_r", "k_f1", "k_f2", "M_max_Nm", "omega_max_rad_s"):
+        cat.set(col, ref.data.loc[cat.names, col].to_numpy(), same)
+    d = cat.data
+    I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])
+    cat.set("I_n_A", I_n, "derived:Eq.8")
+    # Eq. 16 at the forced rated point (k_f2 = 0 for this family)
+    P = d["d_r"] * d["R_ohm"] * I_n**2 + d["k_f1"] * d["omega_n_rad_s"] + d["k_f2"] * d[
+        "omega_n_rad_s"
+    ] ** 2
+    cat.set("P_star_W", P, "derived:Eq.16")
+    I_0 = np.sqrt(d["P_star_W"] / (d["d_r"] * d["R_ohm"]))  # Eq. 17
+    cat.set("I_0_A", I_0, "derived:Eq.17")
+    cat.set("M_0_Nm", torque_from_current(I_0, d["k_t1"], d["k_t2"]), "derived:Eq.6")
+    # the forced motor keeps its peak current; a peak below the forced stall point is raised
+    low = d["M_max_Nm"] < d["M_0_Nm"]
+    cat.set("M_max_Nm", PEAK_RATIO * d["M_n_Nm"], f"estimated:{tag}(M_max=3 M_n)", rows=low)
+
+
+def km_law(ref: Catalog) -> tuple[float, float]:
+    """Power law k_m(M_n) = c1 M_n^c2 of a completed family, k_m = k_t1/√(d_r R) [N·m/√W]."""
+    d = ref.data
+    return _power_law(d["M_n_Nm"], d["k_t1"] / np.sqrt(d["d_r"] * d["R_ohm"]))
+
+
+def iron_per_mass(ref: Catalog) -> float:
+    """Median k_f1/mass [W·s/(rad·kg)] of a family with real masses (hysteresis loss ∝ iron
+    volume × frequency, Steinmetz [19])."""
+    d = ref.data
+    return float(np.median(d["k_f1"] / d["mass_kg"]))
+
+
+@rule("phase_u3")
+def _phase_u3(cat: Catalog) -> None:
+    tag = "phase_u3"
+    d = cat.data
+    cat.set("k_t1", d["k_T_NmA"], f"estimated:{tag}(linear law, k_t1=k_T)")
+    cat.set("k_t2", 0.0, f"estimated:{tag}(linear law, k_t2=0)")
+    cat.set("I_n_A", d["M_n_Nm"] / d["k_T_NmA"], "derived:M_n=k_T I_n")
+    cat.set("d_r", 1.5, "estimated:line-to-line R (d_r=3/2, Sec. 2.2.2)")
+    ref = _sibling(cat, "elau_sh_forced")
+    c1, c2 = km_law(ref)
+    k_m = c1 * d["M_n_Nm"] ** c2
+    cat.set("R_ohm", (d["k_t1"] / k_m) ** 2 / d["d_r"], f"estimated:{tag}(k_m law of ELAU SH forced)")
+    cat.set("k_f1", iron_per_mass(ref) * d["mass_kg"], f"estimated:{tag}(k_f1/mass of ELAU SH)")
+    cat.set("k_f2", 0.0, "paper:Sec. 4.1 (k_f2 = 0)")
+    w_n = d["omega_n_rad_s"]
+    P = d["d_r"] * d["R_ohm"] * d["I_n_A"] ** 2 + d["k_f1"] * w_n  # Eq. 16 at the rated point
+    cat.set("P_star_W", P, "derived:Eq.16")
+    cat.set("I_0_A", np.sqrt(d["P_star_W"] / (d["d_r"] * d["R_ohm"])), "derived:Eq.17")
+    cat.set("M_0_Nm", d["k_t1"] * d["I_0_A"], "derived:Eq.6")
+    _fill_common(cat, tag)
+
+
+@rule("br_8lsa")
+def _br_8lsa(cat: Catalog) -> None:
+    tag = "br_8lsa"
+    ref = _sibling(cat, "elau_sh_selfcooled").data
+    d = cat.data
+    KV = float(np.median(ref["k_t1"] * ref["omega_n_rad_s"]))
+    cat.set("k_t1", KV / d["omega_n_rad_s"], f"estimated:{tag}(k_t1 w_n of ELAU SH)")
+    sat = float(np.median(ref["k_t2"] * ref["I_n_A"] / ref["k_t1"]))
+    I_n_lin = d["M_n_Nm"] / d["k_t1"]
+    cat.set("k_t2", sat * d["k_t1"] / I_n_lin, f"estimated:{tag}(k_t2 I_n/k_t1 of ELAU SH)")
+    cat.set("d_r", 1.5, "estimated:line-to-line R (d_r=3/2, Sec. 2.2.2)")
+    c1, c2 = _power_law(ref["M_n_Nm"], ref["k_t1"] / np.sqrt(ref["d_r"] * ref["R_ohm"]))
+    k_m = c1 * d["M_n_Nm"] ** c2
+    cat.set("R_ohm", (d["k_t1"] / k_m) ** 2 / d["d_r"], f"estimated:{tag}(k_m law of ELAU SH)")
+    f1, f2 = _power_law(ref["M_n_Nm"], ref["k_f1"] / ref["M_n_Nm"])
+    cat.set("k_f1", f1 * d["M_n_Nm"] ** f2 * d["M_n_Nm"], f"estimated:{tag}(iron loss of ELAU SH)")
+    cat.set("k_f2", 0.0, "paper:Sec. 4.2")
+    _fill_common(cat, tag)
+    _mass_from_inertia(cat, tag)
+
+
+def derive(cat: Catalog) -> None:
+    """Apply the paper's equations to fill what the rules and the file left empty."""
+    d = cat.data
+    dc = cat.meta.get("motor_type", "PMSM") in ("DC", "BLDC")
+    cat.set("d_r", 1.0 if dc else 1.5, "estimated:d_r=1 (DC)" if dc else "estimated:d_r=3/2 (Sec. 2.2.2)")
+    cat.set("d_m", 0.0, "paper:Sec. 4.1 (d_m = 0)")
+    if "k_T_NmA" in d:
+        cat.set("I_n_A", d["M_n_Nm"] / d["k_T_NmA"], "derived:M_n=k_T I_n")
+    # Eq. 7 where currents are known at two or more points
+    if not cat.has("k_t1").all():
+        I = np.stack([d.get(c, np.nan * d["M_n_Nm"]) for c in ("I_0_A", "I_n_A", "I_max_A")], -1)
+        M = np.stack([d.get(c, np.nan * d["M_n_Nm"]) for c in ("M_0_Nm", "M_n_Nm", "M_max_Nm")], -1)
+        k1, k2 = fit_torque_current(I, M)
+        k2 = np.minimum(k2, 0.0)  # a convex fit is rounded to the linear law (Eq. 6 is concave)
+        cat.set("k_t1", k1, "derived:Eq.7")
+        cat.set("k_t2", k2, "derived:Eq.7")
+    for I_col, M_col in (("I_0_A", "M_0_Nm"), ("I_n_A", "M_n_Nm"), ("I_max_A", "M_max_Nm")):
+        if M_col in d:
+            cat.set(I_col, current_from_torque(d[M_col], d["k_t1"], d["k_t2"]), "derived:Eq.8")
+        if I_col in d:
+            cat.set(M_col, torque_from_current(d[I_col], d["k_t1"], d["k_t2"]), "derived:Eq.6")
+    if "R_ohm" in d and "I_0_A" in d:
+        cat.set("P_star_W", p_star(d["R_ohm"], d["I_0_A"], d["d_r"]), "derived:Eq.17")
+    if "P_star_W" in d and "R_ohm" in d:
+        I_pts = np.stack([d["I_n_A"], d.get("I_2_A", _I2(cat))], -1)
+        w_pts = np.stack([d["omega_n_rad_s"], d.get("omega_2_rad_s", np.nan * d["M_n_Nm"])], -1)
+        need = ~cat.has("k_f1") & ~cat.has("k_f2")
+        two = np.isfinite(I_pts).all(-1) & need.to_numpy()
+        k1, k2 = fit_iron_loss(d["P_star_W"], d["R_ohm"], d["d_r"], I_pts, w_pts)  # Eq. 18
+        cat.set("k_f1", k1, "derived:Eq.18", rows=two)
+        cat.set("k_f2", k2, "derived:Eq.18", rows=two)
+        cat.set("k_f2", 0.0, "derived:footnote 5 (k_f2=0)")
+        k1, _ = fit_iron_loss(
+            d["P_star_W"], d["R_ohm"], d["d_r"], I_pts[:, :1], w_pts[:, :1], quadratic=False
+        )
+        cat.set("k_f1", k1, "derived:footnote 5")
+
+
+def _I2(cat: Catalog):
+    d = cat.data
+    if "M_2_Nm" not in d:
+        return np.nan * d["M_n_Nm"]
+    return current_from_torque(d["M_2_Nm"], d["k_t1"], d["k_t2"])  # I_2 = g⁻¹(M_2), Sec. 2.3
+
+
+def check_complete(cat: Catalog) -> None:
+    """Every needed quantity present and physically consistent, else CatalogError."""
+    where = str(cat.path) if cat.path else cat.family
+    for col in NEEDED:
+        if col == "mass_kg":
+            cat.set("mass_kg", 0.0, "estimated:mass not published (taken as 0)")
+        if col not in cat.data or cat.data[col].isna().any():
+            rows = cat.data.index if col not in cat.data else cat.data.index[cat.data[col].isna()]
+            raise CatalogError(
+                f"{rows[0]}: {col} is not given and no completion rule provides it", where
+            )
+    d = cat.data
+    for i, name in enumerate(cat.names):
+        r = d.iloc[i]
+        if r["R_ohm"] <= 0 or not np.isfinite(r["R_ohm"]):
+            raise CatalogError(f"{name}: completed R = {r['R_ohm']:g} ohm is not positive", where)
+        if r["M_max_Nm"] > torque_vertex(r["k_t1"], r["k_t2"]) * (1 + 1e-9):
+            raise CatalogError(
+                f"{name}: M_max {r['M_max_Nm']:g} N m lies beyond the vertex of the quadratic "
+                "torque-current law (Eq. 6-8)",
+                where,
+            )
+        if r["I_0_A"] <= r["I_n_A"] * (1 - 1e-12) and r["k_f1"] > 0:
+            raise CatalogError(f"{name}: stall current I_0 is not above the rated I_n", where)
+
+
+def complete_motors(cat: Catalog) -> Catalog:
+    """Completed copy of a motor family: named rules, then :func:`derive`, then checks."""
+    if cat.kind != "motor":
+        raise CatalogError(f"expected a motor family, got a {cat.kind} family", str(cat.path))
+    out = cat.copy()
+    for name in cat.meta.get("completion") or []:
+        if name not in RULES:
+            from mdsel.keys import closest
+
+            raise CatalogError(
+                f"unknown completion rule {name!r}{closest(name, RULES)}", str(cat.path)
+            )
+        RULES[name](out)
+    derive(out)
+    check_complete(out)
+    return out
+
+
+def complete_reducers(cat: Catalog) -> Catalog:
+    """Reducers: inverse efficiency defaults to the direct one; mass 0 where not published."""
+    out = cat.copy()
+    out.set("eta_inv", out.data["eta_dir"], "estimated:eta_inv=eta_dir")
+    out.set("mass_kg", 0.0, "estimated:mass not published (taken as 0)")
+    return out
+
+
+def complete_inverters(cat: Catalog) -> Catalog:
+    out = cat.copy()
+    out.set("mass_kg", 0.0, "estimated:mass not published (taken as 0)")
+    return out
+
+
+__all__ = [
+    "NEEDED",
+    "RULES",
+    "check_complete",
+    "complete_inverters",
+    "complete_motors",
+    "complete_reducers",
+    "derive",
+]

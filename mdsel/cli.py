@@ -1,0 +1,155 @@
+"""Command line: a thin layer over the public API.
+
+Errors from :mod:`mdsel.exceptions` become one line on stderr and the error's exit code
+(``docs/errors.md``); no traceback unless ``MDSEL_DEBUG=1``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from mdsel.exceptions import MdselError
+
+INTERNAL_ERROR = 70
+
+
+def _out(text: str) -> None:
+    sys.stdout.write(text if text.endswith("\n") else text + "\n")
+
+
+def cmd_evaluate(args) -> int:
+    from mdsel.case import load_case
+    from mdsel.report.jsonout import dumps
+    from mdsel.report.text import pair_summary
+    from mdsel.select.pair import evaluate_pair
+
+    case = load_case(args.case)
+    res = evaluate_pair(case, args.motor, args.reducer, args.axis)
+    _out(dumps(res) if args.json else pair_summary(res))
+    return 0
+
+
+def cmd_catalog_show(args) -> int:
+    from mdsel.report.catalog import catalog_json, catalog_table
+    from mdsel.report.jsonout import dumps
+
+    _out(dumps(catalog_json(args.file)) if args.json else catalog_table(args.file))
+    return 0
+
+
+def cmd_catalog_check(args) -> int:
+    from mdsel.report.catalog import check_catalog
+
+    _out(check_catalog(args.file))
+    return 0
+
+
+def cmd_import_mgdb(args) -> int:
+    from mdsel.catalog.mgdb import cli_import_mgdb
+
+    _out(cli_import_mgdb(args.dir, args.out))
+    return 0
+
+
+def cmd_axis(args) -> int:
+    from mdsel.report.axis import run_axis
+
+    _out(run_axis(args))
+    return 0
+
+
+def cmd_machine(args) -> int:
+    from mdsel.report.machine import run_machine
+
+    _out(run_machine(args))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="mdsel",
+        description="Optimal selection of the motor-reducer unit of servo axes "
+        "(Meoni & Carricato 2018, and beyond).",
+    )
+    sub = p.add_subparsers(dest="command", required=True)
+
+    e = sub.add_parser("evaluate", help="evaluate one motor-reducer pair on one axis exactly")
+    e.add_argument("case", type=Path)
+    e.add_argument("--motor", required=True, help="motor name (or paper label, e.g. M2)")
+    e.add_argument("--reducer", required=True, help="reducer name, label (R6) or 'direct'")
+    e.add_argument("--axis", help="axis name (needed when the case has several)")
+    e.add_argument("--json", action="store_true", help="print one JSON object")
+    e.set_defaults(func=cmd_evaluate)
+
+    objectives = ["energy", "mass", "rms_torque", "rated_torque"]
+    a = sub.add_parser("axis", help="stage 1 + 2 on a single-axis case")
+    a.add_argument("case", type=Path)
+    a.add_argument("--axis", help="axis name (needed when the case has several)")
+    a.add_argument("--objective", choices=objectives)
+    a.add_argument("--plot", type=Path, help="write the (M_n, beta) map to this PNG")
+    a.add_argument("--json", action="store_true")
+    a.add_argument("--top", type=int, default=10, help="shortlist length")
+    a.set_defaults(func=cmd_axis)
+
+    m = sub.add_parser("machine", help="multi-axis machine: common unit, fewest distinct units")
+    m.add_argument("case", type=Path)
+    m.add_argument("--max-units", type=int, help="cap on the number of distinct units K")
+    m.add_argument("--objective", choices=objectives)
+    m.add_argument(
+        "--count",
+        choices=["units", "motors", "reducers", "parts"],
+        default="units",
+        help="what 'distinct' counts",
+    )
+    m.add_argument("--direct-drive", action="store_true", help="force direct drive (beta = 1)")
+    m.add_argument("--out", type=Path, help="write JSON, CSV, maps and an HTML report here")
+    m.add_argument("--json", action="store_true")
+    m.add_argument("--top", type=int, default=10, help="shortlist length")
+    m.set_defaults(func=cmd_machine)
+
+    c = sub.add_parser("catalog", help="inspect, check and import catalogs")
+    csub = c.add_subparsers(dest="catalog_command", required=True)
+    s = csub.add_parser("show", help="print a family with derived coefficients")
+    s.add_argument("file", type=Path)
+    s.add_argument("--json", action="store_true", help="every component, every parameter, SI")
+    s.set_defaults(func=cmd_catalog_show)
+    k = csub.add_parser("check", help="validate a catalog; non-zero exit on problems")
+    k.add_argument("file", type=Path)
+    k.set_defaults(func=cmd_catalog_check)
+    g = csub.add_parser("import-mgdb", help="convert MGDB CSVs into mdsel catalogs")
+    g.add_argument("dir", type=Path)
+    g.add_argument("--out", type=Path, required=True)
+    g.set_defaults(func=cmd_import_mgdb)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except MdselError as exc:
+        if os.environ.get("MDSEL_DEBUG"):
+            raise
+        msg = " ".join(str(exc).split())
+        sys.stderr.write(f"mdsel: error: {msg}\n")
+        return exc.exit_code
+    except KeyboardInterrupt:
+        sys.stderr.write("mdsel: interrupted\n")
+        return 130
+    except BrokenPipeError:
+        return 0
+    except Exception as exc:  # a bug: still one line, and a distinct code
+        if os.environ.get("MDSEL_DEBUG"):
+            raise
+        sys.stderr.write(
+            f"mdsel: internal error: {type(exc).__name__}: {exc} (set MDSEL_DEBUG=1 for details)\n"
+        )
+        return INTERNAL_ERROR
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,515 @@
+"""Multistart SLSQP with a basin filter and a direct-search polish (Sec. 3.2.2).
+
+The paper solves the continuous selection problem with a local SQP solver started from
+``n_p`` points spread uniformly over the (α, β) box, "filtering out points that are too
+close to an already discovered local minimum, and refining not-strictly convergent outputs
+from the local solver by a direct search algorithm". :func:`multistart` does that:
+
+1. variables are mapped to ``u ∈ [0, 1]^d`` (optionally log-scaled: ``x = lo (hi/lo)^u``),
+   the objective is divided by a typical magnitude (SLSQP's ``ftol`` is absolute);
+2. starts: the box centre, any user ``x0`` and ``n_starts`` scrambled Sobol (or Latin
+   hypercube) points from ``seed``; they are run in order of merit (feasible and low first);
+3. a start inside the basin of a minimum already found (distance < ``basin_factor`` × the
+   largest distance from which a start converged to it) is skipped — and recorded;
+4. SLSQP from every other start; every endpoint is re-evaluated and its constraint
+   violation checked explicitly; feasible endpoints closer than ``dedup_tol`` are one
+   local minimum;
+5. if the best feasible endpoint is not a strictly converged SLSQP point (or nothing is
+   feasible), it is polished by Nelder–Mead on an exact-penalty merit inside the box,
+   followed by SLSQP from there;
+6. ``success`` is True only for a feasible (``maxcv ≤ feas_tol``), finite and converged
+   point. ``status``: 0 success, 1 feasible but not converged, 2 no feasible point.
+
+Objective and constraint values that are not finite (or raise ``ArithmeticError``) count
+as ``bad_value`` (objective) and ``-bad_value`` (constraints): infeasible, never a crash.
+Constraints should be of order one (e.g. ``1 - M_RMS/M_lim``): ``feas_tol`` is absolute.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+
+import numpy as np
+from scipy.optimize import OptimizeResult, minimize
+from scipy.stats import qmc
+
+from mdsel.exceptions import InputError
+
+
+class MultistartResult(OptimizeResult):
+    """Result of :func:`multistart` (an ``OptimizeResult``; attribute or key access).
+
+    x, fun : best point (all variables, fixed ones included) and its objective
+    success, status, message : see the module docstring; ``success`` is never True for an
+        infeasible or unconverged point
+    maxcv : the largest constraint violation at ``x`` (0 when feasible)
+    constr : constraint values at ``x`` (one array per constraint)
+    nit : SLSQP iterations of the run that produced ``x``; ``nfev`` : all objective calls
+    converged : whether ``x`` is a strictly converged SLSQP point or a converged polish
+    starts : one ``OptimizeResult`` per start (``x0, x, fun, status, message, success,
+        nit, nfev, maxcv, feasible, converged, skipped, minimum``), in generation order
+    minima : distinct feasible local minima (``x, fun, maxcv, converged, starts,
+        basin_radius``), best first
+    best_start : index in ``starts`` of the run behind ``x`` (before polishing)
+    polish : the polish record (or None); ``polished`` : whether it improved ``x``
+    n_skipped : starts skipped by the basin filter
+    """
+
+
+def _sanitize(v, bad: float, sign: float) -> np.ndarray:
+    a = np.atleast_1d(np.asarray(v, dtype=float)).ravel()
+    return np.where(np.isfinite(a), a, sign * bad)
+
+
+class _Problem:
+    """The problem in scaled variables ``u ∈ [0, 1]^d`` with cached, guarded evaluations."""
+
+    def __init__(self, fun, lo, hi, fixed, log, constraints, args, bad_value):
+        self.fun = fun
+        self.args = args
+        self.bad = bad_value
+        self.base = np.where(fixed, lo, 0.0)
+        self.free = np.flatnonzero(~fixed)
+        self.lo, self.hi, self.log = lo[self.free], hi[self.free], log[self.free]
+        with np.errstate(divide="ignore"):
+            self.a = np.where(self.log, np.log(np.where(self.log, self.lo, 1.0)), self.lo)
+            self.b = np.where(self.log, np.log(np.where(self.log, self.hi, 1.0)), self.hi)
+        self.ineq, self.eq = [], []
+        for c in constraints:
+            if callable(c):
+                self.ineq.append(c)
+            elif isinstance(c, Mapping) and c.get("type", "ineq") in ("ineq", "eq"):
+                c_args = tuple(c.get("args", ()))
+                f = c["fun"]
+                g = (lambda x, *a, f=f, c_args=c_args: f(x, *c_args)) if c_args else f
+                (self.ineq if c.get("type", "ineq") == "ineq" else self.eq).append(g)
+            else:
+                raise InputError(
+                    "a constraint is a callable g(x) >= 0 or a dict {'type': 'ineq'|'eq', "
+                    f"'fun': g}}, got {c!r}"
+                )
+        self.f_scale = 1.0
+        self.nfev = 0
+        self._fcache: dict[bytes, float] = {}
+        self._gcache: dict[bytes, tuple] = {}
+
+    @property
+    def d(self) -> int:
+        return self.free.size
+
+    def to_x(self, u) -> np.ndarray:
+        u = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
+        v = self.a + u * (self.b - self.a)
+        x = self.base.copy()
+        x[self.free] = np.where(self.log, np.exp(v), v)
+        # exact bounds at the ends despite exp/log round-off
+        x[self.free] = np.clip(x[self.free], self.lo, self.hi)
+        return x
+
+    def to_u(self, x) -> np.ndarray:
+        xf = np.clip(np.asarray(x, dtype=float)[self.free], self.lo, self.hi)
+        v = np.where(self.log, np.log(np.where(self.log, xf, 1.0)), xf)
+        span = self.b - self.a
+        return np.clip((v - self.a) / span, 0.0, 1.0)
+
+    def f_raw(self, u) -> float:
+        key = np.asarray(u, dtype=float).tobytes()
+        if key not in self._fcache:
+            self.nfev += 1
+            try:
+                with np.errstate(all="ignore"):
+                    f = float(np.asarray(self.fun(self.to_x(u), *self.args), dtype=float))
+            except ArithmeticError:
+                f = math.nan
+            if len(self._fcache) > 256:
+                self._fcache.clear()
+            self._fcache[key] = f if math.isfinite(f) else math.inf
+        return self._fcache[key]
+
+    def f(self, u) -> float:
+        f = self.f_raw(u)
+        return f / self.f_scale if math.isfinite(f) else self.bad
+
+    def g(self, u) -> tuple[list[np.ndarray], list[np.ndarray]]:
+        key = np.asarray(u, dtype=float).tobytes()
+        if key not in self._gcache:
+            x = self.to_x(u)
+            out = []
+            for group in (self.ineq, self.eq):
+                vals = []
+                for c in group:
+                    try:
+                        with np.errstate(all="ignore"):
+                            v = c(x, *self.args)
+                    except ArithmeticError:
+                        v = math.nan
+                    vals.append(_sanitize(v, self.bad, -1.0))
+                out.append(vals)
+            if len(self._gcache) > 256:
+                self._gcache.clear()
+            self._gcache[key] = tuple(out)
+        return self._gcache[key]
+
+    def maxcv(self, u) -> float:
+        ineq, eq = self.g(u)
+        v = [np.max(-a, initial=0.0) for a in ineq] + [np.max(np.abs(a), initial=0.0) for a in eq]
+        return float(max(v, default=0.0))
+
+    def scipy_constraints(self) -> list[dict]:
+        cons = []
+        if self.ineq:
+            cons.append({"type": "ineq", "fun": lambda u: np.concatenate(self.g(u)[0])})
+        if self.eq:
+            cons.append({"type": "eq", "fun": lambda u: np.concatenate(self.g(u)[1])})
+        return cons
+
+    def penalty_merit(self, mu: float) -> Callable:
+        def merit(u):
+            ineq, eq = self.g(u)
+            viol = sum(float(np.sum(np.maximum(-a, 0.0))) for a in ineq)
+            viol += sum(float(np.sum(np.abs(a))) for a in eq)
+            return self.f(u) + mu * viol
+
+        return merit
+
+
+def _bounds(x_bounds, fixed, log_scale):
+    b = np.asarray(x_bounds, dtype=float)
+    if b.ndim != 2 or b.shape[1] != 2 or b.shape[0] == 0:
+        raise InputError(f"x_bounds must be a sequence of (lo, hi) pairs, got {x_bounds!r}")
+    lo, hi = b[:, 0].copy(), b[:, 1].copy()
+    n = lo.size
+    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+        raise InputError("x_bounds must be finite")
+    if np.any(lo > hi):
+        i = int(np.flatnonzero(lo > hi)[0])
+        raise InputError(f"x_bounds[{i}]: lo {lo[i]:g} > hi {hi[i]:g}")
+    if fixed is not None:
+        items = fixed.items() if isinstance(fixed, Mapping) else enumerate(fixed)
+        for i, v in items:
+            if v is None or (isinstance(v, float) and math.isnan(v)):
+                continue
+            if not 0 <= int(i) < n:
+                raise InputError(f"fixed index {i} out of range for {n} variables")
+            v = float(v)
+            slack = 1e-12 * max(1.0, abs(lo[i]), abs(hi[i]))
+            if not lo[i] - slack <= v <= hi[i] + slack:
+                raise InputError(f"fixed x[{i}] = {v:g} is outside [{lo[i]:g}, {hi[i]:g}]")
+            lo[i] = hi[i] = v
+    fix = lo == hi
+    if log_scale is None or log_scale is False:
+        log = np.zeros(n, dtype=bool)
+    elif log_scale is True:
+        log = np.ones(n, dtype=bool)
+    elif log_scale == "auto":
+        with np.errstate(divide="ignore", invalid="ignore"):
+            log = (lo > 0) & (hi / np.where(lo > 0, lo, 1.0) >= 10.0)
+    else:
+        log = np.asarray(log_scale, dtype=bool)
+        if log.shape != (n,):
+            raise InputError(f"log_scale needs {n} flags, got {log_scale!r}")
+    log &= ~fix
+    if np.any(log & (lo <= 0)):
+        i = int(np.flatnonzero(log & (lo <= 0))[0])
+        raise InputError(f"log-scaled x[{i}] needs lo > 0, got {lo[i]:g}")
+    return lo, hi, fix, log
+
+
+def _start_points(d, n_starts, seed, sampler, centre, user_u):
+    pts = []
+    if centre:
+        pts.append(np.full(d, 0.5))
+    pts += list(user_u)
+    if n_starts > 0:
+        if sampler == "sobol":
+            m = max(0, math.ceil(math.log2(n_starts)))
+            pts += list(qmc.Sobol(d, scramble=True, rng=seed).random_base2(m)[:n_starts])
+        elif sampler in ("lhs", "latin"):
+            pts += list(qmc.LatinHypercube(d, rng=seed).random(n_starts))
+        elif sampler == "grid":
+            k = max(1, math.ceil(n_starts ** (1.0 / d)))
+            axes = [(np.arange(k) + 0.5) / k] * d
+            pts += list(np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, d)[:n_starts])
+        else:
+            raise InputError(f"sampler must be 'sobol', 'lhs' or 'grid', got {sampler!r}")
+    return [np.asarray(p, dtype=float) for p in pts]
+
+
+def multistart(
+    fun: Callable,
+    x_bounds: Sequence[Sequence[float]],
+    constraints: Sequence = (),
+    *,
+    args: tuple = (),
+    n_starts: int = 16,
+    seed: int = 0,
+    sampler: str = "sobol",
+    centre: bool = True,
+    x0: Sequence[Sequence[float]] | None = None,
+    fixed: Mapping[int, float] | Sequence[float | None] | None = None,
+    log_scale: bool | str | Sequence[bool] | None = None,
+    order: str = "merit",
+    basin_factor: float = 0.5,
+    basin_max: float = 0.25,
+    dedup_tol: float = 1e-3,
+    polish: bool = True,
+    feas_tol: float = 1e-6,
+    ftol: float = 1e-10,
+    maxiter: int = 200,
+    eps: float = 1.4901161193847656e-08,
+    f_scale: float | None = None,
+    penalty: float = 1e3,
+    bad_value: float = 1e10,
+) -> MultistartResult:
+    """Global search by multistart SLSQP (see the module docstring for the algorithm).
+
+    Parameters
+    ----------
+    fun : objective ``fun(x, *args) -> float`` (x holds every variable, fixed ones too)
+    x_bounds : ``[(lo, hi), ...]``; ``lo == hi`` fixes a variable (e.g. β = 1)
+    constraints : callables ``g(x, *args) -> array`` meaning ``g ≥ 0`` (scipy 'ineq'), or
+        scipy-style dicts ``{'type': 'ineq'|'eq', 'fun': g, 'args': ...}``
+    n_starts : quasi-random starts, in addition to the box centre (``centre``) and ``x0``
+    seed, sampler : ``'sobol'`` (scrambled), ``'lhs'`` or ``'grid'``; deterministic per seed
+    fixed : ``{index: value}`` (or a sequence with None for free variables)
+    log_scale : False, True, ``'auto'`` (log where lo > 0 and hi/lo ≥ 10) or one flag per
+        variable; scaled variable ``u = log(x/lo)/log(hi/lo)``
+    order : ``'merit'`` (run the most promising starts first) or ``'given'``
+    basin_factor, basin_max : the basin filter; a minimum's radius (in u, a unit box) is
+        ``basin_factor`` × the largest start-to-minimum distance of the converged starts
+        that reached it, at most ``basin_max`` × √d. ``basin_factor = 0`` disables it.
+    dedup_tol : endpoints closer than this (∞-norm in u) are the same minimum
+    polish : Nelder–Mead + SLSQP refinement of a best point that did not strictly converge
+    feas_tol : largest accepted constraint violation
+    ftol, maxiter, eps : SLSQP options (``ftol`` on the scaled objective)
+    f_scale : objective scale (default: median |f| over the starts)
+    penalty : exact-penalty weight of the Nelder–Mead polish (on the scaled objective)
+    bad_value : stand-in for non-finite objective (+) and constraint (−) values
+    """
+    lo, hi, fix, log = _bounds(x_bounds, fixed, log_scale)
+    P = _Problem(fun, lo, hi, fix, log, constraints, tuple(args), bad_value)
+    d = P.d
+    user_u = [P.to_u(np.asarray(p, dtype=float)) for p in (x0 or [])]
+    if d == 0:
+        return _all_fixed(P, feas_tol)
+    if order not in ("merit", "given"):
+        raise InputError(f"order must be 'merit' or 'given', got {order!r}")
+    starts_u = _start_points(d, int(n_starts), seed, sampler, centre, user_u)
+    if not starts_u:
+        raise InputError("no start points (n_starts = 0, centre = False and no x0)")
+
+    # objective scale and run order from the values at the starts
+    f0 = np.array([P.f_raw(u) for u in starts_u])
+    cv0 = np.array([P.maxcv(u) for u in starts_u])
+    if f_scale is None:
+        finite = np.abs(f0[np.isfinite(f0)])
+        f_scale = float(np.median(finite)) if finite.size else 1.0
+    P.f_scale = f_scale if (math.isfinite(f_scale) and f_scale > 0) else 1.0
+    if order == "merit":
+        feas = cv0 <= feas_tol
+        key = np.where(feas, np.where(np.isfinite(f0), f0, np.inf), cv0)
+        run_order = np.lexsort((np.arange(len(starts_u)), key, ~feas))
+    else:
+        run_order = np.arange(len(starts_u))
+
+    cons = P.scipy_constraints()
+    opts = {"maxiter": maxiter, "ftol": ftol, "eps": eps}
+    box = [(0.0, 1.0)] * d
+    r_max = basin_max * math.sqrt(d)
+    records: list[OptimizeResult | None] = [None] * len(starts_u)
+    minima: list[OptimizeResult] = []
+
+    def endpoint(u):
+        f = P.f_raw(u)
+        cv = P.maxcv(u)
+        return f, cv, bool(math.isfinite(f) and cv <= feas_tol)
+
+    def assign(rec, u0):
+        """Merge a feasible endpoint into the list of minima (dedup), update basin radii."""
+        u = rec.u
+        for k, m in enumerate(minima):
+            if np.max(np.abs(m.u - u)) <= dedup_tol:
+                m.starts.append(rec.index)
+                if rec.fun < m.fun:
+                    m.u, m.x, m.fun, m.maxcv = u, rec.x, rec.fun, rec.maxcv
+                if rec.converged:
+                    m.converged = True
+                    dist = float(np.linalg.norm(u0 - m.u))
+                    m.basin_radius = min(r_max, max(m.basin_radius, basin_factor * dist))
+                return k
+        radius = min(r_max, basin_factor * float(np.linalg.norm(u0 - u))) if rec.converged else 0.0
+        minima.append(
+            OptimizeResult(
+                u=u,
+                x=rec.x,
+                fun=rec.fun,
+                maxcv=rec.maxcv,
+                converged=rec.converged,
+                starts=[rec.index],
+                basin_radius=radius,
+            )
+        )
+        return len(minima) - 1
+
+    for i in run_order:
+        u0 = starts_u[i]
+        x0_i = P.to_x(u0)
+        near = [
+            k
+            for k, m in enumerate(minima)
+            if m.converged and np.linalg.norm(u0 - m.u) < m.basin_radius
+        ]
+        if near:
+            records[i] = OptimizeResult(
+                index=int(i), x0=x0_i, u0=u0, x=None, u=None, fun=math.nan, status=-2,
+                message=f"skipped: inside the basin of local minimum {near[0]}",
+                success=False, converged=False, feasible=False, maxcv=math.nan,
+                nit=0, nfev=0, skipped=True, minimum=near[0],
+            )  # fmt: skip
+            continue
+        n_before = P.nfev
+        try:
+            r = minimize(P.f, u0, method="SLSQP", bounds=box, constraints=cons, options=opts)
+            u, status, message, nit = np.clip(r.x, 0, 1), int(r.status), str(r.message), r.nit
+        except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
+            u, status, message, nit = u0.copy(), -1, f"SLSQP raised {exc!r}", 0
+        f, cv, feasible = endpoint(u)
+        rec = OptimizeResult(
+            index=int(i), x0=x0_i, u0=u0, x=P.to_x(u), u=u, fun=f, status=status,
+            message=message, success=bool(status == 0 and feasible),
+            converged=bool(status == 0), feasible=feasible, maxcv=cv, nit=int(nit),
+            nfev=P.nfev - n_before, skipped=False, minimum=None,
+        )  # fmt: skip
+        if feasible:
+            rec.minimum = assign(rec, u0)
+        records[i] = rec
+
+    ran = [r for r in records if not r.skipped]
+    feasible_runs = [r for r in ran if r.feasible]
+    if feasible_runs:
+        best = min(feasible_runs, key=lambda r: (r.fun, not r.converged, r.index))
+    else:
+        best = min(ran, key=lambda r: (r.maxcv if math.isfinite(r.maxcv) else math.inf, r.index))
+    u_best, f_best, cv_best = best.u, best.fun, best.maxcv
+    feas_best, conv_best, nit_best = best.feasible, best.converged, best.nit
+
+    polish_rec, polished = None, False
+    if polish and not (feas_best and conv_best):
+        polish_rec = _polish(P, u_best, box, cons, opts, penalty, feas_tol, d)
+        cand = polish_rec.candidates
+        better = [
+            c
+            for c in cand
+            if c.feasible and (not feas_best or c.fun <= f_best + 1e-12 * max(1.0, abs(f_best)))
+        ]
+        if better:
+            c = min(better, key=lambda c: (not c.converged, c.fun))
+            u_best, f_best, cv_best, feas_best, conv_best = c.u, c.fun, c.maxcv, True, c.converged
+            nit_best = c.nit
+            polished = True
+        elif not feas_best:
+            c = min(cand, key=lambda c: c.maxcv)
+            if c.maxcv < cv_best:
+                u_best, f_best, cv_best, nit_best = c.u, c.fun, c.maxcv, c.nit
+                polished = True
+
+    # final explicit check at the reported point
+    f_best, cv_best, feas_best = endpoint(u_best)
+    minima.sort(key=lambda m: m.fun)
+    n_min = len(minima)
+    if feas_best and conv_best:
+        status, success = 0, True
+        how = "polished by direct search" if polished else "SLSQP converged"
+        message = (
+            f"Optimization terminated successfully ({how}); {n_min} distinct local "
+            f"minim{'um' if n_min == 1 else 'a'} from {len(ran)} runs"
+        )
+    elif feas_best:
+        status, success = 1, False
+        message = (
+            "best feasible point did not converge (SLSQP: "
+            f"{best.message!r}{'; polish did not converge either' if polish else ''})"
+        )
+    else:
+        status, success = 2, False
+        message = f"no feasible point found (smallest constraint violation {cv_best:.3g})"
+    ineq, eq = P.g(u_best)
+    return MultistartResult(
+        x=P.to_x(u_best),
+        fun=f_best,
+        success=success,
+        status=status,
+        message=message,
+        maxcv=cv_best,
+        constr=[a.copy() for a in ineq + eq],
+        converged=conv_best,
+        nit=int(nit_best),
+        nfev=P.nfev,
+        starts=records,
+        minima=minima,
+        best_start=best.index,
+        polish=polish_rec,
+        polished=polished,
+        n_skipped=sum(r.skipped for r in records),
+        free=P.free,
+        f_scale=P.f_scale,
+    )
+
+
+def _polish(P, u0, box, cons, opts, penalty, feas_tol, d):
+    """Nelder–Mead on the exact-penalty merit inside the box, then a tighter SLSQP from there."""
+    n_before = P.nfev
+    merit = P.penalty_merit(penalty)
+    simplex = [u0] + [np.clip(u0 + np.eye(d)[k] * (0.05 if u0[k] < 0.95 else -0.05), 0, 1)
+                      for k in range(d)]  # fmt: skip
+    nm = minimize(
+        merit, u0, method="Nelder-Mead", bounds=box,
+        options={"xatol": 1e-9, "fatol": 1e-13, "maxiter": 400 * d, "maxfev": 800 * d,
+                 "initial_simplex": np.array(simplex)},
+    )  # fmt: skip
+    candidates = []
+    u_nm = np.clip(nm.x, 0, 1)
+    f, cv = P.f_raw(u_nm), P.maxcv(u_nm)
+    candidates.append(
+        OptimizeResult(
+            method="Nelder-Mead", u=u_nm, fun=f, maxcv=cv, nit=int(nm.nit),
+            feasible=bool(math.isfinite(f) and cv <= feas_tol),
+            converged=bool(nm.status == 0), message=str(nm.message),
+        )
+    )  # fmt: skip
+    try:
+        tight = opts | {"maxiter": max(opts["maxiter"], 500), "ftol": min(opts["ftol"], 1e-12)}
+        r = minimize(P.f, u_nm, method="SLSQP", bounds=box, constraints=cons, options=tight)
+        u_sq = np.clip(r.x, 0, 1)
+        f, cv = P.f_raw(u_sq), P.maxcv(u_sq)
+        candidates.append(
+            OptimizeResult(
+                method="SLSQP", u=u_sq, fun=f, maxcv=cv, nit=int(r.nit),
+                feasible=bool(math.isfinite(f) and cv <= feas_tol),
+                converged=bool(r.status == 0), message=str(r.message),
+            )
+        )  # fmt: skip
+    except (ValueError, ArithmeticError, np.linalg.LinAlgError):
+        pass
+    for c in candidates:
+        c.x = P.to_x(c.u)
+    return OptimizeResult(candidates=candidates, nfev=P.nfev - n_before, x0=P.to_x(u0))
+
+
+def _all_fixed(P, feas_tol) -> MultistartResult:
+    u = np.zeros(0)
+    f, cv = P.f_raw(u), P.maxcv(u)
+    feasible = bool(math.isfinite(f) and cv <= feas_tol)
+    ineq, eq = P.g(u)
+    return MultistartResult(
+        x=P.to_x(u), fun=f, success=feasible, status=0 if feasible else 2,
+        message="all variables fixed: point evaluated" if feasible
+        else f"all variables fixed and the point is infeasible (violation {cv:.3g})",
+        maxcv=cv, constr=[a.copy() for a in ineq + eq], converged=True, nit=0, nfev=P.nfev,
+        starts=[], minima=[], best_start=None, polish=None, polished=False, n_skipped=0,
+        free=P.free, f_scale=1.0,
+    )  # fmt: skip
+
+
+__all__ = ["MultistartResult", "multistart"]

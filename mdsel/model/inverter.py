@@ -1,0 +1,24 @@
+"""Inverter (Sec. 2.2.2, 3.1): losses and assignment to motors."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def inverter_loss(I, k_i0, k_i1, k_i2):
+    """Eq. 12: P_inv = k_i0 + k_i1 |I| + k_i2 I² [W] for the effective motor current I [A]."""
+    I = np.abs(np.asarray(I, dtype=float))
+    return k_i0 + k_i1 * I + k_i2 * I * I
+
+
+def assign_inverter(I_m_max, I_inv_max):
+    """Sec. 3.1: index of the smallest inverter with I_inv,max ≥ I_m,max, −1 if none.
+
+    ``I_inv_max`` must be sorted ascending (catalog order).
+    """
+    I_inv_max = np.asarray(I_inv_max, dtype=float)
+    idx = np.searchsorted(I_inv_max, np.asarray(I_m_max, dtype=float) * (1 - 1e-12), side="left")
+    return np.where(idx < I_inv_max.size, idx, -1)
+
+
+__all__ = ["assign_inverter", "inverter_loss"]

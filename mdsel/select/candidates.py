@@ -1,0 +1,176 @@
+"""The candidate components of a case: completed motors with their inverters, reducers.
+
+Motors of several families are stacked in one frame (column ``family``); each motor gets
+the smallest inverter whose peak current covers the motor's (Sec. 3.1). Where no inverter
+of the catalog is large enough, the largest is assigned and its peak current limits the
+motor's usable peak torque (a departure from the paper, which does not meet the case;
+``docs/model.md``). Reducers get a direct-drive row (β = 1, J_r = 0, η_r = 1) on request.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from mdsel.catalog.completion import complete_inverters, complete_motors, complete_reducers
+from mdsel.catalog.io import Catalog
+from mdsel.exceptions import CatalogError
+from mdsel.model.inverter import assign_inverter
+from mdsel.model.motor import torque_from_current
+from mdsel.model.reducer import DIRECT_DRIVE
+
+DIRECT = "direct"
+
+
+@dataclass
+class Candidates:
+    """Motors (with inverter columns) and reducers of a case, in SI, with provenance."""
+
+    motors: pd.DataFrame
+    motor_prov: pd.DataFrame
+    reducers: pd.DataFrame
+    reducer_prov: pd.DataFrame
+    families: dict[str, Catalog] = field(default_factory=dict)
+    reducer_families: dict[str, Catalog] = field(default_factory=dict)
+    compat: np.ndarray | None = None  # (n_motors, n_reducers) bool, None = all pairs
+    motor_labels: dict[str, str] = field(default_factory=dict)
+    reducer_labels: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def n_pairs(self) -> int:
+        if self.compat is None:
+            return len(self.motors) * len(self.reducers)
+        return int(self.compat.sum())
+
+    def pairs(self) -> tuple[np.ndarray, np.ndarray]:
+        """Indices (im, ir) of every allowed motor-reducer pair."""
+        if self.compat is None:
+            im, ir = np.meshgrid(
+                np.arange(len(self.motors)), np.arange(len(self.reducers)), indexing="ij"
+            )
+            return im.ravel(), ir.ravel()
+        im, ir = np.nonzero(self.compat)
+        return im, ir
+
+    def motor_index(self, name: str) -> int:
+        return _lookup(name, list(self.motors.index), self.motor_labels, "motor")
+
+    def reducer_index(self, name: str) -> int:
+        return _lookup(name, list(self.reducers.index), self.reducer_labels, "reducer")
+
+    def estimated(self, im: int, ir: int) -> list[str]:
+        """The estimated catalog values a pair's result rests on, as ``name.column: rule``."""
+        out = []
+        for frame, i in ((self.motor_prov, im), (self.reducer_prov, ir)):
+            name = frame.index[i]
+            for col, p in frame.iloc[i].items():
+                if isinstance(p, str) and p.startswith("estimated:"):
+                    out.append(f"{name}.{col}: {p[len('estimated:'):]}")
+        return out
+
+
+def _lookup(name: str, names: list[str], labels: dict[str, str], what: str) -> int:
+    from mdsel.exceptions import CaseError
+    from mdsel.keys import closest
+
+    if name in names:
+        return names.index(name)
+    hits = [n for n, lab in labels.items() if lab == name]
+    if len(hits) == 1:
+        return names.index(hits[0])
+    if len(hits) > 1:
+        raise CaseError(f"{what} label {name!r} is ambiguous: {', '.join(hits)}; use the name")
+    raise CaseError(f"no {what} named {name!r} in the case's catalogs{closest(name, names)}")
+
+
+def attach_inverters(motors: Catalog, inverters: Catalog) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Motor frame + the columns of the assigned inverter (Sec. 3.1)."""
+    inv = complete_inverters(inverters).data
+    d = motors.data.copy()
+    p = motors.prov.copy()
+    idx = assign_inverter(d["I_max_A"].to_numpy(), inv["I_max_A"].to_numpy())
+    capped = idx < 0
+    idx = np.where(capped, len(inv) - 1, idx)
+    row = inv.iloc[idx]
+    d["inverter"] = row.index.to_numpy()
+    for col in ("k_i0", "k_i1", "k_i2"):
+        d[col] = row[col].to_numpy()
+        p[col] = inverters.prov[col].iloc[idx].to_numpy()
+    d["I_inv_max_A"] = row["I_max_A"].to_numpy()
+    d["m_inv_kg"] = row["mass_kg"].to_numpy()
+    p["m_inv_kg"] = complete_inverters(inverters).prov["mass_kg"].iloc[idx].to_numpy()
+    p["inverter"] = "derived:Sec. 3.1"
+    p["I_inv_max_A"] = p["k_i0"]
+    # usable peak: the motor's, or what the largest inverter can feed (Eq. 6)
+    M_inv = torque_from_current(d["I_inv_max_A"], d["k_t1"], d["k_t2"])
+    d["M_max_eff_Nm"] = np.where(capped, np.minimum(d["M_max_Nm"], M_inv), d["M_max_Nm"])
+    d["inverter_limited"] = capped
+    p["M_max_eff_Nm"] = np.where(capped, "derived:inverter current limit", p["M_max_Nm"])
+    p["inverter_limited"] = "derived:Sec. 3.1"
+    return d, p
+
+
+def build_candidates(
+    motor_families: list[Catalog],
+    reducer_families: list[Catalog],
+    inverters: Catalog,
+    direct_drive: bool = False,
+) -> Candidates:
+    """Complete the families, assign inverters, stack them, add direct drive."""
+    if not motor_families:
+        raise CatalogError("the case names no motor catalog")
+    if inverters.kind != "inverter":
+        raise CatalogError(f"expected an inverter family, got a {inverters.kind}", str(inverters.path))
+    frames, provs, fams, mlabels = [], [], {}, {}
+    for cat in motor_families:
+        done = complete_motors(cat) if cat.meta.get("completed") is not True else cat
+        d, p = attach_inverters(done, inverters)
+        d.insert(0, "family", done.family)
+        p.insert(0, "family", "")
+        frames.append(d)
+        provs.append(p)
+        fams[done.family] = done
+        mlabels.update({n: lab for n, lab in done.labels.items() if lab})
+    motors = pd.concat(frames)
+    motor_prov = pd.concat(provs).fillna("")
+    if motors.index.duplicated().any():
+        dup = motors.index[motors.index.duplicated()][0]
+        raise CatalogError(f"motor {dup!r} appears in two of the case's motor catalogs")
+
+    rframes, rprovs, rfams, rlabels = [], [], {}, {}
+    for cat in reducer_families:
+        if cat.kind != "reducer":
+            raise CatalogError(f"expected a reducer family, got a {cat.kind}", str(cat.path))
+        done = complete_reducers(cat)
+        d = done.data.copy()
+        p = done.prov.copy()
+        d.insert(0, "family", done.family)
+        p.insert(0, "family", "")
+        rframes.append(d)
+        rprovs.append(p)
+        rfams[done.family] = done
+        rlabels.update({n: lab for n, lab in done.labels.items() if lab})
+    if direct_drive:
+        rframes.append(pd.DataFrame({"family": "direct drive", **DIRECT_DRIVE}, index=[DIRECT]))
+        rprovs.append(
+            pd.DataFrame(
+                {"family": "", **{k: "derived:direct drive (Sec. 4.2)" for k in DIRECT_DRIVE}},
+                index=[DIRECT],
+            )
+        )
+    if not rframes:
+        raise CatalogError("the case names no reducer catalog and no direct drive")
+    reducers = pd.concat(rframes)
+    reducer_prov = pd.concat(rprovs).fillna("")
+    if reducers.index.duplicated().any():
+        dup = reducers.index[reducers.index.duplicated()][0]
+        raise CatalogError(f"reducer {dup!r} appears in two of the case's reducer catalogs")
+    reducers.index.name = motors.index.name = "name"
+    return Candidates(
+        motors, motor_prov, reducers, reducer_prov, fams, rfams, None, mlabels, rlabels
+    )
+
+
+__all__ = ["DIRECT", "Candidates", "attach_inverters", "build_candidates"]

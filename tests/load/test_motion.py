@@ -1,0 +1,143 @@
+"""Motion laws, cam cycles and piecewise constant-acceleration moves."""
+
+import math
+
+import numpy as np
+import pytest
+
+from mdsel.load import motion as mo
+from mdsel.load.builders import profile_from_spec
+
+U = np.linspace(0.0, 1.0, 20001)
+PEAK_SPEED = {  # max s'
+    "cycloidal": 2.0,
+    "modified_sine": 4 * math.pi / (4 + math.pi),
+    "poly345": 1.875,
+    "harmonic": math.pi / 2,
+    "const_accel": 2.0,
+}
+
+
+@pytest.mark.parametrize("name", list(mo.LAWS))
+def test_law_ends_and_peak_speed(name):
+    s, s1, s2 = mo.law(name, U)
+    assert s[0] == pytest.approx(0.0, abs=1e-15) and s[-1] == pytest.approx(1.0, abs=1e-14)
+    assert s1[0] == pytest.approx(0.0, abs=1e-14) and s1[-1] == pytest.approx(0.0, abs=1e-13)
+    assert s1.max() == pytest.approx(PEAK_SPEED[name], rel=1e-6)
+    if name in ("cycloidal", "poly345", "modified_sine"):  # zero acceleration at the ends
+        assert abs(s2[0]) < 1e-12 and abs(s2[-1]) < 1e-9
+
+
+@pytest.mark.parametrize(("name", "c"), [(n, 0.0) for n in mo.LAWS] + [("const_accel", 0.4)])
+def test_law_derivatives_are_consistent(name, c):
+    s, s1, s2 = mo.law(name, U, c)
+    du = U[1] - U[0]
+    np.testing.assert_allclose(np.gradient(s, du)[1:-1], s1[1:-1], atol=2e-3)
+    jump = np.abs(np.diff(s2)) > 1.0  # skip the samples on either side of a jump of s''
+    ok = np.ones_like(U, dtype=bool)
+    ok[[0, -1]] = False
+    ok[:-1] &= ~jump
+    ok[1:] &= ~jump
+    np.testing.assert_allclose(np.gradient(s1, du)[ok], s2[ok], atol=5e-3)
+    assert np.max(np.abs(np.diff(s))) < 1e-3 and np.max(np.abs(np.diff(s1))) < 2e-2
+
+
+def test_modified_sine_peak_acceleration_and_trapezoidal_law():
+    assert mo.modified_sine(U)[2].max() == pytest.approx(4 * math.pi**2 / (4 + math.pi))
+    s, s1, s2 = mo.const_accel(U, 0.5)
+    assert s1.max() == pytest.approx(2 / 1.5)
+    assert s2.max() == pytest.approx(4 / (1 - 0.25))
+    with pytest.raises(ValueError, match="cruise_fraction"):
+        mo.const_accel(U, 1.0)
+    with pytest.raises(ValueError, match="unknown motion law"):
+        mo.law("cycloid", U)
+
+
+def test_cycloidal_cam_peak_speed_and_acceleration():
+    h, T = 1.2, 0.05
+    k = mo.cam_cycle([mo.Segment.rise(T, h), mo.Segment.dwell(0.02), mo.Segment.ret(T, h)])
+    assert k.theta_dot.max() == pytest.approx(2 * h / T, rel=1e-6)
+    assert k.theta_ddot.max() == pytest.approx(2 * math.pi * h / T**2, rel=1e-5)
+    assert k.theta[0] == 0.0 and k.theta[-1] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_cycle_sampling_contains_boundaries():
+    segs = [mo.Segment.rise(0.031, 1.0, "poly345"), mo.Segment.dwell(0.017),
+            mo.Segment.ret(0.05, 1.0, "const_accel", cruise_fraction=0.2)]  # fmt: skip
+    k = mo.cam_cycle(segs)
+    assert k.t[0] == 0.0 and k.t[-1] == k.t_c == pytest.approx(0.098)
+    assert set(k.breaks) <= set(k.t)
+    m = k.merged()
+    assert np.all(np.diff(m.t) > 0) and m.t.size >= 2001
+    assert set(k.breaks) <= set(m.t)
+    # the const_accel jumps are two-sided samples, averaged once merged
+    t_knot = 0.048 + 0.05 * 0.4
+    i = np.flatnonzero(k.t == t_knot)
+    assert i.size == 2 and k.theta_ddot[i[0]] < 0 and k.theta_ddot[i[1]] == 0
+    assert m.theta_ddot[m.t == t_knot] == pytest.approx(0.5 * k.theta_ddot[i[0]])
+    fine = mo.cam_cycle(segs, dt=1e-4).merged()
+    assert np.all(np.diff(fine.t) <= 1e-4 * (1 + 1e-9))
+
+
+def test_merge_breakpoints_averages_limits():
+    t, x = mo.merge_breakpoints([0, 1, 1, 2], [0.0, 2.0, 4.0, 1.0])
+    np.testing.assert_array_equal(t, [0, 1, 2])
+    np.testing.assert_array_equal(x, [0, 3, 1])
+
+
+def _ratio(law, stroke=1.0, J=0.1, dwell=0.0, T=0.4):
+    segs = [{"kind": "rise", "duration_s": T, "stroke_rad": stroke, "law": law}]
+    if dwell:
+        segs.append({"kind": "dwell", "duration_s": dwell})
+    segs.append({"kind": "return", "duration_s": T, "stroke_rad": stroke, "law": law})
+    spec = {"type": "motion", "segments": segs, "J_kgm2": J, "eta": 0.9}
+    p = profile_from_spec(spec, base_dir=".", where="test", name="a")
+    return p.L_rms * p.omega_l_rms * p.t_c / p.E_m
+
+
+@pytest.mark.parametrize(("law", "ratio"), [("const_accel", 11.1), ("cycloidal", 13.0),
+                                            ("harmonic", 15.0)])  # fmt: skip
+def test_shape_ratio_of_inertial_rise_return(law, ratio):
+    """DESIGN.md: L_RMS ω_RMS t_c / E_m depends only on the law's shape."""
+    r = _ratio(law)
+    assert r == pytest.approx(ratio, abs=0.06)
+    assert _ratio(law, stroke=3.0, J=0.01, dwell=0.3, T=0.1) == pytest.approx(r, rel=2e-3)
+
+
+def test_zone_move_single_zone_trapezoid():
+    m = mo.zone_move([10.0], [2.0], 1.0)
+    np.testing.assert_allclose(m.t, [0, 2, 5, 7])
+    np.testing.assert_allclose(m.p, [0, 2, 8, 10])
+    np.testing.assert_allclose(m.v, [0, 2, 2, 0])
+    np.testing.assert_allclose(m.a, [1, 0, -1])
+
+
+def test_zone_move_triangular_and_speed_limits():
+    m = mo.zone_move([1.0], [5.0], 1.0)  # too short to reach 5 m/s
+    np.testing.assert_allclose(m.v, [0, 1, 0])
+    np.testing.assert_allclose(m.t, [0, 1, 2])
+    # slow zone after a fast one: the deceleration happens in the fast zone
+    m = mo.zone_move([10.0, 5.0], [3.0, 1.0], 1.0, direction=-1, p0=15.0, zones=[7, 8])
+    k = m.sample(0.01)
+    in_slow = k.theta <= 5.0 + 1e-9
+    assert np.all(np.abs(k.theta_dot[in_slow]) <= 1.0 + 1e-12)
+    assert m.p[-1] == pytest.approx(0.0, abs=1e-12) and m.v[-1] == 0
+    assert set(m.zone) == {7, 8}
+    # short slow zone at the end: the boundary speed drops so that it can stop in time
+    m = mo.zone_move([10.0, 0.08], [3.0, 1.0], 1.0)
+    assert m.p[-1] == pytest.approx(10.08) and np.max(np.abs(m.v)) <= 3.0
+    i = np.flatnonzero(np.isclose(m.p, 10.0))
+    assert m.v[i[0]] == pytest.approx(math.sqrt(0.16))
+
+
+def test_zone_move_then_and_errors():
+    a = mo.zone_move([1.0], [1.0], 1.0)
+    b = mo.zone_move([1.0], [1.0], 1.0, direction=-1, p0=1.0)
+    ab = a.then(b)
+    assert ab.t_c == pytest.approx(a.t_c + b.t_c) and ab.p[-1] == pytest.approx(0.0)
+    with pytest.raises(ValueError, match="do not join"):
+        a.then(a)
+    with pytest.raises(ValueError):
+        mo.zone_move([1.0, -1.0], [1.0, 1.0], 1.0)
+    with pytest.raises(ValueError):
+        mo.zone_move([1.0], [1.0], 1.0, v_start=2.0)
