@@ -9,11 +9,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
 from mdsel.catalog.io import Catalog, load_catalog
-from mdsel.exceptions import CaseError, InputError
-from mdsel.keys import check_keys
+from mdsel.exceptions import CaseError, CatalogError
+from mdsel.keys import check_keys, closest, parse_yaml
 from mdsel.load.profile import Profile
 from mdsel.select.candidates import Candidates, build_candidates
 from mdsel.select.evaluate import REGENERATION, THERMAL, EvalSettings
@@ -71,37 +69,35 @@ class Case:
         if name is None:
             if len(self.axes) != 1:
                 names = ", ".join(a.name for a in self.axes)
-                raise CaseError(f"the case has {len(self.axes)} axes ({names}); choose one with --axis")
+                raise CaseError(
+                    f"the case has {len(self.axes)} axes ({names}); choose one with --axis"
+                )
             return self.axes[0]
         for a in self.axes:
             if a.name == name:
                 return a
-        from mdsel.keys import closest
-
         raise CaseError(
             f"no axis named {name!r}{closest(name, [a.name for a in self.axes])}", str(self.path)
         )
 
 
 def _read_yaml(path: Path, error=CaseError):
-    if not path.exists():
+    try:
+        exists, is_file = path.exists(), path.is_file()
+        raw = path.read_bytes() if is_file else b""
+    except (OSError, ValueError) as exc:  # a name the OS refuses (NUL byte, too long, ...)
+        raise error(f"cannot read the file ({exc})", str(path)) from None
+    if not exists:
         raise error("file not found", str(path))
-    if not path.is_file():
+    if not is_file:
         raise error("not a file", str(path))
-    raw = path.read_bytes()
     if b"\x00" in raw[:4096]:
         raise error("not a text file", str(path))
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError:
         raise error("not UTF-8 text", str(path)) from None
-    try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f"line {mark.line + 1}: " if mark else ""
-        problem = getattr(exc, "problem", None) or "malformed YAML"
-        raise error(f"{line}{problem}", str(path)) from None
+    return parse_yaml(text, str(path), error)
 
 
 def _paths(value, base: Path, where: str) -> list[Path]:
@@ -110,16 +106,71 @@ def _paths(value, base: Path, where: str) -> list[Path]:
     items = value if isinstance(value, list) else [value]
     out = []
     for i, item in enumerate(items):
-        if not isinstance(item, str):
+        if not isinstance(item, str) or not item.strip():
             raise CaseError(f"expected a file path, got {item!r}", f"{where}[{i}]")
-        p = (base / item).resolve()
-        if not p.exists():
-            raise CaseError(f"catalog file {item!r} does not exist", where)
+        try:
+            p = (base / item).resolve()
+            found = p.is_file()
+        except (OSError, ValueError) as exc:  # NUL byte, name too long, ...
+            raise CaseError(f"{item!r} is not a usable path ({exc})", where) from None
+        if not found:
+            what = "is not a file" if p.exists() else "does not exist"
+            raise CaseError(f"catalog file {item!r} {what}", where)
         out.append(p)
     return out
 
 
+def _choice(value, choices, key: str, where: str) -> str:
+    """``value`` (a case setting) must be one of ``choices``; the error names the closest."""
+    if not isinstance(value, str) or value not in choices:
+        raise CaseError(
+            f"{key} {value!r} is not one of {', '.join(choices)}{closest(str(value), choices)}",
+            where,
+        )
+    return value
+
+
+def _positive(value, key: str, where: str) -> float | None:
+    """An optional positive finite number (a bus setting)."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | float) or not value > 0:
+        raise CaseError(f"{key} must be a positive number, got {value!r}", where)
+    if value == float("inf"):
+        raise CaseError(f"{key} must be finite, got {value!r}", where)
+    return float(value)
+
+
+def _integer(opt: dict, key: str, default: int, lo: int, where: str) -> int:
+    value = opt.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, int) or value < lo:
+        raise CaseError(f"{key} must be an integer >= {lo}, got {value!r}", where)
+    return value
+
+
+def _optimizer(opt, where: str) -> OptimizerCfg:
+    if opt is None:
+        opt = {}
+    check_keys(opt, OPTIMIZER_KEYS, where)
+    d = OptimizerCfg()
+    return OptimizerCfg(
+        n_starts=_integer(opt, "n_starts", d.n_starts, 0, where),
+        seed=_integer(opt, "seed", d.seed, 0, where),
+        fit=_choice(opt.get("fit", d.fit), ("interpolation", "approximation"), "fit", where),
+        grid=_integer(opt, "grid", d.grid, 2, where),
+    )
+
+
 def _catalogs(spec: dict, base: Path, where: str):
+    try:
+        return _catalogs_inner(spec, base, where)
+    except CatalogError as exc:
+        if exc.where is None:  # a problem of the combination (build_candidates): name the case
+            raise CatalogError(str(exc), where) from None
+        raise
+
+
+def _catalogs_inner(spec: dict, base: Path, where: str):
     check_keys(spec, CATALOG_KEYS, where)
     motors = [load_catalog(p) for p in _paths(spec.get("motors"), base, f"{where}.motors")]
     reducers = [load_catalog(p) for p in _paths(spec.get("reducers"), base, f"{where}.reducers")]
@@ -129,6 +180,13 @@ def _catalogs(spec: dict, base: Path, where: str):
 
         m = spec["mgdb"]
         check_keys(m, ("dir", "vendors"), f"{where}.mgdb", required=("dir",))
+        if not isinstance(m["dir"], str | None):
+            raise CaseError(f"dir must be a folder path, got {m['dir']!r}", f"{where}.mgdb")
+        vendors = m.get("vendors")
+        if vendors is not None and (
+            not isinstance(vendors, list) or not all(isinstance(v, str) for v in vendors)
+        ):
+            raise CaseError(f"vendors must be a list of names, got {vendors!r}", f"{where}.mgdb")
         src = mgdb.resolve_mgdb_dir(m["dir"], base)
         cats = mgdb.import_mgdb(src, m.get("vendors"))
         cats = cats[0] if isinstance(cats, tuple) else cats
@@ -138,28 +196,56 @@ def _catalogs(spec: dict, base: Path, where: str):
     for kind, cats in (("motor", motors), ("reducer", reducers)):
         for c in cats:
             if c.kind != kind:
-                raise CaseError(f"{c.path} is a {c.kind} catalog, listed as {kind}s", where)
+                raise CaseError(
+                    f"{c.path.name if c.path else c.family} is a {c.kind} catalog, "
+                    f"listed as {kind}s",
+                    f"{where}.{kind}s",
+                )
     inv = _paths(spec.get("inverters"), base, f"{where}.inverters")
     if len(inv) != 1:
         raise CaseError("give exactly one inverter catalog", f"{where}.inverters")
     inverters = load_catalog(inv[0])
     if inverters.kind != "inverter":
-        raise CaseError(f"{inv[0].name} is a {inverters.kind} catalog, not inverters", where)
+        raise CaseError(
+            f"{inv[0].name} is a {inverters.kind} catalog, listed as inverters",
+            f"{where}.inverters",
+        )
     direct = spec.get("direct_drive", False)
     if not isinstance(direct, bool):
         raise CaseError(f"direct_drive must be true or false, got {direct!r}", where)
     cand = build_candidates(motors, reducers, inverters, direct)
     comp = spec.get("compatibility")
+    if comp is not None:
+        comp = _paths(comp, base, f"{where}.compatibility")
+        if len(comp) != 1:
+            raise CaseError("give one compatibility file", f"{where}.compatibility")
+        comp = comp[0]
     if comp is not None or compat_rows is not None:
         from mdsel.catalog.compat import load_compatibility
 
-        src = (base / comp) if comp is not None else compat_rows
+        src = comp if comp is not None else compat_rows
         names_r = [n for n in cand.reducers.index]
         mat = load_compatibility(src, list(cand.motors.index), names_r)
         if direct:
             mat[:, names_r.index("direct")] = True
         cand.compat = mat
     return cand, motors, reducers, inverters
+
+
+def ideal_inverters() -> Catalog:
+    """A lossless drive without current limit, for cases that name no inverter catalog
+    (e.g. small DC drives): k_i0 = k_i1 = k_i2 = 0 (Eq. 12 gives no loss)."""
+    import numpy as np
+    import pandas as pd
+
+    data = pd.DataFrame(
+        {"I_max_A": [np.inf], "k_i0": [0.0], "k_i1": [0.0], "k_i2": [0.0]},
+        index=pd.Index(["ideal"], name="name"),
+    )
+    prov = pd.DataFrame("estimated:no inverter catalog (lossless)", index=data.index,
+                        columns=data.columns)
+    meta = {"kind": "inverter", "family": "ideal", "source": "no inverter catalog in the case"}
+    return Catalog("inverter", "ideal", meta, data, prov, None)
 
 
 def load_case(path: str | Path) -> Case:
@@ -175,35 +261,33 @@ def load_case(path: str | Path) -> Case:
     base = path.resolve().parent
     cand, motors, reducers, inverters = _catalogs(raw["catalogs"], base, f"{where}: catalogs")
 
-    bus = raw.get("bus") or {}
-    check_keys(bus, BUS_KEYS, f"{where}: bus")
-    regen = bus.get("regeneration", "net")
-    if regen not in REGENERATION:
-        raise CaseError(f"regeneration {regen!r} is not one of {', '.join(REGENERATION)}", f"{where}: bus")
-    f_s = bus.get("f_s_Hz")
+    bus = raw.get("bus")
+    if bus is None:
+        bus = {}
+    w_bus = f"{where}: bus"
+    check_keys(bus, BUS_KEYS, w_bus)
+    regen = _choice(bus.get("regeneration", "net"), REGENERATION, "regeneration", w_bus)
+    V_DC = _positive(bus.get("V_DC_V"), "V_DC_V", w_bus)
+    f_s = _positive(bus.get("f_s_Hz"), "f_s_Hz", w_bus)
     f_inv = inverters.meta.get("switching_frequency_Hz")
-    if f_s is not None and f_inv is not None and float(f_s) != float(f_inv):
+    if f_s is not None and f_inv is not None and f_s != float(f_inv):
         raise CaseError(
-            f"f_s_Hz {f_s} does not match the inverter catalog's {f_inv} Hz ({inverters.path.name})",
-            f"{where}: bus",
+            f"f_s_Hz {f_s:g} does not match the inverter catalog's {float(f_inv):g} Hz "
+            f"({inverters.path.name if inverters.path else inverters.family}); use the "
+            "inverter catalog of that switching frequency",
+            w_bus,
         )
-    objective = raw.get("objective", "energy")
-    if objective not in OBJECTIVES:
-        raise CaseError(f"objective {objective!r} is not one of {', '.join(OBJECTIVES)}", where)
-    thermal = raw.get("thermal", "rms_torque")
-    if thermal not in THERMAL:
-        raise CaseError(f"thermal {thermal!r} is not one of {', '.join(THERMAL)}", where)
-    opt = raw.get("optimizer") or {}
-    check_keys(opt, OPTIMIZER_KEYS, f"{where}: optimizer")
-    optimizer = OptimizerCfg(**opt)
-    if optimizer.fit not in ("interpolation", "approximation"):
-        raise CaseError("optimizer.fit must be interpolation or approximation", where)
+    objective = _choice(raw.get("objective", "energy"), OBJECTIVES, "objective", where)
+    thermal = _choice(raw.get("thermal", "rms_torque"), THERMAL, "thermal", where)
+    optimizer = _optimizer(raw.get("optimizer"), f"{where}: optimizer")
 
     axes_spec = raw.get("axes")
     if raw.get("axes_from") is not None:
         if axes_spec is not None:
             raise CaseError("give either axes or axes_from, not both", where)
-        ap = base / str(raw["axes_from"])
+        if not isinstance(raw["axes_from"], str):
+            raise CaseError(f"axes_from must be a file path, got {raw['axes_from']!r}", where)
+        ap = base / raw["axes_from"]
         axes_spec = _read_yaml(ap)
         where_axes = str(ap)
     else:
@@ -214,14 +298,13 @@ def load_case(path: str | Path) -> Case:
     for i, a in enumerate(axes_spec):
         w = f"{where_axes}[{i}]"
         check_keys(a, AXIS_KEYS, w, required=("name", "load"))
+        if not isinstance(a["name"], str | int) or isinstance(a["name"], bool) or a["name"] == "":
+            raise CaseError(f"an axis name must be text, got {a['name']!r}", w)
         name = str(a["name"])
         if name in seen:
             raise CaseError(f"duplicate axis name {name!r}", w)
         seen.add(name)
-        try:
-            prof = profile_from_spec(a["load"], base_dir=base, where=f"{w}.load", name=name)
-        except InputError:
-            raise
+        prof = profile_from_spec(a["load"], base_dir=base, where=f"{w}.load", name=name)
         axes.append(Axis(name, prof, str(a.get("mechanism", ""))))
     return Case(
         path=path,
@@ -231,7 +314,7 @@ def load_case(path: str | Path) -> Case:
         axes=axes,
         settings=EvalSettings(regeneration=regen, thermal=thermal),
         objective=objective,
-        bus={"V_DC_V": bus.get("V_DC_V"), "f_s_Hz": f_s, "regeneration": regen},
+        bus={"V_DC_V": V_DC, "f_s_Hz": f_s, "regeneration": regen},
         optimizer=optimizer,
         motor_families=motors,
         reducer_families=reducers,

@@ -27,7 +27,12 @@ def cmd_evaluate(args) -> int:
     from mdsel.select.pair import evaluate_pair
 
     case = load_case(args.case)
-    res = evaluate_pair(case, args.motor, args.reducer, args.axis)
+    try:
+        res = evaluate_pair(case, args.motor, args.reducer, args.axis)
+    except MdselError as exc:
+        if getattr(exc, "where", True) is None:  # name the case the motor/reducer is not in
+            raise type(exc)(str(exc), str(args.case)) from None
+        raise
     _out(dumps(res) if args.json else pair_summary(res))
     return 0
 

@@ -1,11 +1,33 @@
-"""Checking the keys of user-written mappings (case files, sidecars)."""
+"""User-written YAML (case files, sidecars): parsing it and checking the keys of its mappings."""
 
 from __future__ import annotations
 
 import difflib
 from collections.abc import Iterable, Mapping
 
+import yaml
+
 from mdsel.exceptions import CaseError, InputError
+
+
+def parse_yaml(text: str, where: str, error: type[InputError] = CaseError):
+    """``yaml.safe_load(text)``; any failure is ``error`` naming ``where`` and the line.
+
+    Besides syntax errors (``yaml.YAMLError``, with the line and the problem), PyYAML raises
+    ``ValueError``/``TypeError``/``OverflowError`` while building some scalars (``2024-13-45``
+    is read as a date and is not one) and ``RecursionError`` on absurdly deep nesting.
+    """
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = f"line {mark.line + 1}: " if mark else ""
+        problem = getattr(exc, "problem", None) or "malformed YAML"
+        raise error(f"{line}malformed YAML: {problem}", where) from None
+    except (ValueError, TypeError, OverflowError) as exc:
+        raise error(f"malformed YAML: a value cannot be read ({exc})", where) from None
+    except RecursionError:
+        raise error("malformed YAML: nested too deeply", where) from None
 
 
 def check_keys(
@@ -17,12 +39,17 @@ def check_keys(
 ) -> None:
     """Raise ``error`` naming the first unknown key (with the closest valid key) or missing one."""
     if not isinstance(mapping, Mapping):
-        raise error(f"expected a mapping, got {type(mapping).__name__}", where)
+        got = {list: "a list", str: "text", type(None): "nothing"}.get(
+            type(mapping), type(mapping).__name__
+        )
+        raise error(f"expected a mapping (key: value lines), got {got}", where)
     allowed = list(allowed)
     for key in mapping:
         if key not in allowed:
             close = difflib.get_close_matches(str(key), allowed, n=1, cutoff=0.5)
-            hint = f"; did you mean {close[0]!r}?" if close else f"; valid keys: {', '.join(allowed)}"
+            hint = (
+                f"; did you mean {close[0]!r}?" if close else f"; valid keys: {', '.join(allowed)}"
+            )
             raise error(f"unknown key {key!r}{hint}", where)
     for key in required:
         if key not in mapping:
@@ -35,4 +62,4 @@ def closest(name: str, choices: Iterable[str]) -> str:
     return f"; did you mean {close[0]!r}?" if close else ""
 
 
-__all__ = ["check_keys", "closest"]
+__all__ = ["check_keys", "closest", "parse_yaml"]

@@ -50,6 +50,7 @@ from mdsel.model.motor import (
     current_from_torque,
     fit_iron_loss,
     fit_torque_current,
+    iron_loss,
     p_star,
     torque_from_current,
     torque_vertex,
@@ -128,7 +129,9 @@ def _mass_from_inertia(cat: Catalog, tag: str) -> None:
     """Mass from the Table 5 (ELAU SH) power law m(J_m), for families without masses."""
     ref = load_catalog((cat.path.parent if cat.path else Path("catalogs")) / "elau_sh_forced.csv")
     c1, c2 = _power_law(ref.data["J_m_kgm2"], ref.data["mass_kg"])
-    cat.set("mass_kg", c1 * cat.data["J_m_kgm2"] ** c2, f"estimated:{tag}(mass-inertia law, Table 5)")
+    cat.set(
+        "mass_kg", c1 * cat.data["J_m_kgm2"] ** c2, f"estimated:{tag}(mass-inertia law, Table 5)"
+    )
 
 
 @rule("elau_selfcooled")
@@ -159,9 +162,11 @@ def _elau_forced(cat: Catalog) -> None:
     I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])
     cat.set("I_n_A", I_n, "derived:Eq.8")
     # Eq. 16 at the forced rated point (k_f2 = 0 for this family)
-    P = d["d_r"] * d["R_ohm"] * I_n**2 + d["k_f1"] * d["omega_n_rad_s"] + d["k_f2"] * d[
-        "omega_n_rad_s"
-    ] ** 2
+    P = (
+        d["d_r"] * d["R_ohm"] * I_n**2
+        + d["k_f1"] * d["omega_n_rad_s"]
+        + d["k_f2"] * d["omega_n_rad_s"] ** 2
+    )
     cat.set("P_star_W", P, "derived:Eq.16")
     I_0 = np.sqrt(d["P_star_W"] / (d["d_r"] * d["R_ohm"]))  # Eq. 17
     cat.set("I_0_A", I_0, "derived:Eq.17")
@@ -195,7 +200,9 @@ def _phase_u3(cat: Catalog) -> None:
     ref = _sibling(cat, "elau_sh_forced")
     c1, c2 = km_law(ref)
     k_m = c1 * d["M_n_Nm"] ** c2
-    cat.set("R_ohm", (d["k_t1"] / k_m) ** 2 / d["d_r"], f"estimated:{tag}(k_m law of ELAU SH forced)")
+    cat.set(
+        "R_ohm", (d["k_t1"] / k_m) ** 2 / d["d_r"], f"estimated:{tag}(k_m law of ELAU SH forced)"
+    )
     cat.set("k_f1", iron_per_mass(ref) * d["mass_kg"], f"estimated:{tag}(k_f1/mass of ELAU SH)")
     cat.set("k_f2", 0.0, "paper:Sec. 4.1 (k_f2 = 0)")
     w_n = d["omega_n_rad_s"]
@@ -231,7 +238,11 @@ def derive(cat: Catalog) -> None:
     """Apply the paper's equations to fill what the rules and the file left empty."""
     d = cat.data
     dc = cat.meta.get("motor_type", "PMSM") in ("DC", "BLDC")
-    cat.set("d_r", 1.0 if dc else 1.5, "estimated:d_r=1 (DC)" if dc else "estimated:d_r=3/2 (Sec. 2.2.2)")
+    cat.set(
+        "d_r",
+        1.0 if dc else 1.5,
+        "estimated:d_r=1 (DC)" if dc else "estimated:d_r=3/2 (Sec. 2.2.2)",
+    )
     cat.set("d_m", 0.0, "paper:Sec. 4.1 (d_m = 0)")
     if "k_T_NmA" in d:
         cat.set("I_n_A", d["M_n_Nm"] / d["k_T_NmA"], "derived:M_n=k_T I_n")
@@ -273,8 +284,30 @@ def _I2(cat: Catalog):
 
 
 def check_complete(cat: Catalog) -> None:
-    """Every needed quantity present and physically consistent, else CatalogError."""
+    """Every needed quantity present and physically consistent, else CatalogError.
+
+    A torque beyond the vertex of the quadratic law (Eq. 6-8) is reported as such before the
+    check for missing values: its current is NaN (no current gives that torque), which would
+    otherwise read as "not given".
+    """
     where = str(cat.path) if cat.path else cat.family
+    d = cat.data
+    if "k_t1" in d and "k_t2" in d:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            vertex = torque_vertex(d["k_t1"].to_numpy(float), d["k_t2"].to_numpy(float))
+        for col in ("M_max_Nm", "M_0_Nm", "M_n_Nm"):
+            if col not in d:
+                continue
+            v = d[col].to_numpy(float)
+            bad = np.flatnonzero(v > vertex * (1 + 1e-9))
+            if bad.size:
+                i = int(bad[0])
+                raise CatalogError(
+                    f"{cat.names[i]}: {col} {v[i]:g} N m lies beyond the vertex of the quadratic "
+                    f"torque-current law, {vertex[i]:.4g} N m for k_t1 = {d['k_t1'].iloc[i]:g}, "
+                    f"k_t2 = {d['k_t2'].iloc[i]:g} (Eq. 6-8): no current gives it",
+                    where,
+                )
     for col in NEEDED:
         if col == "mass_kg":
             cat.set("mass_kg", 0.0, "estimated:mass not published (taken as 0)")
@@ -286,16 +319,29 @@ def check_complete(cat: Catalog) -> None:
     d = cat.data
     for i, name in enumerate(cat.names):
         r = d.iloc[i]
-        if r["R_ohm"] <= 0 or not np.isfinite(r["R_ohm"]):
+        finite = np.isfinite(r[[c for c in NEEDED if c != "omega_max_rad_s"]].to_numpy(float))
+        if not finite.all():
+            col = [c for c in NEEDED if c != "omega_max_rad_s"][int(np.flatnonzero(~finite)[0])]
+            raise CatalogError(f"{name}: completed {col} = {r[col]:g} is not finite", where)
+        if r["R_ohm"] <= 0:
             raise CatalogError(f"{name}: completed R = {r['R_ohm']:g} ohm is not positive", where)
-        if r["M_max_Nm"] > torque_vertex(r["k_t1"], r["k_t2"]) * (1 + 1e-9):
+        if not r["P_star_W"] > 0:
+            raise CatalogError(f"{name}: P* = {r['P_star_W']:g} W (Eq. 17) is not positive", where)
+        if r["I_0_A"] < r["I_n_A"] * (1 - 1e-9):
             raise CatalogError(
-                f"{name}: M_max {r['M_max_Nm']:g} N m lies beyond the vertex of the quadratic "
-                "torque-current law (Eq. 6-8)",
+                f"{name}: stall current I_0 = {r['I_0_A']:.4g} A (M_0 = {r['M_0_Nm']:g} N m) is "
+                f"below the rated I_n = {r['I_n_A']:.4g} A (M_n = {r['M_n_Nm']:g} N m): the rated "
+                "point lies outside the continuous-service limit (Eq. 16-17)",
                 where,
             )
-        if r["I_0_A"] <= r["I_n_A"] * (1 - 1e-12) and r["k_f1"] > 0:
-            raise CatalogError(f"{name}: stall current I_0 is not above the rated I_n", where)
+        w_top = r["omega_max_rad_s"] if np.isfinite(r["omega_max_rad_s"]) else r["omega_n_rad_s"]
+        w = np.linspace(0.0, w_top, 9)
+        if r["k_f1"] < 0 or np.any(iron_loss(w, r["k_f1"], r["k_f2"]) < 0):
+            raise CatalogError(
+                f"{name}: iron-loss coefficients k_f1 = {r['k_f1']:.4g} W s/rad, k_f2 = "
+                f"{r['k_f2']:.4g} W s2/rad2 give negative losses below omega_max (Eq. 10, 18)",
+                where,
+            )
 
 
 def complete_motors(cat: Catalog) -> Catalog:

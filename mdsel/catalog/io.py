@@ -7,18 +7,18 @@ file, the row and the column.
 
 from __future__ import annotations
 
-import io
+import csv
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from mdsel.exceptions import CatalogError
-from mdsel.keys import check_keys
-from mdsel.units import to_si
+from mdsel.keys import check_keys, closest, parse_yaml
+from mdsel.units import UNITS, to_si
 
 KINDS = ("motor", "reducer", "inverter")
 
@@ -156,11 +156,15 @@ class Catalog:
 
 
 def _read_text(path: Path) -> str:
-    if not path.exists():
+    try:
+        exists, is_file = path.exists(), path.is_file()
+        raw = path.read_bytes() if is_file else b""
+    except (OSError, ValueError) as exc:  # no permission, NUL byte or too long a name ...
+        raise CatalogError(f"cannot read the file ({exc})", str(path)) from None
+    if not exists:
         raise CatalogError("file not found", str(path))
-    if not path.is_file():
+    if not is_file:
         raise CatalogError("not a file", str(path))
-    raw = path.read_bytes()
     if b"\x00" in raw[:4096]:
         raise CatalogError("not a text file", str(path))
     try:
@@ -169,32 +173,145 @@ def _read_text(path: Path) -> str:
         raise CatalogError(f"not UTF-8 text (byte {exc.start})", str(path)) from None
 
 
-def read_sidecar(csv_path: Path) -> dict:
-    side = csv_path.with_suffix(".yaml")
-    if not side.exists():
-        raise CatalogError(f"missing sidecar {side.name} (family metadata)", str(csv_path))
-    text = _read_text(side)
+def _exists(path: Path) -> bool:
     try:
-        meta = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f"line {mark.line + 1}: " if mark else ""
-        raise CatalogError(f"{line}malformed YAML", str(side)) from None
+        return path.exists()
+    except (OSError, ValueError):
+        return False
+
+
+MOTOR_TYPES = ("PMSM", "DC", "BLDC")
+COOLINGS = ("forced", "self", "liquid", "none")
+
+
+def read_sidecar(csv_path: Path) -> dict:
+    """The family metadata of ``csv_path`` (its ``.yaml`` sidecar), validated."""
+    side = csv_path.with_suffix(".yaml")
+    if not _exists(side):
+        raise CatalogError(f"missing sidecar {side.name} (family metadata)", str(csv_path))
+    where = str(side)
+    meta = parse_yaml(_read_text(side), where, CatalogError)
     if not isinstance(meta, dict):
-        raise CatalogError("expected a mapping of family metadata", str(side))
-    check_keys(meta, SIDECAR_KEYS, str(side), required=("kind",), error=CatalogError)
-    if meta["kind"] not in KINDS:
-        raise CatalogError(f"kind {meta['kind']!r} is not one of {', '.join(KINDS)}", str(side))
-    prov = meta.get("provenance") or {}
-    check_keys(prov, ("default", "columns"), f"{side}: provenance", error=CatalogError)
-    for key, value in [("default", prov.get("default")), *(prov.get("columns") or {}).items()]:
-        if value is not None and not PROVENANCE.match(str(value)):
+        raise CatalogError(f"expected a mapping of family metadata, got {_kind_of(meta)}", where)
+    check_keys(meta, SIDECAR_KEYS, where, required=("kind",), error=CatalogError)
+    kind = meta["kind"]
+    if not isinstance(kind, str) or kind not in KINDS:
+        raise CatalogError(
+            f"kind {kind!r} is not one of {', '.join(KINDS)}{closest(str(kind), KINDS)}", where
+        )
+    for key in ("family", "manufacturer", "series", "winding", "source", "description"):
+        value = meta.get(key)
+        if value is not None and not isinstance(value, str | int | float):
+            raise CatalogError(f"{key} must be text, got {_kind_of(value)}", where)
+    for key, choices in (("motor_type", MOTOR_TYPES), ("cooling", COOLINGS)):
+        value = meta.get(key)
+        if value is not None and (not isinstance(value, str) or value not in choices):
+            raise CatalogError(
+                f"{key} {value!r} is not one of {', '.join(choices)}{closest(str(value), choices)}",
+                where,
+            )
+    for key in ("supply_voltage_V", "switching_frequency_Hz"):
+        value = meta.get(key)
+        if value is not None and not _positive_number(value):
+            raise CatalogError(f"{key} must be a positive number, got {value!r}", where)
+    if not isinstance(meta.get("sorted", True), bool):
+        raise CatalogError(f"sorted must be true or false, got {meta['sorted']!r}", where)
+    rules = meta.get("completion")
+    if rules is not None and (
+        not isinstance(rules, list) or not all(isinstance(r, str) for r in rules)
+    ):
+        raise CatalogError(
+            f"completion must be a list of rule names, e.g. [phase_u3], got {rules!r}", where
+        )
+    prov = meta.get("provenance")
+    if prov is None:
+        prov = {}
+    check_keys(prov, ("default", "columns"), f"{where}: provenance", error=CatalogError)
+    columns = prov.get("columns")
+    if columns is None:
+        columns = {}
+    if not isinstance(columns, dict):
+        raise CatalogError(
+            f"columns must map column names to provenances, got {_kind_of(columns)}",
+            f"{where}: provenance",
+        )
+    for key, value in [("default", prov.get("default")), *columns.items()]:
+        if value is not None and (not isinstance(value, str) or not PROVENANCE.match(value)):
             raise CatalogError(
                 f"provenance {value!r} for {key!r} is not datasheet, paper:…, derived:… "
                 "or estimated:…",
-                f"{side}: provenance",
+                f"{where}: provenance",
             )
     return meta
+
+
+def _positive_number(x) -> bool:
+    return isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x) and x > 0
+
+
+def _kind_of(x) -> str:
+    return {dict: "a mapping", list: "a list", str: "text"}.get(type(x), type(x).__name__)
+
+
+def _parse_csv(text: str, where: str) -> tuple[list[str], list[list[str]], list[int]]:
+    """Header, data rows (cells stripped) and the file line of each row.
+
+    Blank lines and lines starting with ``#`` are skipped; a record is one line (a cell
+    holding a line break is not a catalog value). Every row must have the header's number
+    of cells and every column a distinct, non-empty name.
+    """
+    header: list[str] | None = None
+    h_line = 0
+    rows: list[list[str]] = []
+    lines: list[int] = []
+    for n, line in enumerate(text.splitlines(), start=1):
+        if not line.strip() or line.lstrip().startswith("#"):
+            continue
+        try:
+            cells = next(csv.reader([line], skipinitialspace=True, strict=True))
+        except csv.Error as exc:
+            raise CatalogError(
+                f"line {n}: malformed CSV ({exc}; an unclosed quote?)", where
+            ) from None
+        cells = [c.strip() for c in cells]
+        if header is None:
+            header, h_line = cells, n
+            seen: dict[str, int] = {}
+            for j, c in enumerate(cells):
+                if not c:
+                    raise CatalogError(f"line {n}: column {j + 1} of the header has no name", where)
+                if c in seen:
+                    raise CatalogError(
+                        f"line {n}: column {c!r} appears twice (columns {seen[c] + 1} and {j + 1})",
+                        where,
+                    )
+                seen[c] = j
+            continue
+        if len(cells) != len(header):
+            hint = " (a decimal comma? write 2.5, not 2,5)" if len(cells) > len(header) else ""
+            raise CatalogError(
+                f"line {n}: {len(cells)} cells, the header (line {h_line}) has {len(header)}{hint}",
+                where,
+            )
+        rows.append(cells)
+        lines.append(n)
+    if header is None:
+        raise CatalogError("empty file (no header, no components)", where)
+    return header, rows, lines
+
+
+def _unit_problem(col: str) -> str:
+    """Why ``to_si`` refused column ``col``, with the closest known unit."""
+    if "_" not in col:
+        return (
+            "no unit in the column name (write <symbol>_<unit>, e.g. R_ohm, J_m_kgcm2; "
+            "see docs/catalog_format.md)"
+        )
+    if col.endswith("_rpm"):
+        return "only speeds n_* may be given in rpm (e.g. n_n_rpm, n_max_rpm)"
+    unit = col.rsplit("_", 1)[1]
+    hint = closest(unit, UNITS) or f"; known units: {', '.join(UNITS)}"
+    return f"unknown unit {unit!r}{hint} (see docs/catalog_format.md)"
 
 
 def load_catalog(path: str | Path) -> Catalog:
@@ -204,26 +321,28 @@ def load_catalog(path: str | Path) -> Catalog:
     meta = read_sidecar(path)
     kind = meta["kind"]
     where = str(path)
-    try:
-        raw = pd.read_csv(
-            io.StringIO(text), dtype=str, comment="#", skipinitialspace=True, keep_default_na=False
-        )
-    except (pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
-        msg = str(exc).strip().splitlines()[-1] if str(exc).strip() else "empty file"
-        raise CatalogError(f"malformed CSV: {msg}", where) from None
-    if raw.empty:
+    header, rows, lines = _parse_csv(text, where)
+    if not rows:
         raise CatalogError("no components (empty table)", where)
-    raw.columns = [c.strip() for c in raw.columns]
+    raw = pd.DataFrame(rows, columns=header, dtype=object)
     if "name" not in raw.columns:
-        raise CatalogError("missing required column 'name'", where)
-    names = raw["name"].str.strip()
+        raise CatalogError(
+            f"missing required column 'name'{closest('name', header)} (the first column "
+            "names each component)",
+            where,
+        )
+    names = raw["name"]
     for i, n in enumerate(names):
         if not n:
-            raise CatalogError(f"row {i + 2}: empty name", where)
+            raise CatalogError(f"line {lines[i]}: empty name", where)
     dup = names[names.duplicated()]
     if len(dup):
         i = int(dup.index[0])
-        raise CatalogError(f"row {i + 2}: duplicate component name {dup.iloc[0]!r}", where)
+        first = lines[int(np.flatnonzero((names == dup.iloc[0]).to_numpy())[0])]
+        raise CatalogError(
+            f"line {lines[i]}: duplicate component name {dup.iloc[0]!r} (first on line {first})",
+            where,
+        )
 
     prov_meta = meta.get("provenance") or {}
     default_prov = prov_meta.get("default", "datasheet")
@@ -232,20 +351,21 @@ def load_catalog(path: str | Path) -> Catalog:
         if c not in raw.columns:
             raise CatalogError(f"provenance given for unknown column {c!r}", where)
 
-    data, prov = {}, {}
+    data, prov, file_col = {}, {}, {}
     for col in raw.columns:
         if col in ("name", "index") or col.endswith(".prov"):
             continue
         try:
             si, factor = to_si(col)
         except KeyError:
-            raise CatalogError(
-                f"column {col!r}: unknown or missing unit (write e.g. J_m_kgcm2, n_n_rpm; "
-                "see docs/catalog_format.md)",
-                where,
-            ) from None
+            raise CatalogError(f"column {col!r}: {_unit_problem(col)}", where) from None
         if si in data:
-            raise CatalogError(f"column {col!r} gives {si} a second time", where)
+            raise CatalogError(
+                f"column {col!r} gives {si} a second time (also column {file_col[si]!r}); "
+                "give each quantity once, in one unit",
+                where,
+            )
+        file_col[si] = col
         values = np.full(len(raw), np.nan)
         for i, cell in enumerate(raw[col]):
             cell = cell.strip()
@@ -255,10 +375,14 @@ def load_catalog(path: str | Path) -> Catalog:
                 values[i] = float(cell)
             except ValueError:
                 raise CatalogError(
-                    f"row {i + 2}, column {col!r}: {cell!r} is not a number", where
+                    f"line {lines[i]}, column {col!r}: {cell!r} is not a number", where
                 ) from None
-            if not np.isfinite(values[i]) and not (si.startswith(("M_out", "omega")) and values[i] > 0):
-                raise CatalogError(f"row {i + 2}, column {col!r}: {cell!r} is not finite", where)
+            if not np.isfinite(values[i]) and not (
+                si.startswith(("M_out", "omega")) and values[i] > 0
+            ):
+                raise CatalogError(
+                    f"line {lines[i]}, column {col!r}: {cell!r} is not finite", where
+                )
         data[si] = values * factor
         p = np.where(np.isnan(values), "", col_prov.get(col, default_prov)).astype(object)
         if f"{col}.prov" in raw.columns:
@@ -266,7 +390,9 @@ def load_catalog(path: str | Path) -> Catalog:
                 cell = cell.strip()
                 if cell and not PROVENANCE.match(cell):
                     raise CatalogError(
-                        f"row {i + 2}, column {col}.prov: {cell!r} is not a provenance", where
+                        f"line {lines[i]}, column {col}.prov: {cell!r} is not a provenance "
+                        "(datasheet, paper:…, derived:… or estimated:…)",
+                        where,
                     )
                 if cell and not np.isnan(values[i]):
                     p[i] = cell
@@ -285,23 +411,46 @@ def load_catalog(path: str | Path) -> Catalog:
                 pv[target] = pv["eta_r"]
         df = df.drop(columns="eta_r")
         pv = pv.drop(columns="eta_r")
-    _validate_values(df, kind, where)
+    file_col.setdefault("eta_dir", file_col.get("eta_r", "eta_dir"))
+    file_col.setdefault("eta_inv", file_col.get("eta_r", "eta_inv"))
+    _validate_values(df, kind, where, lines, file_col)
     labels = raw["index"].str.strip() if "index" in raw.columns else pd.Series("", index=raw.index)
     labels.index = df.index
     cat = Catalog(kind, str(meta.get("family", path.stem)), meta, df, pv, path, labels)
     if meta.get("sorted", True):
-        _check_order(cat, where)
+        _check_order(cat, where, lines)
     return cat
 
 
-def _validate_values(df: pd.DataFrame, kind: str, where: str) -> None:
+def _row(i: int, lines) -> str:
+    """How a message names data row ``i``: its line in the file (or row i+2 of a table)."""
+    return f"line {lines[i]}" if lines is not None else f"row {i + 2}"
+
+
+def _validate_values(
+    df: pd.DataFrame, kind: str, where: str, lines=None, file_col: dict | None = None
+) -> None:
+    """Required columns present and filled; bounds (positive, <= 0, in (0, 1]) held.
+
+    ``lines`` gives the file line of each row, ``file_col`` the file column of each SI
+    column (both for messages only)."""
+    file_col = file_col or {}
+
+    def named(col):
+        f = file_col.get(col, col)
+        return col if f == col else f"{col} (column {f})"
+
     for col in REQUIRED[kind]:
         if col not in df:
-            raise CatalogError(f"missing required column for a {kind}: {col}", where)
+            raise CatalogError(
+                f"missing required column for a {kind}: {col}"
+                + (" (or eta_r for both directions)" if col == "eta_dir" else ""),
+                where,
+            )
         missing = df[col].isna()
         if missing.any():
             i = int(np.flatnonzero(missing.to_numpy())[0])
-            raise CatalogError(f"row {i + 2} ({df.index[i]}): {col} is required", where)
+            raise CatalogError(f"{_row(i, lines)} ({df.index[i]}): {named(col)} is required", where)
     for col in df.columns:
         v = df[col].to_numpy()
         given = ~np.isnan(v)
@@ -318,10 +467,12 @@ def _validate_values(df: pd.DataFrame, kind: str, where: str) -> None:
             rule = "must be in (0, 1]"
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
-            raise CatalogError(f"row {i + 2} ({df.index[i]}): {col} = {v[i]:g} {rule}", where)
+            raise CatalogError(
+                f"{_row(i, lines)} ({df.index[i]}): {named(col)} = {v[i]:g} {rule}", where
+            )
 
 
-def _check_order(cat: Catalog, where: str) -> None:
+def _check_order(cat: Catalog, where: str, lines=None) -> None:
     col = SIZE_INDEX[cat.kind]
     v = cat.data[col].to_numpy()
     strict = cat.kind != "inverter"
@@ -330,8 +481,9 @@ def _check_order(cat: Catalog, where: str) -> None:
     if bad.any():
         i = int(np.flatnonzero(bad)[0]) + 1
         raise CatalogError(
-            f"row {i + 2} ({cat.names[i]}): {col} {v[i]:g} is not above the previous row's "
-            f"{v[i - 1]:g}; rows must be sorted by the size index (Sec. 3.1)",
+            f"{_row(i, lines)} ({cat.names[i]}): {col} {v[i]:g} is not above the previous "
+            f"row's {v[i - 1]:g} ({cat.names[i - 1]}); rows must be sorted by the size index "
+            "(Sec. 3.1), or set sorted: false in the sidecar",
             where,
         )
 

@@ -457,6 +457,7 @@ def fit_family(
     degree: int = 2,
     n_grid: int = 400,
     duplicates: str = "error",
+    incomplete: str = "error",
     name: str = "",
 ) -> ContinuousFamily:
     """Extend a discrete family (rows = components, canonical SI columns) to a continuous one.
@@ -474,7 +475,11 @@ def fit_family(
     degree : polynomial degree (in log x) of the ``constrained`` method.
     n_grid : grid size on which the ``constrained`` method imposes the physical requirements.
     duplicates : two components with the same index: ``'error'``, ``'mean'`` or ``'first'``.
+    incomplete : a column given for some components only: ``'error'`` (default) or
+        ``'skip'`` (left out, reason in ``family.skipped``; never for ``columns`` named).
     """
+    if incomplete not in ("error", "skip"):
+        raise InputError(f"incomplete must be 'error' or 'skip', got {incomplete!r}")
     if kind not in ("motor", "reducer"):
         raise InputError(f"kind must be 'motor' or 'reducer', got {kind!r}")
     where = name or f"{kind} family"
@@ -520,6 +525,9 @@ def fit_family(
             continue
         if not np.all(np.isfinite(v)):
             rows = [str(r) for r in frame.index[~np.isfinite(v)]]
+            if incomplete == "skip" and columns is None:
+                skipped[c] = f"missing for {len(rows)} of {len(v)} components"
+                continue
             raise CatalogError(
                 f"column {c!r} has missing or non-finite values for {', '.join(rows)}; "
                 "complete them or leave the column out (columns=...)",
@@ -550,6 +558,14 @@ def fit_family(
     else:
         names = list(frame.index)
 
+    if isinstance(methods, Mapping):
+        for c in methods:
+            if c not in frame.columns:
+                raise InputError(
+                    f"fitting method given for {c!r}, which is not a column"
+                    f"{closest(c, frame.columns)}",
+                    where,
+                )
     speed_col = next((c for c in ("omega_max_rad_s", "omega_n_rad_s") if c in data), None)
     meth = {c: _method_for(c, kind, methods) for c in data}
     for c, v in data.items():
@@ -622,7 +638,8 @@ def _fit_group(group, x, data, fixed, cls, tmap, degree, n_grid, speed_col, wher
     for _round in range(6):
         vals = {c: bases[c].matrix(z) @ var[c] for c in group}
         vals |= {c: fixed[c](z) for c in partners}
-        cons = [h >= m for _, h, m, _ in requirements(z, vals)]
+        reqs = requirements(z, vals)
+        cons = [h >= m for _, h, m, _ in reqs if isinstance(h, cp.Expression)]
         prob = cp.Problem(objective, cons)
         try:
             prob.solve(solver=cp.CLARABEL)

@@ -28,6 +28,7 @@ Constraints should be of order one (e.g. ``1 - M_RMS/M_lim``): ``feas_tol`` is a
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
@@ -55,6 +56,13 @@ class MultistartResult(OptimizeResult):
     polish : the polish record (or None); ``polished`` : whether it improved ``x``
     n_skipped : starts skipped by the basin filter
     """
+
+
+def _minimize(*args, **kwargs):
+    """``scipy.optimize.minimize`` without its bound-clipping warning (u is clipped here)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "Values in x were outside bounds", RuntimeWarning)
+        return minimize(*args, **kwargs)
 
 
 def _sanitize(v, bad: float, sign: float) -> np.ndarray:
@@ -246,7 +254,7 @@ def multistart(
     seed: int = 0,
     sampler: str = "sobol",
     centre: bool = True,
-    x0: Sequence[Sequence[float]] | None = None,
+    x0: Sequence[float] | Sequence[Sequence[float]] | None = None,
     fixed: Mapping[int, float] | Sequence[float | None] | None = None,
     log_scale: bool | str | Sequence[bool] | None = None,
     order: str = "merit",
@@ -271,6 +279,7 @@ def multistart(
     constraints : callables ``g(x, *args) -> array`` meaning ``g ≥ 0`` (scipy 'ineq'), or
         scipy-style dicts ``{'type': 'ineq'|'eq', 'fun': g, 'args': ...}``
     n_starts : quasi-random starts, in addition to the box centre (``centre``) and ``x0``
+        (one point or a list of points, clipped into the box)
     seed, sampler : ``'sobol'`` (scrambled), ``'lhs'`` or ``'grid'``; deterministic per seed
     fixed : ``{index: value}`` (or a sequence with None for free variables)
     log_scale : False, True, ``'auto'`` (log where lo > 0 and hi/lo ≥ 10) or one flag per
@@ -290,12 +299,18 @@ def multistart(
     lo, hi, fix, log = _bounds(x_bounds, fixed, log_scale)
     P = _Problem(fun, lo, hi, fix, log, constraints, tuple(args), bad_value)
     d = P.d
-    user_u = [P.to_u(np.asarray(p, dtype=float)) for p in (x0 or [])]
+    user = [] if x0 is None else np.atleast_2d(np.asarray(x0, dtype=float))
+    if len(user) and user.shape[1] != lo.size:
+        raise InputError(f"x0 points need {lo.size} coordinates, got {user.shape[1]}")
+    user_u = [P.to_u(p) for p in user]
     if d == 0:
         return _all_fixed(P, feas_tol)
     if order not in ("merit", "given"):
         raise InputError(f"order must be 'merit' or 'given', got {order!r}")
     starts_u = _start_points(d, int(n_starts), seed, sampler, centre, user_u)
+    starts_x = [P.to_x(u) for u in starts_u]
+    for k, p in enumerate(user):  # keep the user's own numbers (clipped into the box)
+        starts_x[int(centre) + k] = np.where(fix, lo, np.clip(p, lo, hi))
     if not starts_u:
         raise InputError("no start points (n_starts = 0, centre = False and no x0)")
 
@@ -354,7 +369,7 @@ def multistart(
 
     for i in run_order:
         u0 = starts_u[i]
-        x0_i = P.to_x(u0)
+        x0_i = starts_x[i]
         near = [
             k
             for k, m in enumerate(minima)
@@ -363,14 +378,14 @@ def multistart(
         if near:
             records[i] = OptimizeResult(
                 index=int(i), x0=x0_i, u0=u0, x=None, u=None, fun=math.nan, status=-2,
-                message=f"skipped: inside the basin of local minimum {near[0]}",
+                message="skipped: inside the basin of a local minimum already found",
                 success=False, converged=False, feasible=False, maxcv=math.nan,
                 nit=0, nfev=0, skipped=True, minimum=near[0],
             )  # fmt: skip
             continue
         n_before = P.nfev
         try:
-            r = minimize(P.f, u0, method="SLSQP", bounds=box, constraints=cons, options=opts)
+            r = _minimize(P.f, u0, method="SLSQP", bounds=box, constraints=cons, options=opts)
             u, status, message, nit = np.clip(r.x, 0, 1), int(r.status), str(r.message), r.nit
         except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
             u, status, message, nit = u0.copy(), -1, f"SLSQP raised {exc!r}", 0
@@ -416,7 +431,12 @@ def multistart(
 
     # final explicit check at the reported point
     f_best, cv_best, feas_best = endpoint(u_best)
-    minima.sort(key=lambda m: m.fun)
+    rank = sorted(range(len(minima)), key=lambda k: (minima[k].fun, k))
+    new = {old: k for k, old in enumerate(rank)}
+    minima = [minima[k] for k in rank]
+    for r in records:
+        if r.minimum is not None:
+            r.minimum = new[r.minimum]
     n_min = len(minima)
     if feas_best and conv_best:
         status, success = 0, True
@@ -463,7 +483,7 @@ def _polish(P, u0, box, cons, opts, penalty, feas_tol, d):
     merit = P.penalty_merit(penalty)
     simplex = [u0] + [np.clip(u0 + np.eye(d)[k] * (0.05 if u0[k] < 0.95 else -0.05), 0, 1)
                       for k in range(d)]  # fmt: skip
-    nm = minimize(
+    nm = _minimize(
         merit, u0, method="Nelder-Mead", bounds=box,
         options={"xatol": 1e-9, "fatol": 1e-13, "maxiter": 400 * d, "maxfev": 800 * d,
                  "initial_simplex": np.array(simplex)},
@@ -480,7 +500,7 @@ def _polish(P, u0, box, cons, opts, penalty, feas_tol, d):
     )  # fmt: skip
     try:
         tight = opts | {"maxiter": max(opts["maxiter"], 500), "ftol": min(opts["ftol"], 1e-12)}
-        r = minimize(P.f, u_nm, method="SLSQP", bounds=box, constraints=cons, options=tight)
+        r = _minimize(P.f, u_nm, method="SLSQP", bounds=box, constraints=cons, options=tight)
         u_sq = np.clip(r.x, 0, 1)
         f, cv = P.f_raw(u_sq), P.maxcv(u_sq)
         candidates.append(

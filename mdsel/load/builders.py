@@ -114,13 +114,13 @@ def load_plugins() -> None:
     global _plugins_loaded
     if _plugins_loaded:
         return
-    _plugins_loaded = True
     for module in PLUGINS:
         try:
             importlib.import_module(module)
         except ModuleNotFoundError as e:
             if e.name != module:  # the plugin exists but something it imports does not
                 raise
+    _plugins_loaded = True
 
 
 def load_types() -> list[str]:

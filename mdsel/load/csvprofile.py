@@ -50,11 +50,15 @@ COLUMNS = (TIME, SPEED, SPEED_RPM, ACCEL, TORQUE)
 
 def _text(path: Path) -> str:
     where = str(path)
-    if not path.exists():
+    try:
+        exists, is_file = path.exists(), path.is_file()
+        data = path.read_bytes() if is_file else b""
+    except (OSError, ValueError) as exc:  # no permission, NUL byte or too long a name ...
+        raise ProfileError(f"cannot read the file ({exc})", where) from None
+    if not exists:
         raise ProfileError("file not found", where)
-    if not path.is_file():
+    if not is_file:
         raise ProfileError("not a file", where)
-    data = path.read_bytes()
     if b"\x00" in data:
         raise ProfileError("not a text file (binary content)", where)
     try:
@@ -177,9 +181,13 @@ def read_csv_profile(
         notes.append("ω̇_l differentiated from ω_l (np.gradient)")
     source = f"csv {path.name}: {t.size} samples" + "".join(f"; {s}" for s in notes)
     return Profile(
-        t=t, omega_l=omega, omega_l_dot=omega_dot, L=data[TORQUE], name=name or path.stem,
+        t=t,
+        omega_l=omega,
+        omega_l_dot=omega_dot,
+        L=data[TORQUE],
+        name=name or path.stem,
         source=source,
-    )  # fmt: skip
+    )
 
 
 __all__ = ["COLUMNS", "read_csv_profile"]

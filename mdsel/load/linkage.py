@@ -279,7 +279,10 @@ def _harmonics(value, where: str) -> list[tuple[float, float, int]]:
         if (
             not isinstance(item, list | tuple)
             or len(item) != 3
-            or not all(isinstance(x, int | float) and not isinstance(x, bool) for x in item)
+            or not all(
+                isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x)
+                for x in item
+            )
         ):
             raise CaseError(
                 f"J_harmonics[{i}] must be [amplitude, phase_rad, order], got {item!r}", where

@@ -15,13 +15,13 @@
 
 Sampling: every segment is sampled uniformly with a step ≤ ``dt`` and both its ends, so
 the segment boundaries are samples; so are the jumps of θ̈ inside a ``const_accel`` law
-(:func:`knots`). :class:`Kinematics` is *two-sided*: each interior
-boundary appears twice, once with the left limits and once with the right limits of θ̈
-(and of anything computed from it, such as a load torque), so that quantities that jump
-there can be computed on each side. :func:`merge_breakpoints` then makes the time strictly
-increasing, as :class:`~mdsel.load.profile.Profile` needs, by averaging the two limits:
-with that value the trapezoidal rule integrates a step exactly (∫θ̈ dt, ∫L ω dt); squares
-(RMS) carry an O(dt) error per jump, a fraction dt/(4 T_segment) of the segment's share.
+(:func:`knots`). :class:`Kinematics` is *two-sided*: each interior boundary appears
+twice, once with the left and once with the right limits of θ̈ (and of anything computed
+from it, such as a load torque), so that what jumps there is computed on each side.
+:func:`merge_breakpoints` then makes the time strictly increasing, as
+:class:`~mdsel.load.profile.Profile` needs, by averaging the two limits: with that value
+the trapezoidal rule integrates a step exactly (∫θ̈ dt, ∫L ω dt); a square (RMS) comes
+out short by dt·Δ²/4 per jump Δ (≈ dt/(4 T) of a segment of length T).
 The first and last samples keep their one-sided values (the cycle's own ends).
 """
 

@@ -9,6 +9,7 @@ segment boundaries integrate exactly for piecewise-linear quantities.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -87,20 +88,20 @@ class Profile:
         x = np.asarray(x)
         return np.sqrt(self.mean(x * x))
 
-    @property
+    @cached_property
     def omega_l_rms(self) -> float:
         return float(self.rms(self.omega_l))
 
-    @property
+    @cached_property
     def L_rms(self) -> float:
         return float(self.rms(self.L))
 
-    @property
+    @cached_property
     def load_power(self) -> np.ndarray:
         """Power the load takes from the reducer, L·ω_l [W] (sign used by Eq. 2)."""
         return self.L * self.omega_l
 
-    @property
+    @cached_property
     def E_m(self) -> float:
         """Net mechanical energy per cycle at the load shaft, ∫ L ω_l dt [J] (Table 3)."""
         return float(self.integral(self.load_power))

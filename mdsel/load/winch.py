@@ -108,13 +108,21 @@ def winch_motion(params: WinchParams = WinchParams()) -> PiecewiseMotion:
     """Exact breakpoints of the drop-and-lift cycle of p(t) [m] (intervals tagged AIR/WATER)."""
     P = params
     drop = zone_move(
-        [P.h_air, P.depth], [P.p_dot_1, P.p_dot_2d], P.p_ddot_0,
-        direction=-1, p0=P.h_air, zones=[AIR, WATER],
-    )  # fmt: skip
+        [P.h_air, P.depth],
+        [P.p_dot_1, P.p_dot_2d],
+        P.p_ddot_0,
+        direction=-1,
+        p0=P.h_air,
+        zones=[AIR, WATER],
+    )
     lift = zone_move(
-        [P.depth, P.h_air], [P.p_dot_2l, P.p_dot_1], P.p_ddot_0,
-        direction=1, p0=drop.p[-1], zones=[WATER, AIR],
-    )  # fmt: skip
+        [P.depth, P.h_air],
+        [P.p_dot_2l, P.p_dot_1],
+        P.p_ddot_0,
+        direction=1,
+        p0=drop.p[-1],
+        zones=[WATER, AIR],
+    )
     return drop.then(lift)
 
 

@@ -11,9 +11,23 @@ from mdsel.catalog.io import load_catalog
 from mdsel.report.text import table
 
 SHOW = {
-    "motor": ["M_n_Nm", "omega_n_rad_s", "J_m_kgm2", "mass_kg", "R_ohm", "k_t1", "k_t2",
-              "k_f1", "k_f2", "P_star_W", "I_0_A", "I_n_A", "M_max_Nm", "I_max_A",
-              "omega_max_rad_s"],
+    "motor": [
+        "M_n_Nm",
+        "omega_n_rad_s",
+        "J_m_kgm2",
+        "mass_kg",
+        "R_ohm",
+        "k_t1",
+        "k_t2",
+        "k_f1",
+        "k_f2",
+        "P_star_W",
+        "I_0_A",
+        "I_n_A",
+        "M_max_Nm",
+        "I_max_A",
+        "omega_max_rad_s",
+    ],
     "reducer": ["beta", "J_r_kgm2", "eta_dir", "eta_inv", "mass_kg"],
     "inverter": ["I_max_A", "I_n_A", "k_i0", "k_i1", "k_i2"],
 }
@@ -65,7 +79,9 @@ def catalog_json(path: Path) -> dict:
 
 def check_catalog(path: Path) -> str:
     cat = completed(path)
-    n_est = int(cat.prov.astype(str).apply(lambda s: s.str.startswith("estimated:")).to_numpy().sum())
+    n_est = int(
+        cat.prov.astype(str).apply(lambda s: s.str.startswith("estimated:")).to_numpy().sum()
+    )
     return f"{path}: OK — {len(cat)} {cat.kind}s, {n_est} estimated values"
 
 

@@ -67,7 +67,7 @@ class Candidates:
             name = frame.index[i]
             for col, p in frame.iloc[i].items():
                 if isinstance(p, str) and p.startswith("estimated:"):
-                    out.append(f"{name}.{col}: {p[len('estimated:'):]}")
+                    out.append(f"{name}.{col}: {p[len('estimated:') :]}")
         return out
 
 
@@ -122,7 +122,9 @@ def build_candidates(
     if not motor_families:
         raise CatalogError("the case names no motor catalog")
     if inverters.kind != "inverter":
-        raise CatalogError(f"expected an inverter family, got a {inverters.kind}", str(inverters.path))
+        raise CatalogError(
+            f"expected an inverter family, got a {inverters.kind}", str(inverters.path)
+        )
     frames, provs, fams, mlabels = [], [], {}, {}
     for cat in motor_families:
         done = complete_motors(cat) if cat.meta.get("completed") is not True else cat

@@ -20,6 +20,7 @@ from mdsel.model.motor import (
     iron_loss,
     limit_radicand,
     limit_torque,
+    torque_vertex,
 )
 from mdsel.model.reducer import reflected_load
 
@@ -34,6 +35,9 @@ CONSTRAINTS = {
     "peak_torque": ("M_peak_Nm", "M_max_Nm", "N m"),
     "torque_current": ("M_peak_Nm", "M_vertex_Nm", "N m"),
     "speed": ("omega_m_peak_rad_s", "omega_m_max_rad_s", "rad/s"),
+    # the continuous-service curve (Eq. 19-20) is known up to the rated speed: the
+    # equivalent point must lie inside it, ω_m,RMS ≤ ω_m,n (β ≤ β_lim, Sec. 4.1, Fig. 8)
+    "rms_speed": ("omega_m_rms_rad_s", "omega_n_rad_s", "rad/s"),
     "reducer_speed": ("omega_m_peak_rad_s", "omega_in_max_rad_s", "rad/s"),
     "reducer_peak_torque": ("L_peak_Nm", "M_out_max_Nm", "N m"),
     "reducer_cont_torque": ("L_rms_Nm", "M_out_cont_Nm", "N m"),
@@ -55,6 +59,39 @@ def _col(frame: pd.DataFrame, name: str, idx, default=np.nan):
     return frame[name].to_numpy(dtype=float)[idx]
 
 
+MOTOR_KEYS = (
+    "J_m_kgm2",
+    "d_m",
+    "k_t1",
+    "k_t2",
+    "R_ohm",
+    "d_r",
+    "k_f1",
+    "k_f2",
+    "k_i0",
+    "k_i1",
+    "k_i2",
+    "P_star_W",
+    "M_max_eff_Nm",
+    "omega_max_rad_s",
+    "I_inv_max_A",
+    "M_n_Nm",
+    "omega_n_rad_s",
+    "mass_kg",
+    "m_inv_kg",
+)
+REDUCER_KEYS = (
+    "beta",
+    "J_r_kgm2",
+    "eta_dir",
+    "eta_inv",
+    "mass_kg",
+    "omega_in_max_rad_s",
+    "M_out_max_Nm",
+    "M_out_cont_Nm",
+)
+
+
 def evaluate_pairs(
     profile: Profile,
     motors: pd.DataFrame,
@@ -73,40 +110,29 @@ def evaluate_pairs(
     """
     im = np.asarray(im, dtype=int)
     ir = np.asarray(ir, dtype=int)
-    n = im.size
+    m = {k: _col(motors, k, im) for k in MOTOR_KEYS}
+    r = {k: _col(reducers, k, ir) for k in REDUCER_KEYS}
+    cols = score(profile, m, r, settings, keep_power)
+    P_el = cols.pop("P_el_samples", None)
+    res = pd.DataFrame(
+        {"motor": motors.index.to_numpy()[im], "reducer": reducers.index.to_numpy()[ir], **cols}
+    )
+    if keep_power:
+        res.attrs["P_el"] = P_el
+    return res
+
+
+def score(
+    profile: Profile, m: dict, r: dict, settings: EvalSettings = EvalSettings(), keep_power=False
+) -> dict:
+    """The exact model on arrays: ``m`` (MOTOR_KEYS) and ``r`` (REDUCER_KEYS), each of shape
+    (n,). Returns a dict of (n,) arrays (the columns of :func:`evaluate_pairs`)."""
+    n = np.asarray(r["beta"]).size
+    m = {k: np.broadcast_to(np.asarray(m.get(k, np.nan), float), (n,)) for k in MOTOR_KEYS}
+    r = {k: np.broadcast_to(np.asarray(r.get(k, np.nan), float), (n,)) for k in REDUCER_KEYS}
     t_c = profile.t_c
     w = profile.w
     mode = "net" if settings.regeneration == "shared_bus" else settings.regeneration
-
-    m = {
-        k: _col(motors, k, im)
-        for k in (
-            "J_m_kgm2",
-            "d_m",
-            "k_t1",
-            "k_t2",
-            "R_ohm",
-            "d_r",
-            "k_f1",
-            "k_f2",
-            "k_i0",
-            "k_i1",
-            "k_i2",
-            "P_star_W",
-            "M_max_eff_Nm",
-            "omega_max_rad_s",
-            "I_inv_max_A",
-            "M_n_Nm",
-            "mass_kg",
-            "m_inv_kg",
-        )
-    }
-    r = {
-        k: _col(reducers, k, ir)
-        for k in ("beta", "J_r_kgm2", "eta_dir", "eta_inv", "mass_kg", "omega_in_max_rad_s")
-    }
-    r["M_out_max_Nm"] = _col(reducers, "M_out_max_Nm", ir)
-    r["M_out_cont_Nm"] = _col(reducers, "M_out_cont_Nm", ir)
 
     # per reducer: L/η̂ (Eq. 2) only depends on the reducer's efficiencies
     eff = np.stack([r["eta_dir"], r["eta_inv"]], axis=1)
@@ -117,31 +143,23 @@ def evaluate_pairs(
     )
     E_red_u = L_hat_u @ (profile.omega_l * w) - profile.E_m  # ∫ (L/η̂ − L) ω_l dt
 
-    out = {
-        k: np.empty(n)
-        for k in (
-            "M_rms_Nm",
-            "M_peak_Nm",
-            "I_peak_A",
-            "I_rms_A",
-            "E_mech",
-            "E_copper",
-            "E_iron",
-            "E_inverter",
-            "energy_J",
-            "E_braking",
-        )
-    }
+    keys = ("M_rms", "M_peak", "I_peak", "E_mech", "E_copper", "E_iron", "E_inverter", "E", "E_b")
+    out = {k: np.empty(n) for k in keys}
     P_keep = np.empty((n, profile.n)) if keep_power else None
     step = max(1, settings.chunk_values // max(profile.n, 1))
     for a in range(0, n, step):
         s = slice(a, min(n, a + step))
         col = {k: v[s, None] for k, v in m.items()}
         beta = r["beta"][s, None]
-        J_r = r["J_r_kgm2"][s, None]
         L_hat = L_hat_u[inv_eff[s]]
         M = motor_torque(
-            beta, col["J_m_kgm2"], J_r, col["d_m"], profile.omega_l, profile.omega_l_dot, L_hat
+            beta,
+            col["J_m_kgm2"],
+            r["J_r_kgm2"][s, None],
+            col["d_m"],
+            profile.omega_l,
+            profile.omega_l_dot,
+            L_hat,
         )  # Eq. 22
         omega_m = beta * profile.omega_l
         I = current_from_torque(M, col["k_t1"], col["k_t2"])  # Eq. 23; NaN beyond the vertex
@@ -151,79 +169,68 @@ def evaluate_pairs(
         P_fe = iron_loss(omega_m, col["k_f1"], col["k_f2"])  # Eq. 10
         P_inv = inverter_loss(I, col["k_i0"], col["k_i1"], col["k_i2"])  # Eq. 12
         P_el = P_mech + P_cu + P_fe + P_inv  # Eq. 24
-        out["M_rms_Nm"][s] = np.sqrt((M * M) @ w / t_c)  # Eq. 25
-        out["M_peak_Nm"][s] = np.abs(M).max(axis=1)
-        out["I_peak_A"][s] = I.max(axis=1)
+        out["M_rms"][s] = np.sqrt((M * M) @ w / t_c)  # Eq. 25
+        out["M_peak"][s] = np.abs(M).max(axis=1)
+        out["I_peak"][s] = I.max(axis=1)
         with np.errstate(invalid="ignore"):
-            out["I_rms_A"][s] = np.sqrt((I * I) @ w / t_c)
             out["E_mech"][s] = P_mech @ w
             out["E_copper"][s] = P_cu @ w
             out["E_iron"][s] = P_fe @ w
             out["E_inverter"][s] = P_inv @ w
-            E, E_b = cycle_energy(P_el, w, mode)  # Eq. 27
-        out["energy_J"][s] = E
-        out["E_braking"][s] = E_b
+            out["E"][s], out["E_b"][s] = cycle_energy(P_el, w, mode)  # Eq. 27
         if keep_power:
             P_keep[s] = P_el
 
-    omega_l_rms = profile.omega_l_rms
-    omega_m_rms = r["beta"] * omega_l_rms
-    M_lim = limit_torque(
-        omega_m_rms, m["P_star_W"], m["R_ohm"], m["d_r"], m["k_f1"], m["k_f2"], m["k_t1"], m["k_t2"]
-    )  # Eq. 19-20
-    with np.errstate(divide="ignore"):
-        vertex = np.where(m["k_t2"] < 0, -(m["k_t1"] ** 2) / (4 * np.minimum(m["k_t2"], -1e-300)), np.inf)
-    res = pd.DataFrame(
-        {
-            "motor": motors.index.to_numpy()[im],
-            "reducer": reducers.index.to_numpy()[ir],
-            "M_n_Nm": m["M_n_Nm"],
-            "beta": r["beta"],
-            "M_rms_Nm": out["M_rms_Nm"],
-            "omega_m_rms_rad_s": omega_m_rms,
-            "M_lim_Nm": M_lim,
-            "I_lim_A2": limit_radicand(
-                omega_m_rms, m["P_star_W"], m["R_ohm"], m["d_r"], m["k_f1"], m["k_f2"]
-            ),
-            "M_peak_Nm": out["M_peak_Nm"],
-            "M_max_Nm": m["M_max_eff_Nm"],
-            "M_vertex_Nm": vertex,
-            "I_peak_A": out["I_peak_A"],
-            "I_inv_max_A": m["I_inv_max_A"],
-            "omega_m_peak_rad_s": r["beta"] * np.abs(profile.omega_l).max(),
-            "omega_m_max_rad_s": m["omega_max_rad_s"],
-            "omega_in_max_rad_s": r["omega_in_max_rad_s"],
-            "L_peak_Nm": np.full(n, np.abs(profile.L).max()),
-            "L_rms_Nm": np.full(n, profile.L_rms),
-            "M_out_max_Nm": r["M_out_max_Nm"],
-            "M_out_cont_Nm": r["M_out_cont_Nm"],
-            "P_star_W": m["P_star_W"],
-            "energy_J": out["energy_J"],
-            "E_load": np.full(n, profile.E_m),
-            "E_reducer": E_red_u[inv_eff],
-            "E_inertia": out["E_mech"] - (E_red_u[inv_eff] + profile.E_m),
-            "E_copper": out["E_copper"],
-            "E_iron": out["E_iron"],
-            "E_inverter": out["E_inverter"],
-            "E_braking": out["E_braking"],
-            "mass_kg": m["mass_kg"] + m["m_inv_kg"] + r["mass_kg"],  # Eq. 28
-        }
-    )
+    omega_m_rms = r["beta"] * profile.omega_l_rms
+    lim_args = (omega_m_rms, m["P_star_W"], m["R_ohm"], m["d_r"], m["k_f1"], m["k_f2"])
+    M_lim = limit_torque(*lim_args, m["k_t1"], m["k_t2"])  # Eq. 19-20
+    res = {
+        "M_n_Nm": m["M_n_Nm"],
+        "beta": r["beta"],
+        "M_rms_Nm": out["M_rms"],
+        "omega_m_rms_rad_s": omega_m_rms,
+        "M_lim_Nm": M_lim,
+        "I_lim_A2": limit_radicand(*lim_args),
+        "M_peak_Nm": out["M_peak"],
+        "M_max_Nm": m["M_max_eff_Nm"],
+        "M_vertex_Nm": torque_vertex(m["k_t1"], m["k_t2"]),
+        "I_peak_A": out["I_peak"],
+        "I_inv_max_A": m["I_inv_max_A"],
+        "omega_m_peak_rad_s": r["beta"] * np.abs(profile.omega_l).max(),
+        "omega_m_max_rad_s": m["omega_max_rad_s"],
+        "omega_n_rad_s": m["omega_n_rad_s"],
+        "omega_in_max_rad_s": r["omega_in_max_rad_s"],
+        "L_peak_Nm": np.full(n, np.abs(profile.L).max()),
+        "L_rms_Nm": np.full(n, profile.L_rms),
+        "M_out_max_Nm": r["M_out_max_Nm"],
+        "M_out_cont_Nm": r["M_out_cont_Nm"],
+        "P_star_W": m["P_star_W"],
+        "energy_J": out["E"],
+        "E_load": np.full(n, profile.E_m),
+        "E_reducer": E_red_u[inv_eff],
+        "E_inertia": out["E_mech"] - (E_red_u[inv_eff] + profile.E_m),
+        "E_copper": out["E_copper"],
+        "E_iron": out["E_iron"],
+        "E_inverter": out["E_inverter"],
+        "E_braking": out["E_b"],
+        "mass_kg": m["mass_kg"] + np.nan_to_num(m["m_inv_kg"]) + np.nan_to_num(r["mass_kg"]),
+    }
     # mean motor losses for the loss-based thermal check (copper + iron, Eq. 11)
     res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / t_c
     active = dict(CONSTRAINTS)
     active.pop("thermal_losses" if settings.thermal == "rms_torque" else "thermal")
     feasible = np.ones(n, dtype=bool)
     for name, (val, lim, _) in active.items():
-        margin = res[lim].to_numpy() - res[val].to_numpy()
-        margin = np.where(np.isnan(res[lim].to_numpy()), np.nan, margin)  # no such limit
+        with np.errstate(invalid="ignore"):
+            margin = res[lim] - res[val]
+        margin = np.where(np.isnan(res[lim]), np.nan, margin)  # no such limit in the catalog
         res[f"margin_{name}"] = margin
-        feasible &= ~(margin < 0) & ~np.isnan(res[val].to_numpy())
+        feasible &= ~(margin < 0) & ~np.isnan(res[val])
     # a non-finite result (current beyond the vertex) is never feasible
-    feasible &= np.isfinite(res["energy_J"].to_numpy())
+    feasible &= np.isfinite(res["energy_J"])
     res["feasible"] = feasible
     if keep_power:
-        res.attrs["P_el"] = P_keep
+        res["P_el_samples"] = P_keep
     return res
 
 
@@ -232,7 +239,7 @@ def violations(row: pd.Series, thermal: str = "rms_torque") -> list[dict]:
     out = []
     for name, (val, lim, unit) in CONSTRAINTS.items():
         key = f"margin_{name}"
-        if key not in row or not np.isfinite(row[lim]) and not np.isinf(row[val]):
+        if key not in row or (not np.isfinite(row[lim]) and not np.isinf(row[val])):
             continue
         margin = row[key]
         if np.isnan(margin) and np.isfinite(row[val]):

@@ -22,7 +22,8 @@ def axis_summary(profile, motors=None) -> dict:
     }
     if motors is not None:
         speeds = np.unique(motors["omega_n_rad_s"].to_numpy())
-        lims = speeds / profile.omega_l_rms  # β_lim = ω_m,n / ω_l,RMS (Sec. 4.1)
+        with np.errstate(divide="ignore"):  # a standing load (ω_l ≡ 0): no limit, inf
+            lims = speeds / profile.omega_l_rms  # β_lim = ω_m,n / ω_l,RMS (Sec. 4.1)
         out["beta_speed_limit"] = float(lims[0]) if lims.size == 1 else [float(x) for x in lims]
     return out
 
@@ -36,7 +37,8 @@ def evaluate_pair(case: Case, motor: str, reducer: str, axis: str | None = None)
     r = res.iloc[0]
     mrow = cand.motors.iloc[im]
     out = {"case": case.name, "axis": ax.name, **axis_summary(ax.profile)}
-    out["beta_speed_limit"] = float(mrow["omega_n_rad_s"] / ax.profile.omega_l_rms)
+    with np.errstate(divide="ignore"):  # ω_l ≡ 0: no speed limit on β (inf, null in JSON)
+        out["beta_speed_limit"] = float(mrow["omega_n_rad_s"] / ax.profile.omega_l_rms)
     out.update(
         {
             "motor": cand.motors.index[im],

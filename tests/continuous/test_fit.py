@@ -254,6 +254,8 @@ def test_export_continuous():
 def test_bad_input():
     with pytest.raises(InputError, match="did you mean 'pchip'"):
         fit_motor_family(ELAU, methods={"J_m_kgm2": "pchp"})
+    with pytest.raises(InputError, match="did you mean 'J_m_kgm2'"):
+        fit_motor_family(ELAU, methods={"J_m_kgm": "power"})
     dup = ELAU.copy()
     dup.iloc[1, dup.columns.get_loc("M_n_Nm")] = 0.48
     with pytest.raises(CatalogError, match="same alpha"):
@@ -266,6 +268,8 @@ def test_bad_input():
     with pytest.raises(CatalogError, match="SH-07060010"):
         fit_motor_family(gap)
     assert "k_f1" not in fit_motor_family(gap, columns=["M_n_Nm", "J_m_kgm2"]).columns
+    part = fit_motor_family(gap, incomplete="skip")
+    assert "k_f1" not in part.columns and part.skipped["k_f1"] == "missing for 1 of 17 components"
     with pytest.raises(CatalogError, match="M_n_Nm"):
         fit_motor_family(ELAU.drop(columns="M_n_Nm"))
     with pytest.raises(CatalogError, match="beta"):

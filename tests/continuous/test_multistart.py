@@ -58,6 +58,8 @@ def test_every_start_is_kept_and_the_basin_filter_skips_some():
             assert s.x is not None and s.feasible == (s.maxcv <= 1e-6)
     assert res.n_skipped == sum(s.skipped for s in res.starts) > 0
     runs = [s for s in res.starts if not s.skipped]
+    for k, m in enumerate(res.minima):
+        assert all(res.starts[i].minimum == k for i in m.starts)
     assert sum(len(m.starts) for m in res.minima) == sum(s.feasible for s in runs)
     # without the filter every start runs
     res0 = multistart(two_wells, BOX, [cut], n_starts=16, seed=0, basin_factor=0)
@@ -130,6 +132,8 @@ def test_fixed_variables_and_log_scale():
     assert list(one.free) == [0] and all(s.x0[1] == 1.0 for s in one.starts)
     same = multistart(f, [(-5.0, 5.0), (1.0, 1.0)], n_starts=4)
     np.testing.assert_allclose(same.x, one.x, rtol=1e-12)
+    user = multistart(f, box, x0=[2.0, 0.5], n_starts=0, centre=False, log_scale=[False, True])
+    assert len(user.starts) == 1 and list(user.starts[0].x0) == [2.0, 0.5] and user.success
     none = multistart(f, box, fixed=[3.0, 0.2])
     assert none.success and none.fun == 0.0 and none.starts == []
     with pytest.raises(InputError, match="outside"):

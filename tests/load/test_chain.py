@@ -54,7 +54,7 @@ def test_forward_kinematics_with_variable_ratio():
     b = ch.Block(tau=tau, theta_next=lambda th: th - 0.5 * np.cos(th) + 0.5)
     th = np.array([0.0, 0.5, 1.0])
     w, al = np.array([2.0, 2.0, 2.0]), np.array([1.0, 0.0, -1.0])
-    s1, s2 = ch.forward_kinematics([b], th, w, al)
+    _, s2 = ch.forward_kinematics([b], th, w, al)
     np.testing.assert_allclose(s2.theta_dot, tau(th) * w)
     np.testing.assert_allclose(s2.theta_ddot, tau(th) * al + 0.5 * np.cos(th) * w**2, rtol=1e-7)
     np.testing.assert_allclose(s2.theta, th - 0.5 * np.cos(th) + 0.5)

@@ -44,7 +44,7 @@ def test_law_derivatives_are_consistent(name, c):
 
 def test_modified_sine_peak_acceleration_and_trapezoidal_law():
     assert mo.modified_sine(U)[2].max() == pytest.approx(4 * math.pi**2 / (4 + math.pi))
-    s, s1, s2 = mo.const_accel(U, 0.5)
+    _, s1, s2 = mo.const_accel(U, 0.5)
     assert s1.max() == pytest.approx(2 / 1.5)
     assert s2.max() == pytest.approx(4 / (1 - 0.25))
     with pytest.raises(ValueError, match="cruise_fraction"):
@@ -62,8 +62,11 @@ def test_cycloidal_cam_peak_speed_and_acceleration():
 
 
 def test_cycle_sampling_contains_boundaries():
-    segs = [mo.Segment.rise(0.031, 1.0, "poly345"), mo.Segment.dwell(0.017),
-            mo.Segment.ret(0.05, 1.0, "const_accel", cruise_fraction=0.2)]  # fmt: skip
+    segs = [
+        mo.Segment.rise(0.031, 1.0, "poly345"),
+        mo.Segment.dwell(0.017),
+        mo.Segment.ret(0.05, 1.0, "const_accel", cruise_fraction=0.2),
+    ]
     k = mo.cam_cycle(segs)
     assert k.t[0] == 0.0 and k.t[-1] == k.t_c == pytest.approx(0.098)
     assert set(k.breaks) <= set(k.t)
@@ -95,8 +98,9 @@ def _ratio(law, stroke=1.0, J=0.1, dwell=0.0, T=0.4):
     return p.L_rms * p.omega_l_rms * p.t_c / p.E_m
 
 
-@pytest.mark.parametrize(("law", "ratio"), [("const_accel", 11.1), ("cycloidal", 13.0),
-                                            ("harmonic", 15.0)])  # fmt: skip
+@pytest.mark.parametrize(
+    ("law", "ratio"), [("const_accel", 11.1), ("cycloidal", 13.0), ("harmonic", 15.0)]
+)
 def test_shape_ratio_of_inertial_rise_return(law, ratio):
     """DESIGN.md: L_RMS ω_RMS t_c / E_m depends only on the law's shape."""
     r = _ratio(law)

@@ -1,0 +1,231 @@
+"""Stage 1: the continuous selection problem (Sec. 3.2) and its theoretical optimum.
+
+A motor family extended over α (Eq. 21) and a reducer family over β (or direct drive,
+β = 1, J_r = 0, η_r = 1) give every quantity of the model as a function of (α, β). The
+objective (energy Eq. 27 / Eq. 32, mass Eq. 28, RMS torque, rated torque) is minimised
+subject to Eq. 26 on every axis by multistart SLSQP; the optimum is re-checked by the
+exact model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from mdsel.continuous.fit import ContinuousFamily, fit_family
+from mdsel.continuous.multistart import multistart
+from mdsel.load.profile import Profile
+from mdsel.model.reducer import DIRECT_DRIVE
+from mdsel.select.evaluate import MOTOR_KEYS, REDUCER_KEYS, EvalSettings, score
+
+# the continuous form of each Eq. 26 constraint: (name, value key, limit key, scale key)
+CONTINUOUS_CONSTRAINTS = {
+    "thermal": ("M_rms_Nm", "M_lim_Nm", "M_n_Nm"),
+    "thermal_losses": ("P_loss_mean_W", "P_star_W", "P_star_W"),
+    "peak_torque": ("M_peak_Nm", "M_max_Nm", "M_max_Nm"),
+    "torque_current": ("M_peak_Nm", "M_vertex_Nm", "M_max_Nm"),
+    "speed": ("omega_m_peak_rad_s", "omega_m_max_rad_s", "omega_m_max_rad_s"),
+    "rms_speed": ("omega_m_rms_rad_s", "omega_n_rad_s", "omega_n_rad_s"),
+    "reducer_speed": ("omega_m_peak_rad_s", "omega_in_max_rad_s", "omega_in_max_rad_s"),
+    "reducer_peak_torque": ("L_peak_Nm", "M_out_max_Nm", "M_out_max_Nm"),
+    "reducer_cont_torque": ("L_rms_Nm", "M_out_cont_Nm", "M_out_cont_Nm"),
+}
+APPROXIMATION_MOTOR = "constrained"
+APPROXIMATION_REDUCER = {"J_r_kgm2": "power"}
+ACTIVE_TOL = 2e-3
+
+
+@dataclass
+class ContinuousProblem:
+    """min f(α, β) s.t. Eq. 26 on every axis, over continuous catalogs."""
+
+    motors: ContinuousFamily
+    reducers: ContinuousFamily | None  # None: direct drive, β = 1
+    profiles: list[Profile]
+    settings: EvalSettings = field(default_factory=EvalSettings)
+    objective: str = "energy"
+    fit: str = "interpolation"
+
+    @property
+    def alpha_bounds(self) -> tuple[float, float]:
+        return self.motors.domain
+
+    @property
+    def beta_bounds(self) -> tuple[float, float]:
+        return (1.0, 1.0) if self.reducers is None else self.reducers.domain
+
+    def params(self, alpha, beta) -> tuple[dict, dict]:
+        alpha = np.atleast_1d(np.asarray(alpha, float))
+        beta = np.broadcast_to(np.atleast_1d(np.asarray(beta, float)), alpha.shape)
+        mc = [c for c in MOTOR_KEYS if c in self.motors.columns]
+        m = self.motors(alpha, mc)
+        if self.reducers is None:
+            r = {k: np.full(alpha.shape, v) for k, v in DIRECT_DRIVE.items()}
+        else:
+            rc = [c for c in REDUCER_KEYS if c in self.reducers.columns]
+            r = self.reducers(beta, rc)
+        return m, r
+
+    def evaluate(self, alpha, beta) -> dict:
+        """Every axis scored at (α, β) arrays; the objective and normalised margins (≥ 0 ok)."""
+        m, r = self.params(alpha, beta)
+        per_axis = [score(p, m, r, self.settings) for p in self.profiles]
+        energy = sum(a["energy_J"] for a in per_axis)  # Eq. 32 (Eq. 27 for one axis)
+        out = {
+            "alpha": np.atleast_1d(alpha).astype(float),
+            "beta": np.asarray(r["beta"], float),
+            "M_n_Nm": m["M_n_Nm"],
+            "energy_J": energy,
+            "mass_kg": per_axis[0]["mass_kg"],  # Eq. 28
+            "M_rms_Nm": np.max([a["M_rms_Nm"] for a in per_axis], axis=0),
+            "axes": per_axis,
+        }
+        out["objective"] = {
+            "energy": energy,
+            "mass": out["mass_kg"],
+            "rms_torque": out["M_rms_Nm"],
+            "rated_torque": out["M_n_Nm"],
+        }[self.objective]
+        margins = {}
+        skip = "thermal_losses" if self.settings.thermal == "rms_torque" else "thermal"
+        for name, (val, lim, sc) in CONTINUOUS_CONSTRAINTS.items():
+            if name == skip:
+                continue
+            g = [(a[lim] - a[val]) / a[sc] for a in per_axis]
+            g = np.min(g, axis=0)
+            if np.all(np.isnan(g)):
+                continue  # the catalog has no such limit
+            # NaN (no current at all) is a violation; +inf (no such limit, e.g. the vertex of
+            # a linear law) is capped so that the solver sees finite margins
+            margins[name] = np.minimum(np.where(np.isnan(g), -1.0, g), 10.0)
+        out["margins"] = margins
+        return out
+
+    def solve(self, n_starts: int = 24, seed: int = 0) -> dict:
+        """Multistart SLSQP on (α, β) (1-D when β is fixed); the optimum re-checked exactly."""
+        cache: dict = {}
+
+        def ev(x):
+            key = (float(x[0]), float(x[1]))
+            if key not in cache:
+                if len(cache) > 4096:
+                    cache.clear()
+                e = self.evaluate([key[0]], [key[1]])
+                cache[key] = (
+                    float(e["objective"][0]),
+                    np.array([g[0] for g in e["margins"].values()]),
+                )
+            return cache[key]
+
+        a_lo, a_hi = self.alpha_bounds
+        b_lo, b_hi = self.beta_bounds
+        res = multistart(
+            lambda x: ev(x)[0],
+            [(a_lo, a_hi), (b_lo, b_hi)],
+            [lambda x: ev(x)[1]],
+            n_starts=n_starts,
+            seed=seed,
+            log_scale="auto",
+        )
+        names = list(self.evaluate([a_lo], [b_lo])["margins"])
+        x = np.asarray(res.x, float)
+        exact = self.evaluate([x[0]], [x[1]])
+        g = {k: float(v[0]) for k, v in exact["margins"].items()}
+        active = [k for k, v in g.items() if abs(v) <= ACTIVE_TOL]
+        for name, v, lo, hi in (("alpha", x[0], a_lo, a_hi), ("beta", x[1], b_lo, b_hi)):
+            if hi > lo and (abs(v - lo) <= 1e-6 * hi or abs(v - hi) <= 1e-6 * hi):
+                active.append(f"{name}_bound")
+        feasible = all(v >= -1e-6 for v in g.values())
+        ax = exact["axes"]
+        return {
+            "objective": self.objective,
+            "value": float(exact["objective"][0]),
+            "alpha": float(x[0]),
+            "beta": float(x[1]),
+            "M_n_Nm": float(exact["M_n_Nm"][0]),
+            "energy_J": float(exact["energy_J"][0]),
+            "mass_kg": float(exact["mass_kg"][0]),
+            "M_rms_Nm": float(exact["M_rms_Nm"][0]),
+            "energy_axes_J": [float(a["energy_J"][0]) for a in ax],
+            "margins": g,
+            "active_constraints": active,
+            "constraint_names": names,
+            "feasible": bool(feasible and res.success),
+            "converged": bool(res.success),
+            "status": int(res.status),
+            "message": str(res.message),
+            "fit": self.fit,
+            "direct_drive": self.reducers is None,
+            "starts": [
+                {
+                    "x0": [float(v) for v in s.x0],
+                    "x": [float(v) for v in s.x] if s.x is not None else None,
+                    "fun": float(s.fun) if s.fun is not None and np.isfinite(s.fun) else None,
+                    "status": int(s.status),
+                    "success": bool(s.success),
+                    "skipped": bool(s.get("skipped", False)),
+                    "message": str(s.message),
+                }
+                for s in res.starts
+            ],
+        }
+
+    def grid(self, n: int = 60) -> dict:
+        """The objective and margins on an n × n grid of (α, β) (maps, grid search)."""
+        a = self.motors.grid(n, "log")
+        b = np.array([1.0]) if self.reducers is None else self.reducers.grid(n, "log")
+        A, B = np.meshgrid(a, b, indexing="xy")
+        e = self.evaluate(A.ravel(), B.ravel())
+        shape = A.shape
+        return {
+            "alpha": A,
+            "beta": B,
+            "M_n_Nm": e["M_n_Nm"].reshape(shape),
+            "objective": e["objective"].reshape(shape),
+            "energy_J": e["energy_J"].reshape(shape),
+            "margins": {k: v.reshape(shape) for k, v in e["margins"].items()},
+        }
+
+
+def motor_frame(motors: pd.DataFrame, family: str) -> pd.DataFrame:
+    """The numeric columns of one family (after inverter assignment) for fitting."""
+    d = motors[motors["family"] == family]
+    keep = [c for c in MOTOR_KEYS if c in d] + ["omega_n_rad_s"]
+    return d[list(dict.fromkeys(keep))].astype(float)
+
+
+def build_problem(
+    candidates,
+    family: str,
+    reducer_family: str | None,
+    profiles: list[Profile],
+    settings: EvalSettings,
+    objective: str = "energy",
+    fit: str = "interpolation",
+) -> ContinuousProblem:
+    """A continuous problem for one motor family and one reducer family (None: direct)."""
+    mf = motor_frame(candidates.motors, family)
+    mm = None if fit == "interpolation" else APPROXIMATION_MOTOR
+    cm = fit_family(mf, "motor", methods=mm, name=family)
+    cr = None
+    if reducer_family is not None:
+        red = candidates.reducers
+        rf = red[red["family"] == reducer_family]
+        rf = rf[[c for c in REDUCER_KEYS if c in rf and rf[c].notna().any()]].astype(float)
+        rm = None if fit == "interpolation" else APPROXIMATION_REDUCER
+        cr = fit_family(rf, "reducer", methods=rm, name=reducer_family)
+    return ContinuousProblem(cm, cr, profiles, settings, objective, fit)
+
+
+def commercial_points(candidates, family: str, reducer_family: str | None, M_ref: float):
+    """(M_n, β, motor, reducer) of the catalog pairs of one family combination (for maps)."""
+    mot = candidates.motors[candidates.motors["family"] == family]
+    red = candidates.reducers
+    red = red[red["family"] == (reducer_family or "direct drive")]
+    pts = [(mot.at[m, "M_n_Nm"], red.at[r, "beta"], m, r) for m in mot.index for r in red.index]
+    return pts
+
+
+__all__ = ["CONTINUOUS_CONSTRAINTS", "ContinuousProblem", "build_problem", "commercial_points"]

@@ -1,0 +1,2 @@
+kind: motor
+family: cat_equal_size_index

@@ -1,0 +1,2 @@
+kind: motor
+family: cat_inconsistent_units_same_quantity

@@ -1,0 +1,3 @@
+kind: inverter
+family: cat_inverter_bad_switching_frequency
+switching_frequency_Hz: fast

@@ -1,0 +1,2 @@
+kind: inverter
+family: cat_inverter_negative_loss

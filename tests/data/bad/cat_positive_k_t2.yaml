@@ -1,0 +1,2 @@
+kind: motor
+family: cat_positive_k_t2

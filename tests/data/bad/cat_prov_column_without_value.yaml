@@ -1,0 +1,2 @@
+kind: motor
+family: cat_prov_column_without_value

@@ -1,0 +1,2 @@
+kind: motor
+family: cat_row_too_few_cells

@@ -1,0 +1,2 @@
+kind: motor
+family: cat_rpm_not_a_speed

@@ -1,0 +1,2 @@
+kind: motor
+motor_type: AC induction

@@ -1,0 +1,4 @@
+kind: motor
+family: cat_sidecar_bad_provenance
+provenance:
+  default: guessed

@@ -1,0 +1,3 @@
+kind: motor
+family: cat_sidecar_completion_not_list
+completion: phase_u3

@@ -1,0 +1,3 @@
+kind: motor
+family: [unclosed
+source: x

@@ -1,0 +1,3 @@
+kind: motor
+family: cat_sidecar_misspelled_key
+manufacterer: ACME

@@ -1,0 +1,3 @@
+kind: motor
+provenance:
+  columns: [R_ohm, datasheet]

@@ -1,0 +1,4 @@
+kind: motor
+family: cat_sidecar_provenance_misspelled_key
+provenance:
+  defualt: datasheet

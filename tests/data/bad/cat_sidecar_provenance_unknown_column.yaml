@@ -1,0 +1,5 @@
+kind: motor
+family: cat_sidecar_provenance_unknown_column
+provenance:
+  columns:
+    R_mohm: datasheet

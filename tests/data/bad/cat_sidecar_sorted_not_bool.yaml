@@ -1,0 +1,3 @@
+kind: motor
+family: cat_sidecar_sorted_not_bool
+sorted: sometimes

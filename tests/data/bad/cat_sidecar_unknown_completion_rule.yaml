@@ -1,0 +1,3 @@
+kind: motor
+family: cat_sidecar_unknown_completion_rule
+completion: [phase_u4]

@@ -1,0 +1,2 @@
+kind: motor
+family: cat_unsorted_size_index
