@@ -202,9 +202,12 @@ def _catalogs_inner(spec: dict, base: Path, where: str):
                     f"{where}.{kind}s",
                 )
     inv = _paths(spec.get("inverters"), base, f"{where}.inverters")
-    if len(inv) != 1:
-        raise CaseError("give exactly one inverter catalog", f"{where}.inverters")
-    inverters = load_catalog(inv[0])
+    if len(inv) > 1:
+        raise CaseError("give at most one inverter catalog", f"{where}.inverters")
+    if not inv:
+        inverters = ideal_inverters()
+    else:
+        inverters = load_catalog(inv[0])
     if inverters.kind != "inverter":
         raise CaseError(
             f"{inv[0].name} is a {inverters.kind} catalog, listed as inverters",

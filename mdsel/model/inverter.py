@@ -6,9 +6,16 @@ import numpy as np
 
 
 def inverter_loss(I, k_i0, k_i1, k_i2):
-    """Eq. 12: P_inv = k_i0 + k_i1 |I| + k_i2 I² [W] for the effective motor current I [A]."""
+    """Eq. 12: P_inv = k_i0 + k_i1 |I| + k_i2 I² [W] for the effective motor current I [A].
+
+    A zero coefficient is no loss term at all, also where I = inf (no current gives the
+    torque: the pair is infeasible): 0 · inf is taken as 0, not NaN.
+    """
     I = np.abs(np.asarray(I, dtype=float))
-    return k_i0 + k_i1 * I + k_i2 * I * I
+    with np.errstate(invalid="ignore"):
+        lin = np.where(np.equal(k_i1, 0), 0.0, k_i1 * I)
+        quad = np.where(np.equal(k_i2, 0), 0.0, k_i2 * I * I)
+    return k_i0 + lin + quad
 
 
 def assign_inverter(I_m_max, I_inv_max):

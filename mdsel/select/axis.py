@@ -1,0 +1,132 @@
+"""One axis, both stages: the theoretical optimum per catalog combination and the
+commercial shortlist (the public API behind ``mdsel axis``)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from mdsel.case import Case
+from mdsel.continuous.problem import build_problem
+from mdsel.exceptions import InputError
+from mdsel.select.pair import axis_summary
+from mdsel.select.stage2 import OBJECTIVE_COLUMN, binding, evaluate_all, nearest, pareto, shortlist
+
+
+def combinations(case: Case, direct_only: bool = False) -> list[tuple[str, str | None]]:
+    """(motor family, reducer family or None = direct drive) pairs of a case."""
+    fams = list(dict.fromkeys(case.candidates.motors["family"]))
+    reds = [f for f in dict.fromkeys(case.candidates.reducers["family"]) if f != "direct drive"]
+    direct = "direct" in case.candidates.reducers.index
+    out = []
+    for f in fams:
+        if not direct_only:
+            out += [(f, r) for r in reds]
+        if direct or direct_only:
+            out.append((f, None))
+    return out
+
+
+def continuous_optima(case: Case, profiles, objective: str, direct_only=False) -> list[dict]:
+    """Stage 1 for every catalog combination (families with a single member are skipped)."""
+    out = []
+    for fam, red in combinations(case, direct_only):
+        try:
+            prob = build_problem(
+                case.candidates, fam, red, profiles, case.settings, objective, case.optimizer.fit
+            )
+        except InputError as exc:
+            out.append({"motor_family": fam, "reducer_family": red, "error": str(exc)})
+            continue
+        r = prob.solve(case.optimizer.n_starts, case.optimizer.seed)
+        r.update(motor_family=fam, reducer_family=red or "direct drive")
+        r["M_ref_Nm"] = prob.motors.M_ref
+        r["_problem"] = prob
+        out.append(r)
+    return out
+
+
+def best_optimum(optima: list[dict]) -> dict | None:
+    ok = [o for o in optima if "error" not in o and o["feasible"]]
+    return min(ok, key=lambda o: o["value"]) if ok else None
+
+
+def sensitivity(case: Case, opt: dict, profiles, objective: str) -> dict:
+    """The same problem with approximated (fitted) catalogs: how far the optimum moves."""
+    other = "approximation" if case.optimizer.fit == "interpolation" else "interpolation"
+    red = None if opt["reducer_family"] == "direct drive" else opt["reducer_family"]
+    try:
+        prob = build_problem(
+            case.candidates, opt["motor_family"], red, profiles, case.settings, objective, other
+        )
+        r = prob.solve(case.optimizer.n_starts, case.optimizer.seed)
+    except InputError as exc:
+        return {"fit": other, "error": str(exc)}
+    return {
+        "fit": other,
+        "M_n_Nm": r["M_n_Nm"],
+        "beta": r["beta"],
+        "value": r["value"],
+        "feasible": r["feasible"],
+        "shift_M_n_pct": (r["M_n_Nm"] / opt["M_n_Nm"] - 1) * 100,
+        "shift_beta_pct": (r["beta"] / opt["beta"] - 1) * 100,
+        "shift_value_pct": (r["value"] / opt["value"] - 1) * 100 if opt["value"] else None,
+    }
+
+
+PAIR_KEYS = ("motor", "reducer", "M_n_Nm", "beta", "energy_J", "mass_kg", "M_rms_Nm", "feasible")
+
+
+def pair_records(df, extra=()) -> list[dict]:
+    cols = [c for c in (*PAIR_KEYS, *extra) if c in df]
+    return [dict(zip(cols, row, strict=True)) for row in df[cols].itertuples(index=False)]
+
+
+def solve_axis(
+    case: Case, axis: str | None = None, objective: str | None = None, top: int = 10
+) -> dict:
+    """Stage 1 + stage 2 for one axis of ``case``."""
+    ax = case.axis(axis)
+    objective = objective or case.objective
+    settings = case.settings
+    optima = continuous_optima(case, [ax.profile], objective)
+    best = best_optimum(optima)
+    res = evaluate_all(ax.profile, case.candidates, settings)
+    col = OBJECTIVE_COLUMN[objective]
+    sl = shortlist(res, objective, top, best["value"] if best else None)
+    out = {"case": case.name, "axis": ax.name, **axis_summary(ax.profile, case.candidates.motors)}
+    out["objective"] = objective
+    out["regeneration"] = settings.regeneration
+    public = [{k: v for k, v in o.items() if not k.startswith("_")} for o in optima]
+    out["continuous_optimum"] = (
+        {k: v for k, v in best.items() if not k.startswith("_")} if best else None
+    )
+    out["continuous_optima"] = public
+    if best:
+        out["sensitivity"] = sensitivity(case, best, [ax.profile], objective)
+        near = nearest(res, best["M_n_Nm"], best["beta"], 5)
+        near = near.assign(gap_pct=(near[col] - best["value"]) / abs(best["value"]) * 100)
+        out["nearest"] = pair_records(near, ("gap_pct", "distance"))
+    out["shortlist"] = pair_records(sl, ("gap_pct",))
+    for rec, (_, row) in zip(out["shortlist"], sl.iterrows(), strict=True):
+        rec["estimated"] = case.candidates.estimated(
+            case.candidates.motor_index(row["motor"]), case.candidates.reducer_index(row["reducer"])
+        )
+    out["pareto_energy_mass"] = pair_records(pareto(res, "energy_J", "mass_kg"))
+    out["pareto_energy_size"] = pair_records(pareto(res, "energy_J", "M_n_Nm"))
+    out["pairs_total"] = int(len(res))
+    out["pairs_feasible"] = int(res["feasible"].sum())
+    if not res["feasible"].any():
+        out["infeasible"] = {"binding_constraints": binding(res)}
+    out["_pairs"] = res
+    out["_optima"] = optima
+    return out
+
+
+def with_settings(case: Case, **changes) -> Case:
+    return replace(case, settings=replace(case.settings, **changes))
+
+
+__all__ = ["best_optimum", "combinations", "continuous_optima", "solve_axis"]
+_ = np

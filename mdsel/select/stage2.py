@@ -1,0 +1,80 @@
+"""Stage 2: every commercial pair of a case scored exactly, shortlists, Pareto fronts."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from mdsel.load.profile import Profile
+from mdsel.select.candidates import Candidates
+from mdsel.select.evaluate import EvalSettings, evaluate_pairs
+
+OBJECTIVE_COLUMN = {
+    "energy": "energy_J",
+    "mass": "mass_kg",
+    "rms_torque": "M_rms_Nm",
+    "rated_torque": "M_n_Nm",
+}
+
+
+def evaluate_all(
+    profile: Profile,
+    candidates: Candidates,
+    settings: EvalSettings = EvalSettings(),
+    progress=None,
+) -> pd.DataFrame:
+    """Every allowed pair (motor × reducer, direct drive included) scored exactly.
+
+    ``progress``: optional callable ``progress(done, total)``.
+    """
+    im, ir = candidates.pairs()
+    res = evaluate_pairs(profile, candidates.motors, candidates.reducers, im, ir, settings)
+    if progress is not None:
+        progress(len(im), len(im))
+    res["motor_family"] = candidates.motors["family"].to_numpy()[im]
+    res["reducer_family"] = candidates.reducers["family"].to_numpy()[ir]
+    return res
+
+
+def shortlist(
+    res: pd.DataFrame, objective: str = "energy", top: int = 10, optimum: float | None = None
+) -> pd.DataFrame:
+    """The best feasible pairs by ``objective``, with the gap to the theoretical optimum [%]."""
+    col = OBJECTIVE_COLUMN[objective]
+    ok = res[res["feasible"]].sort_values([col, "energy_J"]).head(top).copy()
+    if optimum is not None and np.isfinite(optimum) and optimum != 0:
+        ok["gap_pct"] = (ok[col] - optimum) / abs(optimum) * 100.0
+    else:
+        ok["gap_pct"] = np.nan
+    return ok
+
+
+def nearest(res: pd.DataFrame, M_n: float, beta: float, top: int = 5) -> pd.DataFrame:
+    """The pairs nearest the continuous optimum (M_n*, β*) in log distance."""
+    d = np.hypot(np.log(res["M_n_Nm"] / M_n), np.log(res["beta"] / beta))
+    return res.assign(distance=d).sort_values("distance").head(top)
+
+
+def pareto(res: pd.DataFrame, x: str = "energy_J", y: str = "mass_kg") -> pd.DataFrame:
+    """Feasible pairs not dominated in (x, y) (both minimised), sorted by x."""
+    ok = res[res["feasible"]].sort_values([x, y])
+    best = np.inf
+    keep = []
+    for i, v in zip(ok.index, ok[y].to_numpy(), strict=True):
+        if v < best:
+            keep.append(i)
+            best = v
+    return ok.loc[keep]
+
+
+def binding(res: pd.DataFrame) -> dict[str, int]:
+    """For infeasible pairs: how many fail each constraint."""
+    out = {}
+    for c in [c for c in res.columns if c.startswith("margin_")]:
+        n = int((res[c] < 0).sum())
+        if n:
+            out[c[len("margin_") :]] = n
+    return out
+
+
+__all__ = ["OBJECTIVE_COLUMN", "binding", "evaluate_all", "nearest", "pareto", "shortlist"]

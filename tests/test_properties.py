@@ -1,0 +1,521 @@
+"""Property-based tests (hypothesis): the model's invariants, and fuzzed loaders.
+
+Model: losses never negative; electric energy ≥ load energy when the load only takes power
+and nothing is regenerated; g(g⁻¹(M)) = M on [0, vertex]; the per-sample RMS torque equals
+its closed form from profile moments when d_m = 0; interpolated catalogs pass through their
+points; evaluation is deterministic and independent of chunking and order.
+
+Loaders: random bytes, random YAML mappings (and mutations of a valid case) and random CSV
+tables must raise only :class:`mdsel.exceptions.InputError` subclasses — warnings are
+errors in this suite, so a numpy RuntimeWarning is caught as a leak too.
+"""
+
+import copy
+import math
+import string
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+from mdsel.case import load_case
+from mdsel.catalog.completion import RULES
+from mdsel.catalog.io import load_catalog
+from mdsel.continuous.fit import fit_family
+from mdsel.exceptions import InputError
+from mdsel.load import builders
+from mdsel.load.csvprofile import COLUMNS, read_csv_profile
+from mdsel.load.profile import Profile
+from mdsel.model.inverter import inverter_loss
+from mdsel.model.motor import (
+    copper_loss,
+    current_from_torque,
+    iron_loss,
+    torque_from_current,
+    torque_vertex,
+)
+from mdsel.model.reducer import reflected_load
+from mdsel.report.catalog import COMPLETE
+from mdsel.select.evaluate import MOTOR_KEYS, EvalSettings, score
+
+ROOT = Path(__file__).resolve().parents[1]
+GOOD_MOTORS = ROOT / "tests" / "data" / "bad" / "cat_good_motors.csv"
+REDUCERS = ROOT / "catalogs" / "lenze_gfl06.csv"
+INVERTERS = ROOT / "catalogs" / "br_acoposmulti_5kHz.csv"
+
+MODEL = settings(max_examples=60, deadline=None)
+FUZZ = settings(
+    max_examples=80,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+)
+
+pos = st.floats(1e-3, 1e3, allow_nan=False)
+nonneg = st.one_of(st.just(0.0), st.floats(1e-6, 1e2))
+
+
+# --- strategies ------------------------------------------------------------------------------
+
+
+@st.composite
+def motors(draw):
+    """A physical motor + its inverter: k_t1 > 0, k_t2 <= 0, R > 0, losses >= 0."""
+    k_t1 = draw(st.floats(0.05, 5.0))
+    k_t2 = draw(st.one_of(st.just(0.0), st.floats(-0.2, -1e-6)))
+    return {
+        "J_m_kgm2": draw(st.floats(1e-6, 1e-2)),
+        "d_m": 0.0,
+        "k_t1": k_t1,
+        "k_t2": k_t2,
+        "R_ohm": draw(st.floats(1e-2, 20.0)),
+        "d_r": draw(st.sampled_from([1.0, 1.5])),
+        "k_f1": draw(st.floats(0.0, 0.1)),
+        "k_f2": draw(st.floats(0.0, 1e-4)),
+        "k_i0": draw(st.floats(0.0, 100.0)),
+        "k_i1": draw(st.floats(0.0, 10.0)),
+        "k_i2": draw(st.floats(0.0, 1.0)),
+        "P_star_W": draw(st.floats(1.0, 2000.0)),
+        "M_max_eff_Nm": draw(st.floats(0.1, 100.0)),
+        "omega_max_rad_s": draw(st.floats(10.0, 1000.0)),
+        "I_inv_max_A": draw(st.floats(1.0, 200.0)),
+        "M_n_Nm": draw(st.floats(0.1, 50.0)),
+        "mass_kg": draw(st.floats(0.0, 50.0)),
+        "m_inv_kg": draw(st.floats(0.0, 10.0)),
+    }
+
+
+@st.composite
+def reducers(draw):
+    return {
+        "beta": draw(st.floats(0.5, 50.0)),
+        "J_r_kgm2": draw(st.floats(0.0, 1e-3)),
+        "eta_dir": draw(st.floats(0.5, 1.0)),
+        "eta_inv": draw(st.floats(0.5, 1.0)),
+        "mass_kg": draw(st.floats(0.0, 20.0)),
+        "omega_in_max_rad_s": np.nan,
+        "M_out_max_Nm": np.nan,
+        "M_out_cont_Nm": np.nan,
+    }
+
+
+@st.composite
+def profiles(draw, n_max=40):
+    """Arbitrary samples (ω, ω̇, L need not be consistent): strictly increasing time."""
+    n = draw(st.integers(2, n_max))
+    dt = draw(st.lists(st.floats(1e-3, 1.0), min_size=n - 1, max_size=n - 1))
+    t = np.concatenate([[0.0], np.cumsum(dt)])
+    vals = st.floats(-100.0, 100.0)
+    w, wd, L = (np.array(draw(st.lists(vals, min_size=n, max_size=n))) for _ in range(3))
+    return Profile(t, w, wd, L)
+
+
+@st.composite
+def consuming_profiles(draw):
+    """Periodic, consistent ω(t) (a trigonometric polynomial, ω̇ its derivative) and a load
+    that only takes power: L = c_v ω + c_c sign(ω) (viscous + Coulomb), so L ω >= 0."""
+    K = draw(st.integers(1, 3))
+    t_c = draw(st.floats(0.05, 10.0))
+    n = draw(st.integers(16, 120))
+    t = np.linspace(0.0, t_c, n)
+    w = np.full(n, draw(st.floats(-20.0, 20.0)))
+    wd = np.zeros(n)
+    for k in range(1, K + 1):
+        a, phi = draw(st.floats(0.0, 50.0)), draw(st.floats(0.0, 2 * math.pi))
+        arg = 2 * math.pi * k * t / t_c + phi
+        w += a * np.sin(arg)
+        wd += a * 2 * math.pi * k / t_c * np.cos(arg)
+    c_v, c_c = draw(st.floats(0.0, 10.0)), draw(st.floats(0.0, 50.0))
+    return Profile(t, w, wd, c_v * w + c_c * np.sign(w))
+
+
+def as_arrays(d: dict) -> dict:
+    return {k: np.array([v], dtype=float) for k, v in d.items()}
+
+
+# --- model invariants ------------------------------------------------------------------------
+
+
+@MODEL
+@given(motors(), st.lists(st.floats(-1e3, 1e3), min_size=1, max_size=20))
+def test_loss_terms_never_negative(m, x):
+    x = np.array(x)
+    assert np.all(copper_loss(x, m["R_ohm"], m["d_r"]) >= 0)
+    assert np.all(iron_loss(x, m["k_f1"], m["k_f2"]) >= 0)
+    assert np.all(inverter_loss(x, m["k_i0"], m["k_i1"], m["k_i2"]) >= 0)
+
+
+@MODEL
+@given(motors(), reducers(), profiles(), st.sampled_from(["net", "none", "shared_bus"]))
+def test_cycle_losses_never_negative(m, r, prof, regeneration):
+    res = score(prof, as_arrays(m), as_arrays(r), EvalSettings(regeneration=regeneration))
+    for key in ("E_copper", "E_iron", "E_inverter", "E_braking", "P_loss_mean_W"):
+        v = res[key][0]
+        assert not np.isnan(v) and v >= 0, key  # +inf where no current gives the torque
+    # the reducer loses energy in both directions: ∫ (L/η̂ − L) ω dt >= 0
+    scale = prof.integral(np.abs(prof.L * prof.omega_l)) + 1e-300
+    assert res["E_reducer"][0] >= -1e-9 * scale
+
+
+@MODEL
+@given(motors(), reducers(), consuming_profiles())
+def test_energy_covers_the_load_without_regeneration(m, r, prof):
+    assert np.all(prof.L * prof.omega_l >= 0)
+    res = score(prof, as_arrays(m), as_arrays(r), EvalSettings(regeneration="none"))
+    E, E_load = res["energy_J"][0], res["E_load"][0]
+    assert E_load >= 0
+    beta, J = r["beta"], m["J_m_kgm2"] + r["J_r_kgm2"]
+    # ∫ ω ω̇ = 0 over a period (exact for the trapezoidal rule): only round-off remains
+    slack = 1e-9 * (beta**2 * J * prof.integral(np.abs(prof.omega_l * prof.omega_l_dot)) + E_load)
+    assert E >= E_load - slack - 1e-12
+
+
+@MODEL
+@given(st.floats(0.05, 5.0), st.one_of(st.just(0.0), st.floats(-0.5, -1e-6)), st.floats(0, 1))
+def test_torque_law_inverts_on_zero_to_vertex(k_t1, k_t2, u):
+    vertex = float(torque_vertex(k_t1, k_t2))
+    M_top = vertex if math.isfinite(vertex) else 1e3
+    M = u * M_top
+    I = current_from_torque(M, k_t1, k_t2)
+    assert I >= 0
+    assert torque_from_current(I, k_t1, k_t2) == pytest.approx(M, rel=1e-9, abs=1e-12 * M_top)
+    assert current_from_torque(-M, k_t1, k_t2) == I  # Eq. 8 takes |M|
+    # the other way, away from the vertex where g' -> 0 makes g⁻¹ ill-conditioned
+    I_top = M_top / k_t1 if k_t2 == 0 else -k_t1 / (2 * k_t2)
+    J = 0.9 * u * I_top
+    back = current_from_torque(torque_from_current(J, k_t1, k_t2), k_t1, k_t2)
+    assert back == pytest.approx(J, rel=1e-8, abs=1e-12 * I_top)
+
+
+@MODEL
+@given(motors(), reducers(), profiles())
+def test_rms_torque_equals_closed_form_from_moments(m, r, prof):
+    """d_m = 0: M = a ω̇ + b L̂ with a = β(J_m + J_r), b = 1/β, L̂ = L/η̂ (Eq. 1-2), so
+    M_RMS² = a²⟨ω̇²⟩ + 2ab⟨ω̇ L̂⟩ + b²⟨L̂²⟩ (DESIGN.md, performance notes)."""
+    res = score(prof, as_arrays(m), as_arrays(r))
+    a = r["beta"] * (m["J_m_kgm2"] + r["J_r_kgm2"])
+    b = 1.0 / r["beta"]
+    L_hat = reflected_load(prof.L, prof.omega_l, r["eta_dir"], r["eta_inv"])
+    wd = prof.omega_l_dot
+    closed = (
+        a * a * prof.mean(wd * wd) + 2 * a * b * prof.mean(wd * L_hat) + b * b * prof.mean(L_hat**2)
+    )
+    scale = prof.mean((np.abs(a * wd) + np.abs(b * L_hat)) ** 2)
+    assert res["M_rms_Nm"][0] ** 2 == pytest.approx(closed, rel=1e-9, abs=1e-12 * scale + 1e-300)
+
+
+@st.composite
+def families(draw):
+    n = draw(st.integers(2, 8))
+    steps = draw(st.lists(st.floats(0.05, 10.0), min_size=n, max_size=n))
+    size = np.cumsum(steps)
+    cols = {
+        "J_m_kgm2": draw(st.lists(st.floats(1e-6, 1e-1), min_size=n, max_size=n)),
+        "R_ohm": draw(st.lists(st.floats(1e-2, 50.0), min_size=n, max_size=n)),
+        "k_t2": draw(st.lists(st.floats(-1.0, 0.0), min_size=n, max_size=n)),
+        "mass_kg": draw(st.lists(st.floats(0.1, 100.0), min_size=n, max_size=n)),
+    }
+    return size, pd.DataFrame(cols, index=[f"C{i}" for i in range(n)])
+
+
+@MODEL
+@given(families(), st.sampled_from(["pchip", "linear"]), st.sampled_from(["motor", "reducer"]))
+def test_interpolated_family_passes_through_its_points(fam, method, kind):
+    size, frame = fam
+    frame = frame.copy()
+    frame["M_n_Nm" if kind == "motor" else "beta"] = size
+    f = fit_family(frame, kind, methods=method)
+    x = f.index_of(size)
+    got = f(x)
+    for col in frame.columns:
+        if col in ("M_n_Nm", "beta") and col != f.index:
+            np.testing.assert_allclose(got[col], size, rtol=1e-12)
+            continue
+        if col == "beta":
+            continue
+        np.testing.assert_allclose(got[col], frame[col].to_numpy(), rtol=1e-9, atol=1e-15)
+    # between two points both methods stay within the two values (pchip: shape-preserving)
+    mid = np.sqrt(x[:-1] * x[1:])
+    vals = f(mid)
+    for col in ("J_m_kgm2", "R_ohm", "k_t2", "mass_kg"):
+        y = frame[col].to_numpy()
+        lo, hi = np.minimum(y[:-1], y[1:]), np.maximum(y[:-1], y[1:])
+        tol = 1e-12 * np.maximum(np.abs(hi), 1e-300)
+        assert np.all(vals[col] >= lo - tol) and np.all(vals[col] <= hi + tol), col
+
+
+@MODEL
+@given(
+    st.lists(st.tuples(motors(), reducers()), min_size=2, max_size=6),
+    profiles(n_max=30),
+    st.sampled_from(["net", "none"]),
+    st.sampled_from(["rms_torque", "losses"]),
+)
+def test_evaluation_is_deterministic_and_chunk_independent(pairs, prof, regen, thermal):
+    m = {k: np.array([p[0][k] for p in pairs]) for k in pairs[0][0]}
+    r = {k: np.array([p[1][k] for p in pairs]) for k in pairs[0][1]}
+    s = EvalSettings(regeneration=regen, thermal=thermal)
+    a = score(prof, m, r, s)
+    b = score(prof, m, r, s)
+    c = score(prof, m, r, EvalSettings(regeneration=regen, thermal=thermal, chunk_values=1))
+    rev = slice(None, None, -1)
+    d = score(prof, {k: v[rev] for k, v in m.items()}, {k: v[rev] for k, v in r.items()}, s)
+    for key in a:
+        np.testing.assert_array_equal(a[key], b[key], err_msg=key)  # bit for bit
+        # another chunking or order changes the shapes BLAS sums over: a few ulp at most
+        np.testing.assert_allclose(a[key], c[key], rtol=1e-12, atol=0, err_msg=key)
+        np.testing.assert_allclose(a[key], np.asarray(d[key])[rev], rtol=1e-12, err_msg=key)
+
+
+# --- fuzzing the loaders ---------------------------------------------------------------------
+
+SCALARS = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(-(10**6), 10**6),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.text(max_size=12),
+    st.sampled_from(["net", "energy", "motion", "winch", "csv", "linkage", "rise", "dwell",
+                     "2024-13-45", "1e309", "~", "\x00", "../catalogs", "cycloidal"]),
+)  # fmt: skip
+VALUES = st.recursive(
+    SCALARS,
+    lambda inner: st.one_of(
+        st.lists(inner, max_size=4), st.dictionaries(st.text(max_size=8), inner, max_size=4)
+    ),
+    max_leaves=12,
+)
+
+
+def expect_input_error_only(fn, *args, **kwargs):
+    try:
+        fn(*args, **kwargs)
+    except InputError:
+        pass
+
+
+@pytest.fixture(scope="module")
+def fuzz_dir(tmp_path_factory):
+    return tmp_path_factory.mktemp("fuzz")
+
+
+def check_catalog(path: Path):
+    cat = load_catalog(path)
+    COMPLETE[cat.kind](cat)
+
+
+@FUZZ
+@given(data=st.binary(max_size=400), kind=st.sampled_from(["motor", "reducer", "inverter"]))
+def test_fuzz_catalog_random_bytes(fuzz_dir, data, kind):
+    (fuzz_dir / "b.yaml").write_text(f"kind: {kind}\n")
+    (fuzz_dir / "b.csv").write_bytes(data)
+    expect_input_error_only(check_catalog, fuzz_dir / "b.csv")
+
+
+@FUZZ
+@given(data=st.one_of(st.binary(max_size=300), st.text(max_size=300).map(str.encode)))
+def test_fuzz_sidecar_random_bytes(fuzz_dir, data):
+    (fuzz_dir / "s.csv").write_text(GOOD_MOTORS.read_text())
+    (fuzz_dir / "s.yaml").write_bytes(data)
+    expect_input_error_only(check_catalog, fuzz_dir / "s.csv")
+
+
+SIDE_KEYS = ["kind", "family", "manufacturer", "cooling", "motor_type", "supply_voltage_V",
+             "switching_frequency_Hz", "provenance", "completion", "sorted", "kid", "famliy"]  # fmt: skip
+
+
+@FUZZ
+@given(
+    meta=st.dictionaries(st.sampled_from(SIDE_KEYS), VALUES, max_size=6),
+    kind=st.sampled_from(["motor", "reducer", "inverter", "motors", None]),
+)
+def test_fuzz_sidecar_random_mapping(fuzz_dir, meta, kind):
+    if kind is not None:
+        meta = {"kind": kind, **meta}
+    (fuzz_dir / "m.csv").write_text(GOOD_MOTORS.read_text())
+    (fuzz_dir / "m.yaml").write_text(yaml.safe_dump(meta))
+    expect_input_error_only(check_catalog, fuzz_dir / "m.csv")
+
+
+CAT_COLUMNS = [
+    "name", "index", "M_n_Nm", "n_n_rpm", "omega_n_rad_s", "J_m_kgcm2", "J_m_kgm2", "mass_kg",
+    "M_0_Nm", "I_0_A", "M_max_Nm", "I_max_A", "I_n_A", "n_max_rpm", "k_t1_NmA", "k_t2_NmA2",
+    "k_T_NmA", "R_ohm", "k_f1_Wrpm", "k_f2_Wrpm2", "P_star_W", "M_2_Nm", "n_2_rpm", "d_r",
+    "beta", "J_r_kgcm2", "eta_r", "eta_dir", "eta_inv", "k_i0_W", "k_i1_WA", "k_i2_WA2",
+    "M_out_max_Nm", "n_in_max_rpm", "R_ohm.prov", "J_m", "R_ohms", "M_n_rpm", "x_Nm", "",
+]  # fmt: skip
+CELLS = st.one_of(
+    st.sampled_from(["", "0", "1", "-1", "2.5", "1e308", "1e-308", "nan", "inf", "-inf", "abc",
+                     '"1,5"', "#", " ", "datasheet", "paper:Table 4", "-0", "1e-320", "M1"]),
+    st.floats(-1e6, 1e6).map(repr),
+    st.floats(1e-9, 1e4).map(repr),
+    st.text(alphabet=string.printable, max_size=6),
+)  # fmt: skip
+
+
+@FUZZ
+@given(
+    columns=st.lists(st.sampled_from(CAT_COLUMNS), min_size=1, max_size=12),
+    n_rows=st.integers(0, 5),
+    data=st.data(),
+    kind=st.sampled_from(["motor", "reducer", "inverter"]),
+    completion=st.lists(st.sampled_from(sorted(RULES)), max_size=1),
+)
+def test_fuzz_catalog_random_table(fuzz_dir, columns, n_rows, data, kind, completion):
+    if data.draw(st.booleans(), label="name first"):
+        columns = ["name", *[c for c in columns if c != "name"]]
+    rows = [",".join(columns)]
+    for _ in range(n_rows):
+        n = len(columns) + data.draw(st.sampled_from([0, 0, 0, 0, -1, 1]), label="ragged")
+        rows.append(",".join(data.draw(CELLS, label="cell") for _ in range(max(n, 0))))
+    (fuzz_dir / "t.csv").write_text("\n".join(rows) + "\n")
+    (fuzz_dir / "t.yaml").write_text(yaml.safe_dump({"kind": kind, "completion": completion}))
+    expect_input_error_only(check_catalog, fuzz_dir / "t.csv")
+
+
+@FUZZ
+@given(columns=st.lists(st.sampled_from(["name", *CAT_COLUMNS[2:20]]), min_size=3, max_size=10,
+                        unique=True),
+       data=st.data())  # fmt: skip
+def test_fuzz_motor_catalog_random_numbers(fuzz_dir, columns, data):
+    """Well-formed motor tables with random positive numbers: the completion (Eq. 6-19)
+    must reject inconsistent data with a CatalogError, never a warning or a crash."""
+    columns = ["name", *[c for c in columns if c != "name"]]
+    n = data.draw(st.integers(1, 4), label="rows")
+    rows = [",".join(columns)]
+    for i in range(n):
+        cells = [f"m{i}"] + [
+            repr(data.draw(st.floats(1e-6, 1e6), label=c)) for c in columns[1:]
+        ]
+        rows.append(",".join(cells))
+    (fuzz_dir / "n.csv").write_text("\n".join(rows) + "\n")
+    (fuzz_dir / "n.yaml").write_text("kind: motor\nsorted: false\n")
+    expect_input_error_only(check_catalog, fuzz_dir / "n.csv")
+
+
+BASE_CASE = {
+    "name": "fuzz",
+    "catalogs": {"motors": str(GOOD_MOTORS), "reducers": str(REDUCERS), "inverters": str(INVERTERS)},
+    "bus": {"f_s_Hz": 5000, "regeneration": "none", "V_DC_V": 560},
+    "objective": "energy",
+    "thermal": "rms_torque",
+    "optimizer": {"n_starts": 8, "seed": 1, "fit": "interpolation", "grid": 20},
+    "axes": [
+        {
+            "name": "ax",
+            "load": {
+                "type": "motion",
+                "dt_s": 0.01,
+                "J_kgm2": 2.0,
+                "eta": 0.9,
+                "segments": [
+                    {"kind": "rise", "duration_s": 0.5, "stroke_rad": 3.0, "law": "cycloidal"},
+                    {"kind": "dwell", "duration_s": 0.1},
+                    {"kind": "return", "duration_s": 0.5, "stroke_rad": 3.0},
+                ],
+            },
+        }
+    ],
+}
+
+
+def mutate(obj, data, depth=0):
+    """A copy of ``obj`` with one random change somewhere: a value replaced, a key added or
+    deleted, or the change made deeper down."""
+    if not isinstance(obj, dict | list) or not obj:
+        return data.draw(VALUES, label="value")
+    keys = list(obj) if isinstance(obj, dict) else list(range(len(obj)))
+    key = data.draw(st.sampled_from(keys), label=f"key{depth}")
+    action = data.draw(st.sampled_from(["deeper", "deeper", "replace", "add", "delete"]))
+    out = copy.copy(obj)
+    if action == "deeper":
+        out[key] = mutate(obj[key], data, depth + 1)
+    elif action == "replace":
+        out[key] = data.draw(VALUES, label="value")
+    elif action == "add" and isinstance(out, dict):
+        out[data.draw(st.text(max_size=10), label="new key")] = data.draw(VALUES)
+    elif action == "add":
+        out.append(data.draw(VALUES, label="item"))
+    elif isinstance(out, dict):
+        del out[key]
+    else:
+        out.pop(key)
+    return out
+
+
+def test_fuzz_base_case_is_valid(tmp_path):
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(BASE_CASE))
+    case = load_case(tmp_path / "c.yaml")
+    assert case.axes[0].name == "ax" and len(case.candidates.motors) == 3
+
+
+@FUZZ
+@given(data=st.data())
+def test_fuzz_case_mutations(fuzz_dir, data):
+    case = BASE_CASE
+    for _ in range(data.draw(st.integers(1, 3), label="mutations")):
+        case = mutate(case, data)
+    try:
+        text = yaml.safe_dump(case, allow_unicode=True)
+    except yaml.YAMLError:
+        assume(False)
+    (fuzz_dir / "c.yaml").write_text(text, encoding="utf-8")
+    expect_input_error_only(load_case, fuzz_dir / "c.yaml")
+
+
+@FUZZ
+@given(raw=st.one_of(VALUES, st.dictionaries(st.sampled_from(
+    ["name", "catalogs", "bus", "objective", "thermal", "axes", "axes_from", "optimizer", "x"]),
+    VALUES, max_size=5)))  # fmt: skip
+def test_fuzz_case_random_mapping(fuzz_dir, raw):
+    (fuzz_dir / "r.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True), encoding="utf-8")
+    expect_input_error_only(load_case, fuzz_dir / "r.yaml")
+
+
+@FUZZ
+@given(data=st.one_of(st.binary(max_size=300), st.text(max_size=300).map(str.encode)))
+def test_fuzz_case_random_bytes(fuzz_dir, data):
+    (fuzz_dir / "x.yaml").write_bytes(data)
+    expect_input_error_only(load_case, fuzz_dir / "x.yaml")
+
+
+LOAD_KEYS = sorted(
+    {*builders.WINCH_KEYS, "dt_s", "drag", "segments", "chain", "C_p", "motion_at", "J_kgm2",
+     "eta", "eta_dir", "eta_inv", "C_ext_Nm", "path", "periodic", "periodic_tol", "t_c_s",
+     "motion", "J_harmonics", "samples", "source"}
+)  # fmt: skip
+
+
+@FUZZ
+@given(
+    spec=st.dictionaries(st.sampled_from(LOAD_KEYS), VALUES, max_size=5),
+    kind=st.sampled_from([*builders.load_types(), "nope"]),
+)
+def test_fuzz_load_specs(fuzz_dir, spec, kind):
+    spec = {"type": kind, **spec}
+    if "samples" in spec and isinstance(spec["samples"], int):
+        spec["samples"] = min(abs(spec["samples"]), 5000)  # keep each example quick
+    expect_input_error_only(
+        builders.profile_from_spec, spec, base_dir=fuzz_dir, where="fuzz", name="ax"
+    )
+
+
+@FUZZ
+@given(
+    columns=st.lists(st.sampled_from([*COLUMNS, "t", "L_nm", ""]), min_size=1, max_size=5),
+    data=st.data(),
+    periodic=st.booleans(),
+)
+def test_fuzz_profile_csv(fuzz_dir, columns, data, periodic):
+    rows = [",".join(columns)]
+    for _ in range(data.draw(st.integers(0, 6), label="rows")):
+        rows.append(",".join(data.draw(CELLS, label="cell") for _ in columns))
+    (fuzz_dir / "p.csv").write_text("\n".join(rows) + "\n")
+    expect_input_error_only(read_csv_profile, fuzz_dir / "p.csv", periodic=periodic)
+
+
+def test_motor_keys_cover_the_strategy():
+    assert set(MOTOR_KEYS) <= set(motors().example())
