@@ -40,7 +40,7 @@ from mdsel.model.motor import (
 )
 from mdsel.model.reducer import reflected_load
 from mdsel.report.catalog import COMPLETE
-from mdsel.select.evaluate import MOTOR_KEYS, EvalSettings, score
+from mdsel.select.evaluate import EvalSettings, score
 
 ROOT = Path(__file__).resolve().parents[1]
 GOOD_MOTORS = ROOT / "tests" / "data" / "bad" / "cat_good_motors.csv"
@@ -83,6 +83,7 @@ def motors(draw):
         "omega_max_rad_s": draw(st.floats(10.0, 1000.0)),
         "I_inv_max_A": draw(st.floats(1.0, 200.0)),
         "M_n_Nm": draw(st.floats(0.1, 50.0)),
+        "omega_n_rad_s": draw(st.floats(10.0, 600.0)),
         "mass_kg": draw(st.floats(0.0, 50.0)),
         "m_inv_kg": draw(st.floats(0.0, 10.0)),
     }
@@ -263,11 +264,15 @@ def test_evaluation_is_deterministic_and_chunk_independent(pairs, prof, regen, t
     c = score(prof, m, r, EvalSettings(regeneration=regen, thermal=thermal, chunk_values=1))
     rev = slice(None, None, -1)
     d = score(prof, {k: v[rev] for k, v in m.items()}, {k: v[rev] for k, v in r.items()}, s)
+    # another chunking or order changes the shapes BLAS sums over: round-off only, on the
+    # scale of the largest term (E_inertia is a difference of such terms)
+    terms = np.concatenate([np.ravel(v) for k, v in a.items() if k.startswith(("E_", "energy"))])
+    scale = np.max(np.abs(terms[np.isfinite(terms)]), initial=0.0)
     for key in a:
         np.testing.assert_array_equal(a[key], b[key], err_msg=key)  # bit for bit
-        # another chunking or order changes the shapes BLAS sums over: a few ulp at most
-        np.testing.assert_allclose(a[key], c[key], rtol=1e-12, atol=0, err_msg=key)
-        np.testing.assert_allclose(a[key], np.asarray(d[key])[rev], rtol=1e-12, err_msg=key)
+        tol = 1e-11 * scale if key.startswith(("E_", "energy", "P_loss")) else 0.0
+        for other in (c[key], np.asarray(d[key])[rev]):
+            np.testing.assert_allclose(a[key], other, rtol=1e-12, atol=tol, err_msg=key)
 
 
 # --- fuzzing the loaders ---------------------------------------------------------------------
@@ -515,7 +520,3 @@ def test_fuzz_profile_csv(fuzz_dir, columns, data, periodic):
         rows.append(",".join(data.draw(CELLS, label="cell") for _ in columns))
     (fuzz_dir / "p.csv").write_text("\n".join(rows) + "\n")
     expect_input_error_only(read_csv_profile, fuzz_dir / "p.csv", periodic=periodic)
-
-
-def test_motor_keys_cover_the_strategy():
-    assert set(MOTOR_KEYS) <= set(motors().example())

@@ -349,15 +349,29 @@ def complete_motors(cat: Catalog) -> Catalog:
     if cat.kind != "motor":
         raise CatalogError(f"expected a motor family, got a {cat.kind} family", str(cat.path))
     out = cat.copy()
+    where = str(cat.path) if cat.path else cat.family
     for name in cat.meta.get("completion") or []:
         if name not in RULES:
             from mdsel.keys import closest
 
+            raise CatalogError(f"unknown completion rule {name!r}{closest(name, RULES)}", where)
+        try:
+            with np.errstate(all="ignore"):  # bad values surface in check_complete
+                RULES[name](out)
+        except KeyError as exc:  # a column the rule reads is not in the file
             raise CatalogError(
-                f"unknown completion rule {name!r}{closest(name, RULES)}", str(cat.path)
-            )
-        RULES[name](out)
-    derive(out)
+                f"completion rule {name!r} needs the column {exc.args[0]}, which is not given",
+                where,
+            ) from None
+    try:
+        with np.errstate(all="ignore"):
+            derive(out)
+    except KeyError as exc:
+        hint = " (k_t1 and k_t2 go together: give both, or neither)" if "k_t" in str(exc) else ""
+        raise CatalogError(
+            f"{exc.args[0]} is needed to complete the family (Eq. 6-19) and is not given{hint}",
+            where,
+        ) from None
     check_complete(out)
     return out
 
