@@ -16,6 +16,7 @@
     - [0.02411059784, 0.06405283622, 2]
     eta_dir: 0.9
     eta_inv: 0.9
+    samples: 1000
     source: 'IMA axis A1 (Sec. 4.2): rebuilt to Table 3, fitted parameters (tools/fit_ima.py); not IMA''s data'
 - name: A2
   mechanism: double 4-bar
@@ -30,6 +31,7 @@
     - [0.02189588867, 1.191562022, 3]
     eta_dir: 0.9
     eta_inv: 0.9
+    samples: 1000
     source: 'IMA axis A2 (Sec. 4.2): rebuilt to Table 3, fitted parameters (tools/fit_ima.py); not IMA''s data'
 - name: A3
   mechanism: 4-bar
@@ -43,6 +45,7 @@
     - [0.02103606111, 1.420672057, 2]
     eta_dir: 0.9
     eta_inv: 0.9
+    samples: 1000
     source: 'IMA axis A3 (Sec. 4.2): rebuilt to Table 3, fitted parameters (tools/fit_ima.py); not IMA''s data'
 - name: A4
   mechanism: 4-bar
@@ -56,6 +59,7 @@
     - [0.001571489346, 0.0173220749, 2]
     eta_dir: 0.9
     eta_inv: 0.9
+    samples: 1000
     source: 'IMA axis A4 (Sec. 4.2): rebuilt to Table 3, fitted parameters (tools/fit_ima.py); not IMA''s data'
 - name: A5
   mechanism: 5-bar
@@ -69,6 +73,7 @@
     - [0.3363798087, 0.815878426, 2]
     eta_dir: 0.9
     eta_inv: 0.9
+    samples: 1000
     source: 'IMA axis A5 (Sec. 4.2): rebuilt to Table 3, fitted parameters (tools/fit_ima.py); not IMA''s data'
 - name: A6
   mechanism: 5-bar
@@ -82,6 +87,7 @@
     - [0.1046368769, 2.762057958, 2]
     eta_dir: 0.9
     eta_inv: 0.9
+    samples: 1000
     source: 'IMA axis A6 (Sec. 4.2): rebuilt to Table 3, fitted parameters (tools/fit_ima.py); not IMA''s data'
 - name: A7
   mechanism: 4-bar
@@ -95,6 +101,7 @@
     - [0.01028525802, 3.05178356, 2]
     eta_dir: 0.9
     eta_inv: 0.9
+    samples: 1000
     source: 'IMA axis A7 (Sec. 4.2): rebuilt to Table 3, fitted parameters (tools/fit_ima.py); not IMA''s data'
 - name: A8
   mechanism: 4-bar
@@ -108,4 +115,5 @@
     - [0.04015096243, 0.189439249, 2]
     eta_dir: 0.9
     eta_inv: 0.9
+    samples: 1000
     source: 'IMA axis A8 (Sec. 4.2): rebuilt to Table 3, fitted parameters (tools/fit_ima.py); not IMA''s data'

@@ -17,10 +17,13 @@ bus:
   regeneration: none
 objective: energy
 thermal: rms_torque
+optimizer:
+  n_starts: 12
+  seed: 0
 axes:
   - name: winch
     mechanism: winch (Eq. 29-31)
     load:
       type: winch
       drag: opposing
-      dt_s: 0.01
+      dt_s: 0.05   # breakpoints are samples too; energies within 1e-5 of dt = 0.01 s

@@ -7,6 +7,8 @@ Errors from :mod:`mdsel.exceptions` become one line on stderr and the error's ex
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import os
 import sys
 from pathlib import Path
@@ -131,11 +133,39 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+@contextlib.contextmanager
+def _quiet_native_stdout():
+    """Collect our output in a buffer and send native writes to fd 1 (e.g. the HiGHS banner
+    printed by the C library) to /dev/null, so stdout carries only mdsel's own output."""
+    buf = io.StringIO()
+    try:
+        sys.stdout.flush()
+        saved = os.dup(1)
+    except (OSError, ValueError):  # no real fd 1 (embedded, captured): nothing to redirect
+        with contextlib.redirect_stdout(buf):
+            yield buf
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        with contextlib.redirect_stdout(buf):
+            yield buf
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(devnull)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.func(args) or 0)
+        with _quiet_native_stdout() as buf:
+            code = int(args.func(args) or 0)
+        sys.stdout.write(buf.getvalue())
+        sys.stdout.flush()
+        return code
     except MdselError as exc:
         if os.environ.get("MDSEL_DEBUG"):
             raise

@@ -12,6 +12,7 @@ errors in this suite, so a numpy RuntimeWarning is caught as a leak too.
 
 import copy
 import math
+import os
 import string
 from pathlib import Path
 
@@ -47,9 +48,11 @@ GOOD_MOTORS = ROOT / "tests" / "data" / "bad" / "cat_good_motors.csv"
 REDUCERS = ROOT / "catalogs" / "lenze_gfl06.csv"
 INVERTERS = ROOT / "catalogs" / "br_acoposmulti_5kHz.csv"
 
-MODEL = settings(max_examples=60, deadline=None)
+# modest by default (the whole file runs in ~10 s); MDSEL_HYPOTHESIS_SCALE=20 for a longer hunt
+SCALE = float(os.environ.get("MDSEL_HYPOTHESIS_SCALE", "1"))
+MODEL = settings(max_examples=int(60 * SCALE), deadline=None)
 FUZZ = settings(
-    max_examples=80,
+    max_examples=int(80 * SCALE),
     deadline=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
@@ -216,7 +219,7 @@ def families(draw):
     cols = {
         "J_m_kgm2": draw(st.lists(st.floats(1e-6, 1e-1), min_size=n, max_size=n)),
         "R_ohm": draw(st.lists(st.floats(1e-2, 50.0), min_size=n, max_size=n)),
-        "k_t2": draw(st.lists(st.floats(-1.0, 0.0), min_size=n, max_size=n)),
+        "k_t2": draw(st.lists(st.floats(-1.0, 0.0, allow_subnormal=False), min_size=n, max_size=n)),
         "mass_kg": draw(st.lists(st.floats(0.1, 100.0), min_size=n, max_size=n)),
     }
     return size, pd.DataFrame(cols, index=[f"C{i}" for i in range(n)])

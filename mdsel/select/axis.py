@@ -28,7 +28,9 @@ def combinations(case: Case, direct_only: bool = False) -> list[tuple[str, str |
     return out
 
 
-def continuous_optima(case: Case, profiles, objective: str, direct_only=False) -> list[dict]:
+def continuous_optima(
+    case: Case, profiles, objective: str, direct_only=False, n_starts: int | None = None
+) -> list[dict]:
     """Stage 1 for every catalog combination (families with a single member are skipped)."""
     out = []
     for fam, red in combinations(case, direct_only):
@@ -39,7 +41,7 @@ def continuous_optima(case: Case, profiles, objective: str, direct_only=False) -
         except InputError as exc:
             out.append({"motor_family": fam, "reducer_family": red, "error": str(exc)})
             continue
-        r = prob.solve(case.optimizer.n_starts, case.optimizer.seed)
+        r = prob.solve(n_starts or case.optimizer.n_starts, case.optimizer.seed)
         r.update(motor_family=fam, reducer_family=red or "direct drive")
         r["M_ref_Nm"] = prob.motors.M_ref
         r["_problem"] = prob

@@ -103,7 +103,9 @@ def solve_machine(
             "E_m_J": p.E_m,
             "cycle_time_s": p.t_c,
         }
-        opt = best_optimum(continuous_optima(case, [p], objective, direct_only))
+        # per-axis optima are context (the machine's answer is the common unit): fewer starts
+        n_axis = max(4, case.optimizer.n_starts // 3)
+        opt = best_optimum(continuous_optima(case, [p], objective, direct_only, n_axis))
         rec["continuous_optimum"] = (
             {k: v for k, v in opt.items() if not k.startswith("_") and k != "starts"}
             if opt

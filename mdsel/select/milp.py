@@ -15,25 +15,52 @@ is the decision. What is counted (``count``):
 ``"reducers"``   distinct reducer names; direct drive needs no reducer and counts nothing
 ``"parts"``      motors + reducers (direct drive adds its motor only)
 
-The MILP (cvxpy, solved by HiGHS) has a continuous ``x_p ∈ [0, 1]`` for every feasible
-(axis, candidate) pair ``p`` only, and a binary ``y_g`` for every counted part ``g``:
+Model
+-----
+Candidates are first merged into *columns* by what is counted (all units of one motor when
+counting motors, ...: per axis the cheapest of them; exact, since they use the same parts).
+A column needs at most two parts ``p1`` (unit / motor / reducer) and ``p2`` (reducer, in
+"parts"). Binary ``y_g`` stocks part ``g``; continuous ``x_p ∈ [0, 1]`` exists only for the
+feasible (axis, column) pairs ``p`` (sparse).
 
-    Σ_{p ∈ axis a} x_p = 1                           every axis gets one unit
-    Σ_{p ∈ axis a, p uses g} x_p ≤ y_g               (per axis and part: the strong linking)
-    Σ_g y_g ≤ K                                      the cap, a cvxpy Parameter
+* Count stage (fewest parts): a set-cover MILP. Per axis ``a`` and second part ``q`` (or
+  none), ``v_aq ∈ [0, 1]``: ``Σ_q v_aq = 1``, ``v_aq <= y_q``, ``v_aq <= Σ_{p1 usable with q on
+  a} y_p1``. Exact once ``y`` is binary; for one part per column it is plain set cover over
+  the axes.
+* Energy stage (least energy with at most ``K`` parts), a p-median problem::
 
-``x`` need not be integer: once ``y`` is binary, what remains is, per axis, "pick the cheapest
-candidate whose parts are all stocked", an LP whose vertices are integral. The assignment is
-therefore read from ``y`` in closed form (each axis its cheapest open candidate), never from a
-possibly fractional ``x``; HiGHS branches on ``y`` only.
+      min Σ_p c_p x_p   s.t.  Σ_{p ∈ a} x_p = 1,   Σ_{p ∈ a, p uses g} x_p <= y_g,   Σ_g y_g <= K
 
-Lexicographic order (``fewest_units`` without a cap): solve 1 minimises Σ y; solve 2, on the
-same compiled problem with ``K`` set to that minimum and warm-started from solve 1, minimises
-the (weighted) energy. With a cap ``max_units=K`` the answer is the least energy among
-assignments with *at most* ``K`` distinct parts (not necessarily the fewest).
+  with the strong per-axis linking (the sum over the axis's pairs of one part). ``x`` need not
+  be integer: once ``y`` is binary, each axis takes its cheapest open column, an LP whose
+  vertices are integral. The assignment is therefore read from ``y`` in closed form (ties:
+  the lowest unit index), never from a possibly fractional ``x``.
+
+Lexicographic order (``fewest_units`` without a cap): the count stage gives ``K_min``, then
+the energy stage with ``K = K_min``. With a cap ``max_units=K`` the answer is the least energy
+among assignments with *at most* ``K`` parts (which may use fewer).
+
+Exact presolve (each reduction keeps at least one optimal solution of both stages, for every
+K — proofs at each function):
+
+1. merging units into columns by what is counted (``_collapse``);
+2. dominated columns (``_dominated_columns``, counts with one part per column) and, for
+   "parts", pairs dominated by the direct drive of the same motor;
+3. for the energy stage only: a swap local search gives an upper bound ``UB``; a Lagrangian
+   relaxation of the assignment rows (subgradient, numpy) gives a lower bound and, per
+   column and per pair, the bound with that column/pair forced in; whatever cannot take part
+   in a solution of value ``<= UB`` is removed (``_lagrangian_fixing``). What is left is
+   handed to HiGHS through cvxpy, which proves optimality.
+
+Measured on 200 axes × 5,040 units (``benchmarks/bench_milp.py``): solving the full p-median
+with HiGHS took ~35 s (and the count stage as an x-model ~170 s, the "aggregated" linking
+``Σ_a x_au <= n_u y_u`` ~285 s); with this presolve the reduced MILP has a few hundred pairs.
+One compiled model per K with a cvxpy Parameter for K was therefore *not* faster: each K gets
+its own (small) reduced model.
 
 Energy optimality: HiGHS stops at a relative gap ``mip_rel_gap`` (default 1e-7) measured
-against the total machine energy Σ_a |min_u E[a, u]|; every result keeps its status and gap.
+against the total machine energy Σ_a |min_u w_a E[a, u]|; every result keeps its statuses and
+gap.
 """
 
 from __future__ import annotations
@@ -57,6 +84,8 @@ COUNTS: tuple[str, ...] = ("units", "motors", "reducers", "parts")
 #: HiGHS's default stopping gap is 1e-4; machine energies are compared closer than that.
 DEFAULT_MIP_REL_GAP = 1e-7
 
+MOTOR, REDUCER = 0, 1  # part kinds, for caps on motors and reducers separately
+
 
 # ---------------------------------------------------------------------------------------------
 # Results
@@ -78,24 +107,25 @@ class AssignmentResult:
     energy_J : float
         Total weighted energy Σ_a w_a E[a, u_a] [J] (w = 1 without weights).
     solver_status : list of str
-        cvxpy/HiGHS status of every solve, in order (``"count: optimal"``,
-        ``"energy: optimal"``; ``"closed_form"`` where no solve was needed).
+        Status of every stage, in order (``"count: optimal"``, ``"energy: optimal"``);
+        ``"closed_form"`` where no solve was needed.
     optimal : bool
-        Every solve returned ``optimal`` (within ``mip_rel_gap``).
+        Every stage returned ``optimal`` (the energy within ``mip_rel_gap``).
     mip_gap : float or None
-        Gap of the last solve, relative to the total energy (energy stage) or to the count.
+        Gap of the last stage: relative to the total energy (energy stage) or in parts
+        (count stage, ``lexicographic=False``).
     n_variables : int
-        Scalar variables in the MILP after presolve (x pairs + y parts).
+        Scalar variables of the last MILP solved, after presolve.
     count_kind : str
         What ``count`` counts: ``"units"``, ``"motors"``, ``"reducers"`` or ``"parts"``.
     uncovered : list of int
         Axes with no feasible unit (only with ``allow_uncovered=True``).
     axis_energy_J : list of float
         Unweighted energy per axis [J] (NaN where uncovered).
-    motors, reducers : list
+    motors, reducers : list of str
         Distinct motor / reducer names used (direct drive contributes no reducer).
     presolve : dict
-        Sizes before and after the exact presolve (candidates, columns, pairs, time).
+        Sizes and times of the presolve and of each MILP (evidence for the benchmark).
     """
 
     count: int
@@ -137,7 +167,7 @@ class TradeoffPoint:
 # ---------------------------------------------------------------------------------------------
 
 
-def _check_matrices(feasible, energy, unit_motor, unit_reducer, weights, where="fewest_units"):
+def _check_matrices(feasible, energy, unit_motor, unit_reducer, weights, where):
     feasible = np.asarray(feasible)
     if feasible.ndim != 2:
         raise InputError(f"feasible must be a 2-D axes × units matrix, got {feasible.ndim}-D",
@@ -182,18 +212,26 @@ def _check_count(count: str) -> str:
     return count
 
 
+def _check_cap(value, name):
+    if value is None:
+        return None
+    if isinstance(value, bool) or int(value) != value or value < 0:
+        raise InputError(f"{name} must be a non-negative integer or None, got {value!r}")
+    return int(value)
+
+
 # ---------------------------------------------------------------------------------------------
-# Presolve: columns, groups, exact dominance
+# Presolve: columns, parts, exact dominance
 # ---------------------------------------------------------------------------------------------
 
 
 def _collapse(feasible, energy, keys: Sequence):
     """Merge the units that share a key: per axis keep the cheapest feasible one.
 
-    Exact for any count whose parts are a function of the key: two units with the same key use
-    the same parts, so an axis assigned one of them may always take the cheaper (ties: the
-    lower unit index). Returns ``(key_list, E, unit)`` with ``E[a, c] = +inf`` where no unit of
-    key ``c`` is feasible on axis ``a`` and ``unit[a, c]`` the unit realising it (-1 if none).
+    Exact for any count whose parts are a function of the key: two units with the same key
+    use the same parts, so an axis assigned one of them may always take the cheaper (ties:
+    the lower unit index). Returns ``(key_list, E, unit)`` with ``E[a, c] = +inf`` where no
+    unit of key ``c`` is feasible on axis ``a`` and ``unit[a, c]`` the unit realising it (-1).
     """
     n_axes, n_units = feasible.shape
     key_list: list = []
@@ -205,11 +243,11 @@ def _collapse(feasible, energy, keys: Sequence):
             key_list.append(k)
         col_of_unit[u] = index[k]
     e_hat = np.where(feasible, energy, np.inf)
-    if len(key_list) == n_units:  # nothing shared: keep the unit order
+    if len(key_list) == n_units:  # nothing shared: column c is unit order[c]
         order = np.argsort(col_of_unit, kind="stable")
-        unit = np.broadcast_to(order, (n_axes, n_units)).copy()
-        unit[~np.isfinite(e_hat[:, order])] = -1
-        return key_list, e_hat[:, order], unit
+        e_col = e_hat[:, order]
+        unit = np.where(np.isfinite(e_col), order[None, :], -1)
+        return key_list, e_col, unit
     order = np.argsort(col_of_unit, kind="stable")  # units by column, index order kept
     starts = np.flatnonzero(np.r_[True, np.diff(col_of_unit[order]) != 0])
     e_sorted = e_hat[:, order]
@@ -217,81 +255,113 @@ def _collapse(feasible, energy, keys: Sequence):
     unit = np.full((n_axes, len(key_list)), -1, dtype=np.int64)
     ends = np.r_[starts[1:], n_units]
     for c, (s, t) in enumerate(zip(starts, ends, strict=True)):
-        block = e_sorted[:, s:t]
-        first = np.argmin(block, axis=1)  # first minimum = lowest unit index among ties
+        first = np.argmin(e_sorted[:, s:t], axis=1)  # first minimum = lowest unit index
         unit[:, c] = np.where(np.isfinite(e_col[:, c]), order[s + first], -1)
     return key_list, e_col, unit
 
 
-def _dominated_columns(e_col: np.ndarray, cost: np.ndarray, block: int = 512) -> np.ndarray:
-    """Columns that some other column dominates, for counts where each column is its own part.
+def _dominated_columns(e_col: np.ndarray, cost: np.ndarray, block: int = 512,
+                       probe: int = 16) -> np.ndarray:
+    """Columns that another column dominates, for counts with one part per column.
 
-    Column ``u`` dominates column ``v`` when ``cost[u] <= cost[v]``, ``F_v ⊆ F_u`` and
-    ``E[a, u] <= E[a, v]`` on every ``a ∈ F_v`` (``E = +inf`` off ``F``, so the energy test
-    contains the subset test). Proof that dropping every dominated ``v`` is exact, for the
-    count stage, the energy stage at any cap K, and so for the trade-off curve:
+    Column ``u`` dominates column ``v`` when ``cost[u] <= cost[v]`` (parts it needs: 1, or 0
+    for direct drive when counting reducers), ``F_v ⊆ F_u`` (feasible axes) and
+    ``E[a, u] <= E[a, v]`` on every ``a ∈ F_v``. Dropping every dominated ``v`` is exact for
+    the count stage, for the energy stage at any cap K, hence for the trade-off curve:
 
     * take any solution using ``v`` and move every axis assigned ``v`` to ``u``: each stays
       feasible (``F_v ⊆ F_u``) at no more energy (weights are >= 0); the count changes by
-      ``-cost[v] + cost[u]`` if ``u`` was unused, by ``-cost[v]`` if it was used — never up,
-      since each column is the only member of its part. So for every K the least energy with
-      at most K parts is reached without ``v``, and so is the least count.
-    * dominance is a preorder (reflexive, transitive). We drop ``v`` only for a dominator
-      ``u`` earlier in a fixed order (position ``pos``); following dominators strictly
-      decreases ``pos``, so every dropped column has a kept dominator (transitivity), and
-      columns that are exact copies of each other keep exactly one.
+      ``cost[u] - cost[v] <= 0`` if ``u`` was unused, by ``-cost[v]`` if it was used — never
+      up, since here each column is the only user of its part. So for every K the least
+      energy with at most K parts is reached without ``v``, and so is the least count.
+    * dominance is a preorder. ``v`` is dropped only for a dominator ``u`` placed before it
+      in a fixed order; following dominators strictly moves forward in that order, so every
+      dropped column has a kept dominator (transitivity), and of columns that are exact
+      copies exactly one is kept.
     """
     n_axes, n_col = e_col.shape
     finite = np.isfinite(e_col)
     n_feas = finite.sum(axis=0)
     e_sum = np.where(finite, e_col, 0.0).sum(axis=0)
-    # order: more axes first, then cheaper part, then lower energy sum, then index — a
-    # dominator (F ⊇, cost <=, E <=) never comes after what it dominates, except through
-    # float ties in e_sum, which only cost a missed (safe) reduction.
-    pos_order = np.lexsort((np.arange(n_col), e_sum, cost, -n_feas))
-    pos = np.empty(n_col, dtype=np.int64)
-    pos[pos_order] = np.arange(n_col)
-    f32 = finite.astype(np.float32)
-    e0 = np.where(finite, e_col, 0.0)
+    # more axes first, then fewer parts, then lower energy sum, then index: a dominator
+    # (F ⊇, cost <=, E <=) comes first (float ties in e_sum only miss a safe reduction)
+    order = np.lexsort((np.arange(n_col), e_sum, cost, -n_feas))
+    E = np.where(finite, e_col, np.inf)[:, order]
+    F = finite[:, order]
+    cs = cost[order]
+    # feasible-axis sets as bit rows: F_v ⊆ F_u  ⇔  (bits_v & ~bits_u) == 0 in every word
+    packed = np.packbits(F, axis=0)
+    packed = np.concatenate([packed, np.zeros(((-packed.shape[0]) % 8, n_col), np.uint8)])
+    bits = np.ascontiguousarray(packed.T).view(np.uint64)
+    not_bits = ~bits
     dominated = np.zeros(n_col, dtype=bool)
     for v0 in range(0, n_col, block):
-        vs = np.arange(v0, min(v0 + block, n_col))
-        # necessary: F_v ⊆ F_u  (|F_u ∩ F_v| = |F_v|; counts are small exact integers in f32)
-        inter = f32.T @ f32[:, vs]                               # (n_col, block)
-        cand = inter >= n_feas[vs][None, :] - 0.5
-        # necessary: Σ_{F_v} E_u <= Σ_{F_v} E_v (tolerance only lets more through)
-        sums = e0.T @ f32[:, vs].astype(float)                   # Σ_{a ∈ F_v} E[a, u]
-        tol = 1e-9 * (np.abs(e0).T @ f32[:, vs].astype(float)) + 1e-300
-        cand &= sums <= sums[vs, np.arange(len(vs))][None, :] + tol
-        cand &= cost[:, None] <= cost[vs][None, :]
-        cand &= pos[:, None] < pos[vs][None, :]
+        v1 = min(v0 + block, n_col)
+        viol = np.zeros((v1, v1 - v0), dtype=bool)
+        for w in range(bits.shape[1]):
+            viol |= (not_bits[:v1, w][:, None] & bits[v0:v1, w][None, :]) != 0
+        cand = ~viol
+        cand &= np.arange(v1)[:, None] < np.arange(v0, v1)[None, :]
+        cand &= cs[:v1, None] <= cs[v0:v1][None, :]
         for j in np.flatnonzero(cand.any(axis=0)):
-            v = vs[j]
+            v = v0 + j
             us = np.flatnonzero(cand[:, j])
-            rows = finite[:, v]
-            ok = (e_col[np.ix_(rows, us)] <= e_col[rows, v][:, None]).all(axis=0)
-            if ok.any():
-                dominated[v] = True
-    return dominated
+            rows = np.flatnonzero(F[:, v])
+            ev = E[rows, v]
+            for k in range(0, len(rows), probe):  # a few axes at a time: most fail early
+                rk = rows[k:k + probe]
+                us = us[(E[rk[:, None], us[None, :]] <= ev[k:k + probe, None]).all(axis=0)]
+                if len(us) == 0:
+                    break
+            dominated[v] = len(us) > 0
+    out = np.zeros(n_col, dtype=bool)
+    out[order] = dominated
+    return out
 
 
 @dataclass
-class _Reduced:
-    """The presolved problem: pairs (axis row, column) and the parts each column uses."""
+class _Structure:
+    """Candidates merged into columns over the covered axes (rows), and their parts."""
 
-    rows: np.ndarray            # covered axes, in order (row r is axis rows[r])
-    pair_row: np.ndarray        # (P,) row of each pair
-    pair_col: np.ndarray        # (P,) column of each pair
-    pair_energy: np.ndarray     # (P,) unweighted energy [J]
-    pair_unit: np.ndarray       # (P,) unit index realising the pair
-    pair_groups: sp.csr_matrix  # (P, G) parts each pair needs
-    n_groups: int
-    group_motor: np.ndarray     # (G,) bool: part is a motor (for "parts" reports)
-    stats: dict
+    cost: np.ndarray        # (n, C) weighted energy [J], +inf where infeasible
+    unit: np.ndarray        # (n, C) unit realising (row, column), -1 where infeasible
+    p1: np.ndarray          # (C,) first part of the column (-1: none)
+    p2: np.ndarray          # (C,) second part of the column (-1: none)
+    group_kind: np.ndarray  # (G,) MOTOR or REDUCER
+    group_name: list        # (G,) part names
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def n_groups(self) -> int:
+        return len(self.group_kind)
+
+    @property
+    def exclusive(self) -> bool:
+        """Every column uses at most one part, and no part serves two columns."""
+        used = self.p1[self.p1 >= 0]
+        return bool((self.p2 < 0).all() and len(np.unique(used)) == len(used))
+
+    def drop_columns(self, drop: np.ndarray) -> None:
+        keep = ~drop
+        self.cost, self.unit = self.cost[:, keep], self.unit[:, keep]
+        self.p1, self.p2 = self.p1[keep], self.p2[keep]
+
+    def enabled(self, open_groups: np.ndarray) -> np.ndarray:
+        """Columns whose parts are all stocked."""
+        og = np.r_[open_groups.astype(bool), True]  # index -1 → "no part needed"
+        return og[self.p1] & og[self.p2]
+
+    def best_columns(self, open_groups: np.ndarray) -> np.ndarray:
+        """Per row the cheapest enabled column (-1 if none): the exact inner problem once the
+        parts are fixed; ties go to the lowest column (lowest unit index)."""
+        c = np.where(self.enabled(open_groups)[None, :], self.cost, np.inf)
+        best = np.argmin(c, axis=1) if c.shape[1] else np.zeros(c.shape[0], np.int64)
+        ok = np.isfinite(c[np.arange(c.shape[0]), best]) if c.shape[1] else best < 0
+        return np.where(ok, best, -1)
 
 
-def _columns_for(count, feasible, energy, unit_motor, unit_reducer):
-    """Columns (merged candidates) and the parts (groups) of each column, per count kind."""
+def _structure_for(count, feasible, energy, weights, unit_motor, unit_reducer) -> _Structure:
+    """Columns and parts for one machine and one count kind (feasible/energy: covered rows)."""
     n_units = feasible.shape[1]
     if count == "units":
         keys = list(range(n_units))
@@ -302,77 +372,61 @@ def _columns_for(count, feasible, energy, unit_motor, unit_reducer):
     else:
         keys = list(zip(unit_motor, unit_reducer, strict=True))
     key_list, e_col, col_unit = _collapse(feasible, energy, keys)
+    cost = weights[:, None] * e_col  # w >= 0; inf stays inf (w = 0 gives nan: fixed below)
+    cost[~np.isfinite(e_col)] = np.inf
     n_col = len(key_list)
+    p2 = np.full(n_col, -1, dtype=np.int64)
     if count == "parts":
         motors = sorted({k[0] for k in key_list})
         reducers = sorted({k[1] for k in key_list if k[1] is not None})
-        g_of = {("m", m): i for i, m in enumerate(motors)}
-        g_of.update({("r", r): len(motors) + i for i, r in enumerate(reducers)})
-        col_groups = [[g_of["m", m]] + ([g_of["r", r]] if r is not None else [])
-                      for m, r in key_list]
-        n_groups = len(motors) + len(reducers)
-        group_motor = np.r_[np.ones(len(motors), bool), np.zeros(len(reducers), bool)]
+        gm = {m: i for i, m in enumerate(motors)}
+        gr = {r: len(motors) + i for i, r in enumerate(reducers)}
+        p1 = np.array([gm[m] for m, _ in key_list], dtype=np.int64)
+        p2 = np.array([gr[r] if r is not None else -1 for _, r in key_list], dtype=np.int64)
+        kind = np.r_[np.full(len(motors), MOTOR), np.full(len(reducers), REDUCER)]
+        names = motors + reducers
+    elif count == "reducers":  # the direct-drive column needs no part
+        names = [k for k in key_list if k is not None]
+        g = {r: i for i, r in enumerate(names)}
+        p1 = np.array([g[k] if k is not None else -1 for k in key_list], dtype=np.int64)
+        kind = np.full(len(names), REDUCER)
     else:
-        # one part per column; in "reducers" the direct-drive column needs none
-        free = [c for c, k in enumerate(key_list) if count == "reducers" and k is None]
-        col_groups, g = [], 0
-        for c in range(n_col):
-            if c in free:
-                col_groups.append([])
-            else:
-                col_groups.append([g])
-                g += 1
-        n_groups = g
-        group_motor = np.full(n_groups, count == "motors")
-    return key_list, e_col, col_unit, col_groups, n_groups, group_motor
+        p1 = np.arange(n_col, dtype=np.int64)
+        kind = np.full(n_col, MOTOR)
+        names = key_list
+    return _Structure(cost, col_unit, p1, p2, kind, list(names))
 
 
-def _reduce(count, feasible, energy, unit_motor, unit_reducer, rows, presolve=True) -> _Reduced:
+def _presolve(st: _Structure) -> None:
+    """Exact reductions of the columns and pairs of ``st``, in place (see module docstring)."""
     t0 = time.perf_counter()
-    key_list, e_col, col_unit, col_groups, n_groups, group_motor = _columns_for(
-        count, feasible[rows], energy[rows], unit_motor, unit_reducer)
-    n_col = len(key_list)
-    keep_pair = np.isfinite(e_col)
-    n_dominated = 0
-    if presolve and count != "parts":
-        cost = np.array([len(g) for g in col_groups], dtype=float)
-        dom = _dominated_columns(e_col, cost)
-        n_dominated = int(dom.sum())
-        keep_pair &= ~dom[None, :]
-    elif presolve:
-        # "parts": pair (a, (m, r)) is dominated by (a, (m, direct)) when that is feasible at
-        # no more energy — it needs a subset of the parts, so moving the axis never adds a
-        # part nor energy (exact for every K).
-        direct = {k[0]: c for c, k in enumerate(key_list) if k[1] is None}
-        for c, (m, r) in enumerate(key_list):
-            d = direct.get(m)
-            if r is not None and d is not None:
-                keep_pair[:, c] &= ~(e_col[:, d] <= e_col[:, c])
-    pr, pc = np.nonzero(keep_pair)
-    ind_ptr = np.zeros(n_col + 1, dtype=np.int64)
-    ind_ptr[1:] = np.cumsum([len(g) for g in col_groups])
-    col_g = sp.csr_matrix((np.ones(ind_ptr[-1]), np.concatenate(
-        [np.asarray(g, dtype=np.int64) for g in col_groups] + [np.zeros(0, np.int64)]),
-        ind_ptr), shape=(n_col, n_groups))
-    stats = {
-        "candidates": int(feasible.shape[1]),
-        "feasible_pairs": int(feasible[rows].sum()),
-        "columns": n_col,
-        "columns_dominated": n_dominated,
-        "pairs": len(pr),
-        "parts": n_groups,
-        "presolve_s": 0.0,
-    }
-    red = _Reduced(
-        rows=np.asarray(rows), pair_row=pr, pair_col=pc, pair_energy=e_col[pr, pc],
-        pair_unit=col_unit[pr, pc], pair_groups=col_g[pc].tocsr(), n_groups=n_groups,
-        group_motor=group_motor, stats=stats)
-    stats["presolve_s"] = time.perf_counter() - t0
-    return red
+    st.stats.update(columns=st.cost.shape[1], feasible_pairs=int(np.isfinite(st.cost).sum()))
+    empty = ~np.isfinite(st.cost).any(axis=0)
+    if st.exclusive:
+        dom = _dominated_columns(st.cost, (st.p1 >= 0).astype(float))
+        st.stats["columns_dominated"] = int((dom & ~empty).sum())
+        st.drop_columns(dom | empty)
+    else:
+        # pair (a, (m, r)) is dominated by (a, (m, direct drive)) when that is feasible at no
+        # more energy: it needs a subset of the parts, so moving the axis there adds neither
+        # a part nor energy, for every cap (exact). Ties go to the direct drive.
+        direct = {int(m): c for c, (m, r) in enumerate(zip(st.p1, st.p2, strict=True))
+                  if r < 0 and m >= 0}
+        n_pairs = 0
+        for c in np.flatnonzero(st.p2 >= 0):
+            d = direct.get(int(st.p1[c]))
+            if d is not None:
+                hit = st.cost[:, d] <= st.cost[:, c]
+                n_pairs += int((hit & np.isfinite(st.cost[:, c])).sum())
+                st.cost[hit, c] = np.inf
+        st.stats["pairs_dominated"] = n_pairs
+        st.drop_columns(empty | ~np.isfinite(st.cost).any(axis=0))
+    st.stats.update(columns_kept=st.cost.shape[1], pairs_kept=int(np.isfinite(st.cost).sum()),
+                    presolve_s=round(time.perf_counter() - t0, 4))
 
 
 # ---------------------------------------------------------------------------------------------
-# The MILP
+# Solving with HiGHS through cvxpy
 # ---------------------------------------------------------------------------------------------
 
 
@@ -380,144 +434,392 @@ def _reduce(count, feasible, energy, unit_motor, unit_reducer, rows, presolve=Tr
 class _Solve:
     status: str
     open_groups: np.ndarray | None   # bool (G,), None if no solution
-    mip_gap: float | None
-    objective: float | None
+    gap: float | None = None         # absolute primal-dual gap, in objective units
+    n_variables: int = 0
+    seconds: float = 0.0
 
 
-class _AssignmentMILP:
-    """Compiled once; stages and caps change only Parameters (DPP), so cvxpy re-uses the
-    canonicalisation and HiGHS is warm-started from the previous stage's solution."""
+def _run_highs(problem: cp.Problem, y, n_groups, opts, verbose) -> _Solve:
+    t0 = time.perf_counter()
+    with warnings.catch_warnings():
+        # cvxpy warns "Solution may be inaccurate" on user_limit: the status says it
+        warnings.simplefilter("ignore")
+        try:
+            problem.solve(solver=cp.HIGHS, verbose=verbose, **opts)
+        except cp.error.SolverError as exc:
+            return _Solve(f"solver_error: {exc}", None)
+        except ValueError as exc:  # cvxpy unpacking an empty HiGHS solution
+            return _Solve(f"no_solution: {exc}", None)
+    status = str(problem.status)
+    info = getattr(problem.solver_stats, "extra_stats", None)
+    n_var = sum(v.size for v in problem.variables())
+    has_sol = status in cp.settings.SOLUTION_PRESENT and (
+        info is None or int(getattr(info, "primal_solution_status", 2)) == 2)
+    if has_sol and y is not None and y.value is None:
+        has_sol = False
+    if not has_sol:
+        return _Solve(status, None, None, n_var, time.perf_counter() - t0)
+    open_g = y.value > 0.5 if y is not None else np.zeros(n_groups, bool)
+    gap = None
+    if info is not None:
+        bound = float(info.mip_dual_bound)
+        gap = max(float(info.objective_function_value) - bound, 0.0) \
+            if np.isfinite(bound) else float("inf")
+    return _Solve(status, open_g, gap, n_var, time.perf_counter() - t0)
 
-    def __init__(self, n_rows, pair_row, pair_cost, pair_groups, caps: dict[str, np.ndarray],
-                 linking="per_axis"):
-        pair_groups = sp.csr_matrix(pair_groups)
-        n_pairs, n_groups = pair_groups.shape
-        self.n_rows, self.n_pairs, self.n_groups = n_rows, n_pairs, n_groups
-        self.pair_row = np.asarray(pair_row)
-        self.pair_cost = np.asarray(pair_cost, dtype=float)
-        self.pair_groups = pair_groups
-        row_min = np.full(n_rows, np.inf)
-        np.minimum.at(row_min, self.pair_row, self.pair_cost)
-        self.row_min = row_min
-        # the energy objective is the excess over the per-axis best, scaled by the total
-        # machine energy: gaps are then relative to that total (module docstring)
-        total = float(np.abs(row_min).sum())
-        self.scale = total if total > 0 else max(float(np.abs(self.pair_cost).max()), 1.0)
-        excess = (self.pair_cost - row_min[self.pair_row]) / self.scale
 
-        x = cp.Variable(n_pairs, nonneg=True, name="x")
-        y = cp.Variable(n_groups, boolean=True, name="y") if n_groups else None
-        R = sp.csr_matrix((np.ones(n_pairs), (self.pair_row, np.arange(n_pairs))),
-                          shape=(n_rows, n_pairs))
-        cons = [R @ x == 1]
-        self.w_count = cp.Parameter(n_groups, nonneg=True, name="w_count") if n_groups else None
-        self.w_energy = cp.Parameter(nonneg=True, name="w_energy", value=1.0)
-        self.caps: dict[str, tuple[cp.Parameter, np.ndarray]] = {}
-        if n_groups:
-            pg = pair_groups.tocoo()
-            if linking == "per_axis":
-                # Σ_{p ∈ row r, p uses g} x_p <= y_g, one row per (r, g) that occurs
-                key = self.pair_row[pg.row] * n_groups + pg.col
-                uniq, k_of = np.unique(key, return_inverse=True)
-                L = sp.csr_matrix((np.ones(len(key)), (k_of, pg.row)),
-                                  shape=(len(uniq), n_pairs))
-                S = sp.csr_matrix((np.ones(len(uniq)), (np.arange(len(uniq)), uniq % n_groups)),
-                                  shape=(len(uniq), n_groups))
-                cons.append(L @ x <= S @ y)
-            elif linking == "aggregated":
-                # Σ_{p uses g} x_p <= n_g y_g, n_g = rows touching g (weaker LP, fewer rows)
-                rows_g = np.zeros(n_groups)
-                key = np.unique(self.pair_row[pg.row] * n_groups + pg.col)
-                np.add.at(rows_g, key % n_groups, 1.0)
-                cons.append(pair_groups.T.tocsr() @ x <= cp.multiply(rows_g, y))
-            else:
-                raise InputError(f"linking={linking!r}: 'per_axis' or 'aggregated'")
-            for name, vec in caps.items():
-                vec = np.asarray(vec, dtype=float)
-                par = cp.Parameter(nonneg=True, name=f"cap_{name}", value=float(vec.sum()))
-                cons.append(vec @ y <= par)
-                self.caps[name] = (par, vec)
-            objective = self.w_count @ y + self.w_energy * (excess @ x)
-        else:
-            objective = self.w_energy * (excess @ x)
-        self.x, self.y = x, y
-        self.problem = cp.Problem(cp.Minimize(objective), cons)
-        self.n_variables = n_pairs + n_groups
+def _opts(deadline, rel_gap, abs_gap):
+    o = {"mip_rel_gap": rel_gap, "mip_abs_gap": abs_gap}
+    if deadline is not None:
+        o["time_limit"] = float(max(deadline - time.perf_counter(), 1e-3))
+    return o
 
-    def set_caps(self, values: dict[str, float | None]):
-        for name, (par, vec) in self.caps.items():
-            v = values.get(name)
-            par.value = float(vec.sum()) if v is None else float(max(v, 0))
 
-    def solve(self, *, count_vec=None, time_limit_s=None, mip_rel_gap=DEFAULT_MIP_REL_GAP,
-              verbose=False) -> _Solve:
-        """``count_vec`` given: minimise ``count_vec @ y``; else minimise energy."""
-        if self.n_groups:
-            if count_vec is not None:
-                self.w_count.value = np.asarray(count_vec, dtype=float)
-                self.w_energy.value = 0.0
-            else:
-                self.w_count.value = np.zeros(self.n_groups)
-                self.w_energy.value = 1.0
-        elif count_vec is not None:  # nothing to count: every assignment has count 0
-            return _Solve("optimal", np.zeros(0, bool), 0.0, 0.0)
-        opts = {"mip_rel_gap": mip_rel_gap, "mip_abs_gap": mip_rel_gap if count_vec is None
-                else 0.5}
-        if time_limit_s is not None:
-            opts["time_limit"] = float(max(time_limit_s, 1e-3))
-        with warnings.catch_warnings():
-            # "Solution may be inaccurate" for user_limit: the status below says it
-            warnings.simplefilter("ignore")
-            try:
-                self.problem.solve(solver=cp.HIGHS, warm_start=True, verbose=verbose, **opts)
-            except cp.error.SolverError as exc:
-                return _Solve(f"solver_error: {exc}", None, None, None)
-            except ValueError as exc:  # cvxpy, unpacking an empty HiGHS solution
-                return _Solve(f"no_solution: {exc}", None, None, None)
-        status = str(self.problem.status)
-        info = getattr(self.problem.solver_stats, "extra_stats", None)
-        has_sol = status in cp.settings.SOLUTION_PRESENT and (
-            info is None or int(getattr(info, "primal_solution_status", 2)) == 2)
-        if self.n_groups and has_sol and self.y.value is None:
-            has_sol = False
-        if not has_sol:
-            return _Solve(status, None, None, None)
-        open_g = (self.y.value > 0.5) if self.n_groups else np.zeros(0, bool)
-        gap = None
-        if info is not None:
-            obj = float(info.objective_function_value)
-            bound = float(info.mip_dual_bound)
-            gap = max(obj - bound, 0.0) if np.isfinite(bound) else float("inf")
-        return _Solve(status, open_g, gap, float(self.problem.value))
+def _cap_constraints(y, group_kind, caps: dict):
+    """``caps``: {"total": K, MOTOR: K_m, REDUCER: K_r}, each optional."""
+    cons = []
+    if caps.get("total") is not None:
+        cons.append(cp.sum(y) <= caps["total"])
+    for kind in (MOTOR, REDUCER):
+        if caps.get(kind) is not None:
+            mask = (group_kind == kind).astype(float)
+            if mask.any():
+                cons.append(mask @ y <= caps[kind])
+    return cons
 
-    def assign(self, open_groups: np.ndarray) -> np.ndarray:
-        """Per row, the cheapest pair whose parts are all open (-1 if none): the exact inner
-        problem once y is fixed (ties: the first pair, i.e. the lowest column)."""
-        if self.n_groups:
-            closed = (~open_groups).astype(float)
-            ok = (self.pair_groups @ closed) == 0
-        else:
-            ok = np.ones(self.n_pairs, bool)
-        cost = np.where(ok, self.pair_cost, np.inf)
-        order = np.lexsort((np.arange(self.n_pairs), cost, self.pair_row))
-        r_sorted = self.pair_row[order]
-        first = np.r_[True, r_sorted[1:] != r_sorted[:-1]]
-        best = np.full(self.n_rows, -1, dtype=np.int64)
-        sel = order[first]
-        best[self.pair_row[sel]] = np.where(np.isfinite(cost[sel]), sel, -1)
-        return best
+
+def _min_parts(st: _Structure, caps: dict, objective: np.ndarray, deadline, verbose) -> _Solve:
+    """Count stage: least ``objective @ y`` with every row covered (set-cover MILP, module
+    docstring). Rows that a column needing no part covers are covered for free."""
+    G = st.n_groups
+    fin = np.isfinite(st.cost)
+    pr, pc = np.nonzero(fin)
+    q, p1 = st.p2[pc], st.p1[pc]
+    key = pr * (G + 1) + (q + 1)
+    uniq, k_of = np.unique(key, return_inverse=True)
+    k_row = uniq // (G + 1)
+    k_q = uniq % (G + 1) - 1
+    p1_free = np.zeros(len(uniq), bool)
+    p1_free[k_of[p1 < 0]] = True
+    free_rows = np.unique(k_row[p1_free & (k_q < 0)])
+    keep_k = ~np.isin(k_row, free_rows)
+    if not keep_k.any() or G == 0:
+        return _Solve("optimal", np.zeros(G, bool), 0.0)
+    new_k = np.cumsum(keep_k) - 1
+    n_k = int(keep_k.sum())
+    rows_left, r_of = np.unique(k_row[keep_k], return_inverse=True)
+    v = cp.Variable(n_k, nonneg=True, name="v")
+    y = cp.Variable(G, boolean=True, name="y")
+    cons = [sp.csr_matrix((np.ones(n_k), (r_of, np.arange(n_k))),
+                          shape=(len(rows_left), n_k)) @ v == 1]
+    kq = np.flatnonzero(keep_k & (k_q >= 0))
+    if len(kq):
+        cons.append(v[new_k[kq]] <= y[k_q[kq]])
+    # v_k <= Σ y_p1 over the distinct first parts of key k (keys with a part-free column: none)
+    sel = keep_k[k_of] & ~p1_free[k_of]
+    if sel.any():
+        kk = new_k[k_of[sel]]
+        pairs = np.unique(np.c_[kk, p1[sel]], axis=0)
+        ks = np.unique(pairs[:, 0])
+        kpos = np.searchsorted(ks, pairs[:, 0])
+        M = sp.csr_matrix((np.ones(len(pairs)), (kpos, pairs[:, 1])), shape=(len(ks), G))
+        cons.append(v[ks] <= M @ y)
+    cons += _cap_constraints(y, st.group_kind, caps)
+    prob = cp.Problem(cp.Minimize(np.asarray(objective, float) @ y), cons)
+    return _run_highs(prob, y, G, _opts(deadline, 1e-9, 0.5), verbose)
 
 
 # ---------------------------------------------------------------------------------------------
-# Shared driver for fewest_units and tradeoff
+# Energy stage: local search, Lagrangian bound and fixing, reduced MILP
+# ---------------------------------------------------------------------------------------------
+
+
+def _caps_ok(kind_count: np.ndarray, total: int, caps: dict) -> bool:
+    if caps.get("total") is not None and total > caps["total"]:
+        return False
+    return all(caps.get(k) is None or kind_count[k] <= caps[k] for k in (MOTOR, REDUCER))
+
+
+def _local_search(st: _Structure, Dp: np.ndarray, caps: dict, start: np.ndarray,
+                  max_iter: int = 200) -> np.ndarray:
+    """Best-improvement swap search over stocked part sets (add a part, or swap one part
+    for another), within the caps. ``Dp``: scaled costs with a large penalty for an
+    uncovered row, so any covering set beats any non-covering one. Returns the part set."""
+    G = st.n_groups
+    open_g = start.astype(bool).copy()
+    if G == 0:
+        return open_g
+    n = Dp.shape[0]
+    has1, has2 = st.p1 >= 0, st.p2 >= 0
+    o1 = np.argsort(np.where(has1, st.p1, G), kind="stable")[: int(has1.sum())]
+    o2 = np.argsort(np.where(has2, st.p2, G), kind="stable")[: int(has2.sum())]
+    g1, g2 = st.p1[o1], st.p2[o2]
+    s1 = np.flatnonzero(np.r_[True, g1[1:] != g1[:-1]]) if len(o1) else np.zeros(0, int)
+    s2 = np.flatnonzero(np.r_[True, g2[1:] != g2[:-1]]) if len(o2) else np.zeros(0, int)
+    big = Dp.max() if Dp.size else 1.0
+    if st.exclusive:  # each part enables exactly its own column
+        col_of_group = np.full(G, -1)
+        col_of_group[st.p1[has1]] = np.flatnonzero(has1)
+        free = ~has1 & ~has2
+
+    def gain_matrix(base_open):
+        """(n, G): per row, the best cost reachable by adding part h to ``base_open``."""
+        if st.exclusive:
+            M = np.full((n, G), big)
+            ok = col_of_group >= 0
+            M[:, ok] = Dp[:, col_of_group[ok]]
+            return M
+        og = np.r_[base_open, True]
+        M = np.full((n, G), big)
+        if len(o1):
+            allowed = og[st.p2[o1]]
+            red = np.minimum.reduceat(np.where(allowed[None, :], Dp[:, o1], big), s1, axis=1)
+            M[:, g1[s1]] = np.minimum(M[:, g1[s1]], red)
+        if len(o2):
+            allowed = og[st.p1[o2]]
+            red = np.minimum.reduceat(np.where(allowed[None, :], Dp[:, o2], big), s2, axis=1)
+            M[:, g2[s2]] = np.minimum(M[:, g2[s2]], red)
+        return M
+
+    def row_costs(og):
+        if st.exclusive:
+            cols = np.r_[col_of_group[og & (col_of_group >= 0)], np.flatnonzero(free)]
+            return Dp[:, cols].min(axis=1) if len(cols) else np.full(n, big)
+        en = st.enabled(og)
+        return Dp[:, en].min(axis=1) if en.any() else np.full(n, big)
+
+    kinds = st.group_kind
+    for _ in range(max_iter):
+        cur = row_costs(open_g).sum()
+        kc = np.bincount(kinds[open_g], minlength=2)
+        total = int(open_g.sum())
+        best_val, best_move = cur * (1 - 1e-12), None
+        removals = [None, *np.flatnonzero(open_g).tolist()]
+        if st.exclusive and total:
+            # best and second best open column per row: removing g falls back to the second
+            cols = np.flatnonzero(open_g)
+            sub = Dp[:, col_of_group[cols]] if (col_of_group[cols] >= 0).all() else None
+        else:
+            sub = None
+        M_full = gain_matrix(open_g) if st.exclusive else None
+        for g in removals:
+            og = open_g.copy()
+            if g is not None:
+                og[g] = False
+            kcg = kc.copy()
+            if g is not None:
+                kcg[kinds[g]] -= 1
+            add_ok = np.array([_caps_ok(kcg + np.eye(2, dtype=int)[kinds[h]], total
+                                        - (g is not None) + 1, caps) for h in range(2)])
+            if not add_ok.any():
+                continue
+            if sub is not None and g is not None:
+                base = row_costs(og)
+            else:
+                base = row_costs(og)
+            M = M_full if M_full is not None else gain_matrix(og)
+            vals = np.minimum(base[:, None], M).sum(axis=0)
+            vals[og] = np.inf
+            if g is not None:
+                vals[g] = np.inf
+            vals[~add_ok[kinds]] = np.inf
+            h = int(np.argmin(vals))
+            if vals[h] < best_val:
+                best_val, best_move = vals[h], (g, h)
+        if best_move is None:
+            break
+        g, h = best_move
+        if g is not None:
+            open_g[g] = False
+        open_g[h] = True
+    return open_g
+
+
+def _unit_cap(st: _Structure, caps: dict, n_rows: int) -> int:
+    """Most columns a part set within the caps can enable (and at most one per row): the cap
+    of the units relaxation used for the Lagrangian bound."""
+    if st.exclusive:
+        k = caps.get("total")
+        k = st.n_groups if k is None else k
+        return int(min(k, n_rows))
+    n_m = int((st.group_kind == MOTOR).sum())
+    n_r = int((st.group_kind == REDUCER).sum())
+    tot = caps.get("total")
+    best = 0
+    for m in range(0, n_m + 1):
+        if caps.get(MOTOR) is not None and m > caps[MOTOR]:
+            break
+        r_max = n_r if tot is None else min(n_r, tot - m)
+        if caps.get(REDUCER) is not None:
+            r_max = min(r_max, caps[REDUCER])
+        if r_max < 0:
+            break
+        best = max(best, m * (r_max + 1))
+        if tot is None and caps.get(MOTOR) is None:
+            best = n_m * (r_max + 1)
+            break
+    return int(min(best, n_rows))
+
+
+def _relaxed(D, counted, K, lam):
+    """Lagrangian relaxation of the assignment rows at multipliers ``lam``.
+
+    L(λ) = Σ_a λ_a + Σ_{c open} ρ_c,  ρ_c = Σ_a min(0, D[a, c] − λ_a),
+    with the K counted columns of most negative ρ open (and every part-free one with ρ < 0).
+    L(λ) <= the optimum of the units relaxation with cap K (weak duality), which is <= the
+    optimum of the problem itself whenever any solution uses at most K counted columns.
+    """
+    R = D - lam[:, None]
+    rho = np.minimum(R, 0.0).sum(axis=0)
+    ci = np.flatnonzero(counted)
+    fi = np.flatnonzero(~counted)
+    if len(ci) > K:
+        part = ci[np.argpartition(rho[ci], K - 1)[:K]] if K > 0 else ci[:0]
+        thr = min(0.0, float(rho[part].max())) if K > 0 else 0.0
+    else:
+        part, thr = ci, 0.0
+    chosen = np.r_[part[rho[part] < 0], fi[rho[fi] < 0]].astype(np.int64)
+    L = float(lam.sum() + rho[chosen].sum())
+    return L, R, rho, chosen, part, thr
+
+
+def _lagrangian_fixing(D, counted, K, UB, lam, iters=400, fix_every=25):
+    """Subgradient ascent on L(λ), then exact fixing against ``UB``.
+
+    Forcing column c open gives the bound ``L_c = L − thr + ρ_c`` (c counted and not among the
+    K chosen: it replaces the K-th, of reduced cost ``thr``), ``L + max(0, ρ_c)`` otherwise;
+    forcing pair (a, c) adds ``max(0, D[a, c] − λ_a)``. A column / pair whose forced bound
+    exceeds ``UB`` (a solution's value) is in no solution of value <= UB, hence in no optimal
+    one, and is removed. Rounds repeat on the reduced matrix: every solution of value <= UB
+    survives each round, so the optimum is kept. Returns (L, λ, kept-pair mask).
+    """
+    n, C = D.shape
+    tol = 1e-9 * (1.0 + abs(UB))
+    alive = np.arange(C)
+    Dw, cw = D, counted
+    best_L, best_lam = -np.inf, lam.copy()
+    theta, stall = 1.0, 0
+    for it in range(iters):
+        L, R, _, chosen, _, _ = _relaxed(Dw, cw, K, lam)
+        if L > best_L:
+            best_L, best_lam, stall = L, lam.copy(), 0
+        else:
+            stall += 1
+            if stall >= 15:
+                theta, stall = theta / 2, 0
+        if UB - best_L <= tol or theta < 1e-4:
+            break
+        if (it + 1) % fix_every == 0:  # shrink the working matrix
+            keep = _fix_columns(Dw, cw, K, UB, best_lam, tol)
+            alive, Dw, cw = alive[keep], Dw[:, keep], cw[keep]
+            continue
+        g = 1.0 - (R[:, chosen] < 0).sum(axis=1)
+        gg = float(g @ g)
+        if gg == 0.0:  # the relaxed solution assigns every row exactly once: L is exact
+            break
+        lam = lam + theta * (UB - L) / gg * g
+    L, R, rho, chosen, part, thr = _relaxed(Dw, cw, K, best_lam)
+    Lc = _forced_bounds(L, rho, cw, part, thr)
+    keep_pair = np.isfinite(Dw) & (Lc[None, :] + np.maximum(R, 0.0) <= UB + tol)
+    full = np.zeros((n, C), dtype=bool)
+    full[:, alive] = keep_pair
+    return L, best_lam, full
+
+
+def _forced_bounds(L, rho, counted, part, thr):
+    in_part = np.zeros(len(rho), bool)
+    in_part[part] = True
+    return np.where(counted & ~in_part, L - thr + rho, L + np.maximum(0.0, rho))
+
+
+def _fix_columns(D, counted, K, UB, lam, tol):
+    L, _, rho, _, part, thr = _relaxed(D, counted, K, lam)
+    return _forced_bounds(L, rho, counted, part, thr) <= UB + tol
+
+
+class _EnergyOut:
+    def __init__(self, solve: _Solve, open_groups, lam, stats):
+        self.solve, self.open_groups, self.lam, self.stats = solve, open_groups, lam, stats
+
+
+def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel_gap,
+                verbose, lam0=None, exact_fixing=True) -> _EnergyOut:
+    """Least energy with the parts within ``caps``; ``start`` is a feasible part set."""
+    t0 = time.perf_counter()
+    n, C = st.cost.shape
+    row_min = st.cost.min(axis=1)
+    total = float(np.abs(row_min).sum())
+    scale = total if total > 0 else 1.0
+    D = (st.cost - row_min[:, None]) / scale           # excess over each row's best, >= 0
+    finite = np.isfinite(D)
+    big = (n + 1) * (float(D[finite].max()) if finite.any() else 1.0) + 1.0
+    Dp = np.where(finite, D, big)
+    open_ub = _local_search(st, Dp, caps, start)
+    best_ub = st.best_columns(open_ub)
+    if (best_ub < 0).any():  # the search only moves to better sets; start covers every row
+        raise SolverError("internal: the local search lost coverage", "heuristic")
+    UB = float(D[np.arange(n), best_ub].sum())
+    stats = {"ub_heuristic": UB * scale, "heuristic_s": round(time.perf_counter() - t0, 4)}
+    t1 = time.perf_counter()
+    counted = (st.p1 >= 0) | (st.p2 >= 0)
+    if exact_fixing:
+        K_units = _unit_cap(st, caps, n)
+        lam = D[np.arange(n), best_ub].copy() if lam0 is None else lam0.copy()
+        L, lam, keep_pair = _lagrangian_fixing(D, counted, K_units, UB, lam)
+    else:
+        L, lam, keep_pair = -np.inf, np.zeros(n), finite
+    keep_pair[np.arange(n), best_ub] = True  # the heuristic's solution always stays
+    stats.update(lower_bound=L * scale, fixing_s=round(time.perf_counter() - t1, 4),
+                 milp_pairs=int(keep_pair.sum()),
+                 milp_columns=int(keep_pair.any(axis=0).sum()))
+    # the reduced MILP (parts not touched by any kept pair are irrelevant: dropped)
+    pr, pc = np.nonzero(keep_pair)
+    used = np.unique(np.r_[st.p1[pc], st.p2[pc]])
+    used = used[used >= 0]
+    gmap = np.full(st.n_groups + 1, -1)
+    gmap[used] = np.arange(len(used))
+    x = cp.Variable(len(pr), nonneg=True, name="x")
+    cons = [sp.csr_matrix((np.ones(len(pr)), (pr, np.arange(len(pr)))), shape=(n, len(pr)))
+            @ x == 1]
+    y = None
+    if len(used):
+        y = cp.Variable(len(used), boolean=True, name="y")
+        ent_p = np.r_[np.arange(len(pr)), np.arange(len(pr))]
+        ent_g = np.r_[gmap[st.p1[pc]], gmap[st.p2[pc]]]
+        ok = ent_g >= 0
+        ent_p, ent_g = ent_p[ok], ent_g[ok]
+        # Σ_{p ∈ row r, p uses g} x_p <= y_g, one row per (r, g) that occurs
+        key = pr[ent_p] * len(used) + ent_g
+        uniq, k_of = np.unique(key, return_inverse=True)
+        Lnk = sp.csr_matrix((np.ones(len(key)), (k_of, ent_p)), shape=(len(uniq), len(pr)))
+        cons.append(Lnk @ x <= y[uniq % len(used)])
+        cons += _cap_constraints(y, st.group_kind[used], caps)
+    prob = cp.Problem(cp.Minimize(D[pr, pc] @ x), cons)
+    s = _run_highs(prob, y, len(used), _opts(deadline, mip_rel_gap, mip_rel_gap), verbose)
+    stats["milp_s"] = round(s.seconds, 4)
+    stats["milp_variables"] = s.n_variables
+    open_g = open_ub
+    if s.open_groups is not None:
+        cand = np.zeros(st.n_groups, bool)
+        cand[used[s.open_groups]] = True
+        b = st.best_columns(cand)
+        if (b >= 0).all() and D[np.arange(n), b].sum() <= UB:
+            open_g = cand
+    if s.gap is not None:
+        s.gap *= scale  # → J
+    return _EnergyOut(s, open_g, lam, stats)
+
+
+# ---------------------------------------------------------------------------------------------
+# One machine, one count kind
 # ---------------------------------------------------------------------------------------------
 
 
 class _Machine:
-    """Checked inputs + presolve + compiled model for one machine and one count kind."""
+    """Checked inputs + presolved structure for one machine and one count kind."""
 
     def __init__(self, feasible, energy, unit_motor, unit_reducer, *, count, weights,
-                 allow_uncovered, presolve=True, linking="per_axis", where="fewest_units"):
+                 allow_uncovered, presolve, where):
         count = _check_count(count)
         feasible, energy, unit_motor, unit_reducer, weights = _check_matrices(
             feasible, energy, unit_motor, unit_reducer, weights, where)
@@ -531,38 +833,46 @@ class _Machine:
                 f"{len(self.uncovered)} of {n_axes} axes have no feasible unit: axes "
                 f"{self.uncovered} (pass allow_uncovered=True to assign the others)")
         self.rows = np.flatnonzero(covered)
-        self.red = _reduce(count, feasible, energy, unit_motor, unit_reducer, self.rows,
-                           presolve=presolve)
-        t0 = time.perf_counter()
-        w = weights[self.rows][self.red.pair_row]
-        self.model = _AssignmentMILP(
-            len(self.rows), self.red.pair_row, w * self.red.pair_energy, self.red.pair_groups,
-            {"count": np.ones(self.red.n_groups)}, linking=linking)
-        self.red.stats["build_s"] = time.perf_counter() - t0
-        self.ones = np.ones(self.red.n_groups)
+        self.st = _structure_for(count, feasible[self.rows], energy[self.rows],
+                                 weights[self.rows], unit_motor, unit_reducer)
+        if presolve:
+            _presolve(self.st)
+        self.stages: list[dict] = []
 
-    # -- results ------------------------------------------------------------------------------
-    def result_from(self, open_groups, statuses, gap) -> AssignmentResult:
-        n_axes = self.feasible.shape[0]
-        best = self.model.assign(open_groups)
-        assignment = np.full(n_axes, -1, dtype=np.int64)
-        assignment[self.rows] = self.red.pair_unit[best]
-        return self.result_for_assignment(assignment, statuses, gap)
+    def min_count(self, deadline, verbose) -> tuple[_Solve, int]:
+        s = _min_parts(self.st, {}, np.ones(self.st.n_groups), deadline, verbose)
+        self.stages.append({"stage": "count", "status": s.status,
+                            "milp_s": round(s.seconds, 4), "milp_variables": s.n_variables})
+        if s.open_groups is None:
+            raise SolverError("the fewest-units MILP returned no solution", s.status)
+        return s, int(s.open_groups.sum())
 
-    def result_for_assignment(self, assignment, statuses, gap) -> AssignmentResult:
+    def min_energy(self, K, start, deadline, mip_rel_gap, verbose, lam0=None) -> _EnergyOut:
+        out = _min_energy(self.st, {"total": K}, start, deadline, mip_rel_gap, verbose, lam0)
+        self.stages.append({"stage": f"energy K={K}", "status": out.solve.status,
+                            **out.stats})
+        return out
+
+    def assignment_of(self, open_groups) -> np.ndarray:
+        best = self.st.best_columns(open_groups)
+        assignment = np.full(self.feasible.shape[0], -1, dtype=np.int64)
+        assignment[self.rows] = self.st.unit[np.arange(len(self.rows)), best]
+        return assignment
+
+    def result(self, assignment, statuses, gap, n_variables) -> AssignmentResult:
         idx = np.flatnonzero(assignment >= 0)
         axis_e = np.full(assignment.shape, np.nan)
         axis_e[idx] = self.energy[idx, assignment[idx]]
         units = sorted({int(u) for u in assignment[idx]})
-        motors = sorted({self.unit_motor[u] for u in units})
-        reducers = sorted({self.unit_reducer[u] for u in units} - {None})
         return AssignmentResult(
             count=self.count_of(units), units=units, assignment=[int(u) for u in assignment],
             energy_J=float(np.dot(self.weights[idx], axis_e[idx])),
             solver_status=list(statuses), optimal=all(_is_optimal(s) for s in statuses),
-            mip_gap=gap, n_variables=self.model.n_variables, count_kind=self.count,
+            mip_gap=gap, n_variables=n_variables, count_kind=self.count,
             uncovered=list(self.uncovered), axis_energy_J=[float(e) for e in axis_e],
-            motors=motors, reducers=reducers, presolve=dict(self.red.stats))
+            motors=sorted({self.unit_motor[u] for u in units}),
+            reducers=sorted({self.unit_reducer[u] for u in units} - {None}),
+            presolve={**self.st.stats, "stages": list(self.stages)})
 
     def count_of(self, units) -> int:
         if self.count == "units":
@@ -571,31 +881,12 @@ class _Machine:
         r = {self.unit_reducer[u] for u in units} - {None}
         return {"motors": len(m), "reducers": len(r), "parts": len(m) + len(r)}[self.count]
 
-    # -- stages -------------------------------------------------------------------------------
-    def min_count(self, deadline, mip_rel_gap, verbose) -> tuple[_Solve, int]:
-        self.model.set_caps({})
-        s = self.model.solve(count_vec=self.ones, time_limit_s=_left(deadline),
-                             mip_rel_gap=mip_rel_gap, verbose=verbose)
-        if s.open_groups is None:
-            raise SolverError("the fewest-units MILP returned no solution", s.status)
-        return s, int(round(s.open_groups.sum()))
-
-    def min_energy(self, K, deadline, mip_rel_gap, verbose) -> _Solve:
-        self.model.set_caps({"count": K})
-        s = self.model.solve(time_limit_s=_left(deadline), mip_rel_gap=mip_rel_gap,
-                             verbose=verbose)
-        if s.mip_gap is not None and s.open_groups is not None:
-            # HiGHS's gap is in scaled excess units: back to J, then relative to the energy
-            s.mip_gap = s.mip_gap * self.model.scale / max(abs(self._energy_of(s)), 1e-300)
-        return s
-
-    def _energy_of(self, s: _Solve) -> float:
-        best = self.model.assign(s.open_groups)
-        return float(self.model.pair_cost[best].sum())
-
-
-def _left(deadline):
-    return None if deadline is None else deadline - time.perf_counter()
+    def energy_result(self, out: _EnergyOut, statuses) -> AssignmentResult:
+        a = self.assignment_of(out.open_groups)
+        r = self.result(a, statuses, None, out.solve.n_variables)
+        if out.solve.gap is not None:
+            r.mip_gap = out.solve.gap / max(abs(r.energy_J), 1e-300)
+        return r
 
 
 def _is_optimal(status: str) -> bool:
@@ -625,7 +916,6 @@ def fewest_units(
     allow_uncovered: bool = False,
     mip_rel_gap: float = DEFAULT_MIP_REL_GAP,
     presolve: bool = True,
-    linking: str = "per_axis",
     verbose: bool = False,
 ) -> AssignmentResult:
     """Assign one unit to every axis with the fewest distinct parts, then the least energy.
@@ -648,20 +938,21 @@ def fewest_units(
     weights : (A,) array, optional
         Non-negative weight of each axis in the energy sum (e.g. cycles per hour).
     lexicographic : bool
-        ``False`` stops after the count stage (no cap given): the assignment is then the best
+        ``False`` (and no cap) stops after the count stage: the assignment is then the best
         for the parts that stage found, not the best over all minimum-count part sets.
     time_limit_s : float, optional
-        Wall-clock budget for all solves together [s]. A solve stopped by it keeps its best
-        solution; ``optimal`` is then False and its status says ``user_limit``.
+        Wall-clock budget of the HiGHS solves together [s]. A solve stopped by it keeps its
+        best solution (or the local-search one); ``optimal`` is then False and its status
+        says ``user_limit``.
     allow_uncovered : bool
         Axes with no feasible unit raise ``InfeasibleError`` (listing them) unless True; then
         they get ``-1`` and appear in ``uncovered``.
     mip_rel_gap : float
-        HiGHS stopping gap for the energy stage, relative to the total machine energy.
+        HiGHS stopping gap of the energy stage, relative to the total machine energy.
     presolve : bool
-        Exact presolve (merging units by what is counted, dominance). Off only for testing.
-    linking : {"per_axis", "aggregated"}
-        ``x <= y`` per axis and part (strong LP, the default) or summed per part.
+        Exact column/pair presolve (merging units is always done). Off only for testing.
+    verbose : bool
+        Print the HiGHS logs.
 
     Returns
     -------
@@ -672,38 +963,36 @@ def fewest_units(
     InfeasibleError
         An axis has no feasible unit, or ``max_units`` is below the least count possible.
     SolverError
-        A solve returned no solution at all (its status is attached).
+        The count stage returned no solution at all (its status is attached).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> feasible = np.array([[1, 1, 0], [0, 1, 1], [1, 0, 1]], bool)
+    >>> energy = np.array([[1.0, 2.0, 0.0], [0.0, 2.0, 1.0], [1.0, 0.0, 3.0]])
+    >>> r = fewest_units(feasible, energy, ["M1", "M2", "M3"], [None, None, "G1"])
+    >>> r.count, r.assignment, r.energy_J
+    (2, [0, 2, 0], 3.0)
     """
     deadline = _deadline(time_limit_s)
-    if max_units is not None and (int(max_units) != max_units or max_units < 0):
-        raise InputError(f"max_units must be a non-negative integer, got {max_units!r}")
+    max_units = _check_cap(max_units, "max_units")
     m = _Machine(feasible, energy, unit_motor, unit_reducer, count=count, weights=weights,
-                 allow_uncovered=allow_uncovered, presolve=presolve, linking=linking)
+                 allow_uncovered=allow_uncovered, presolve=presolve, where="fewest_units")
     if len(m.rows) == 0:
-        return m.result_for_assignment(np.full(m.feasible.shape[0], -1), ["closed_form"], 0.0)
-    statuses: list[str] = []
-    if max_units is not None:
-        s = m.min_energy(int(max_units), deadline, mip_rel_gap, verbose)
-        statuses.append(f"energy: {s.status}")
-        if s.open_groups is None:
-            if s.status in ("infeasible", "infeasible_inaccurate"):
-                s1, k_min = m.min_count(deadline, mip_rel_gap, verbose)
-                proven = "" if _is_optimal(s1.status) else f" (not proven: {s1.status})"
-                raise InfeasibleError(
-                    f"no assignment uses at most {max_units} distinct {count}; the least "
-                    f"possible is {k_min}{proven}")
-            raise SolverError("the least-energy MILP returned no solution", s.status)
-        return m.result_from(s.open_groups, statuses, s.mip_gap)
-    s1, k_min = m.min_count(deadline, mip_rel_gap, verbose)
-    statuses.append(f"count: {s1.status}")
-    gap = s1.mip_gap
-    if not lexicographic:
-        return m.result_from(s1.open_groups, statuses, gap)
-    s2 = m.min_energy(k_min, deadline, mip_rel_gap, verbose)
-    statuses.append(f"energy: {s2.status}")
-    if s2.open_groups is None:  # keep the count stage's answer, flagged
-        return m.result_from(s1.open_groups, statuses, gap)
-    return m.result_from(s2.open_groups, statuses, s2.mip_gap)
+        return m.result(np.full(m.feasible.shape[0], -1), ["closed_form"], 0.0, 0)
+    s1, k_min = m.min_count(deadline, verbose)
+    statuses = [f"count: {s1.status}"]
+    if max_units is not None and max_units < k_min:
+        proven = "" if _is_optimal(s1.status) else f" (not proven: {s1.status})"
+        raise InfeasibleError(
+            f"no assignment uses at most {max_units} distinct {count}; the least possible "
+            f"is {k_min}{proven}")
+    if max_units is None and not lexicographic:
+        return m.result(m.assignment_of(s1.open_groups), statuses, s1.gap, s1.n_variables)
+    K = k_min if max_units is None else max_units
+    out = m.min_energy(K, s1.open_groups, deadline, mip_rel_gap, verbose)
+    statuses.append(f"energy: {out.solve.status}")
+    return m.energy_result(out, statuses)
 
 
 def tradeoff(
@@ -719,7 +1008,6 @@ def tradeoff(
     allow_uncovered: bool = False,
     mip_rel_gap: float = DEFAULT_MIP_REL_GAP,
     presolve: bool = True,
-    linking: str = "per_axis",
     verbose: bool = False,
 ) -> list[TradeoffPoint]:
     """The curve "at most K distinct parts → least machine energy".
@@ -728,27 +1016,28 @@ def tradeoff(
     fewest parts possible and K_free the fewest with which every axis takes its own best
     unit). Points with K >= K_free are known in closed form (Σ_a min_u w_a E[a, u]) and cost
     no solve; those below K_min are returned with status ``"infeasible"`` and NaN energy. The
-    others are solved on one compiled model (K is a cvxpy Parameter), in increasing K, each
-    warm-started from the previous, so the curve is non-increasing by construction.
+    others are solved in increasing K, each started from the previous solution (and its
+    Lagrange multipliers), and a point never gets worse than the previous one (whose solution
+    is feasible for the larger K): the curve is non-increasing by construction.
 
     Other parameters as in :func:`fewest_units`; ``time_limit_s`` bounds the whole sweep.
     """
     deadline = _deadline(time_limit_s)
     m = _Machine(feasible, energy, unit_motor, unit_reducer, count=count, weights=weights,
-                 allow_uncovered=allow_uncovered, presolve=presolve, linking=linking,
-                 where="tradeoff")
+                 allow_uncovered=allow_uncovered, presolve=presolve, where="tradeoff")
     n_cov = len(m.rows)
     if n_cov == 0:
         return []
-    s1, k_min = m.min_count(deadline, mip_rel_gap, verbose)
-    free = _free_solution(m, deadline, mip_rel_gap, verbose)
+    s1, k_min = m.min_count(deadline, verbose)
+    free = _free_solution(m, deadline, verbose)
     k_free = free.count
     if counts is None:
         ks = list(range(k_min, max(n_cov, k_free) + 1))
     else:
-        ks = sorted({int(k) for k in counts})
+        ks = sorted({int(_check_cap(k, "counts")) for k in counts})
     points: list[TradeoffPoint] = []
     prev: TradeoffPoint | None = None
+    start, lam = s1.open_groups, None
     for K in ks:
         if K < k_min:
             points.append(TradeoffPoint(K, float("nan"), [], "infeasible"))
@@ -757,19 +1046,13 @@ def tradeoff(
             pt = TradeoffPoint(K, free.energy_J, free.units, free.solver_status[-1],
                                free.count, free.assignment, free.mip_gap)
         else:
-            s = m.min_energy(K, deadline, mip_rel_gap, verbose)
-            if s.open_groups is None:
-                if prev is None:
-                    raise SolverError(f"the least-energy MILP for K={K} returned no solution",
-                                      s.status)
-                pt = TradeoffPoint(K, prev.energy_J, prev.units, s.status, prev.count,
-                                   prev.assignment, None)
-            else:
-                r = m.result_from(s.open_groups, [s.status], s.mip_gap)
-                pt = TradeoffPoint(K, r.energy_J, r.units, s.status, r.count, r.assignment,
-                                   r.mip_gap)
+            out = m.min_energy(K, start, deadline, mip_rel_gap, verbose, lam)
+            r = m.energy_result(out, [out.solve.status])
+            pt = TradeoffPoint(K, r.energy_J, r.units, out.solve.status, r.count,
+                               r.assignment, r.mip_gap)
+            start, lam = out.open_groups, out.lam
         if prev is not None and pt.energy_J > prev.energy_J:
-            # a solution for K-1 is feasible for K: keep it (only a stopped solve gets here)
+            # the K-1 solution is feasible for K: keep it (only a stopped solve gets here)
             pt = TradeoffPoint(K, prev.energy_J, prev.units, pt.status, prev.count,
                                prev.assignment, pt.mip_gap)
         points.append(pt)
@@ -777,33 +1060,33 @@ def tradeoff(
     return points
 
 
-def _free_solution(m: _Machine, deadline, mip_rel_gap, verbose) -> AssignmentResult:
-    """Every axis its own best unit, with the fewest parts among the tied optima.
+def _free_solution(m: _Machine, deadline, verbose) -> AssignmentResult:
+    """Every axis its own best unit, with the fewest parts among tied optima.
 
-    The least energy with no cap is Σ_a min_u w_a E[a, u]; the fewest parts achieving it is a
-    set cover over each axis's minimisers (usually one each, then no solve is needed).
+    The least energy with no cap is Σ_a min_u w_a E[a, u]; the fewest parts that reach it
+    solve a set cover over each axis's minimisers (a closed form when they are unique).
     """
-    e_hat = np.where(m.feasible[m.rows], m.energy[m.rows], np.inf)
-    e_min = e_hat.min(axis=1, keepdims=True)
-    ties = e_hat <= e_min + 1e-12 * np.abs(e_min)
-    n_axes = m.feasible.shape[0]
-    if (ties.sum(axis=1) == 1).all():
-        assignment = np.full(n_axes, -1, dtype=np.int64)
-        assignment[m.rows] = np.argmax(ties, axis=1)
-        return m.result_for_assignment(assignment, ["closed_form"], 0.0)
-    feas_t = np.zeros_like(m.feasible)
-    feas_t[m.rows] = ties
-    sub = _Machine(feas_t, m.energy, m.unit_motor, m.unit_reducer, count=m.count,
-                   weights=m.weights, allow_uncovered=True)
-    s, _ = sub.min_count(deadline, mip_rel_gap, verbose)
-    r = sub.result_from(s.open_groups, [s.status], 0.0)
-    if _is_optimal(s.status):
-        r.solver_status = ["closed_form"]
-    return r
+    cost = m.st.cost
+    row_min = cost.min(axis=1, keepdims=True)
+    ties = cost <= row_min + 1e-12 * np.abs(row_min)
+    if (ties.sum(axis=1) == 1).all() or m.st.n_groups == 0:
+        open_g = np.zeros(m.st.n_groups, bool)
+        cols = np.argmax(ties, axis=1)
+        for p in (m.st.p1[cols], m.st.p2[cols]):
+            open_g[p[p >= 0]] = True
+        return m.result(m.assignment_of(open_g), ["closed_form"], 0.0, 0)
+    tied = _Structure(np.where(ties, cost, np.inf), m.st.unit, m.st.p1, m.st.p2,
+                      m.st.group_kind, m.st.group_name)
+    s = _min_parts(tied, {}, np.ones(tied.n_groups), deadline, verbose)
+    if s.open_groups is None:
+        raise SolverError("the fewest-units MILP over the per-axis optima failed", s.status)
+    status = "closed_form" if _is_optimal(s.status) else s.status
+    return m.result(m.assignment_of(s.open_groups), [status], 0.0, s.n_variables)
 
 
 __all__ = [
     "COUNTS",
+    "DEFAULT_MIP_REL_GAP",
     "AssignmentResult",
     "Count",
     "TradeoffPoint",

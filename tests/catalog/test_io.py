@@ -194,9 +194,15 @@ def test_set_fills_only_empty_values_with_its_provenance(tmp_path):
     cat = load_catalog(write_family(tmp_path, PROV_CSV))
     cat.set("R_ohm", 9.0, "estimated:test")
     assert cat.data["R_ohm"].tolist() == [2.0, 1.5, 9.0]
-    assert cat.prov["R_ohm"].tolist() == ["datasheet", "estimated:my-rule(R from k_m)", "estimated:test"]
+    assert cat.prov["R_ohm"].tolist() == [
+        "datasheet",
+        "estimated:my-rule(R from k_m)",
+        "estimated:test",
+    ]
     cat.set("k_f2", 0.0, "derived:footnote 5")
-    assert cat.data["k_f2"].tolist() == [0.0] * 3 and set(cat.prov["k_f2"]) == {"derived:footnote 5"}
+    assert cat.data["k_f2"].tolist() == [0.0] * 3 and set(cat.prov["k_f2"]) == {
+        "derived:footnote 5"
+    }
 
 
 # --- labels -------------------------------------------------------------------------------

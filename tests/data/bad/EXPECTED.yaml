@@ -450,7 +450,7 @@
 - id: case_two_inverter_catalogs
   argv: [evaluate, case_two_inverter_catalogs.yaml, --motor, M2, --reducer, R6]
   code: 4
-  contains: [case_two_inverter_catalogs.yaml, 'catalogs.inverters: give exactly one inverter catalog']
+  contains: [case_two_inverter_catalogs.yaml, 'catalogs.inverters: give at most one inverter catalog']
 - id: case_motor_in_two_catalogs
   argv: [evaluate, case_motor_in_two_catalogs.yaml, --motor, M2, --reducer, R6]
   code: 3

@@ -1,0 +1,343 @@
+"""Completion rules (mdsel/catalog/completion.py) and how well they validate.
+
+Every shipped paper family must complete with every needed quantity finite and physically
+consistent; every filled value names its rule or equation; the given ones keep their
+provenance. The few complete data points there are (ELAU SH100/30 in Sec. 2.3, the Siemens
+1FT7044 datasheet) measure the rules: the expected gaps are asserted, so a change that
+moves them fails here (docs/validation.md explains each gap).
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mdsel.catalog.completion import (
+    NEEDED,
+    RULES,
+    complete_motors,
+    derive,
+    km_law,
+)
+from mdsel.catalog.io import load_catalog
+from mdsel.exceptions import CatalogError
+from mdsel.model.motor import (
+    current_from_torque,
+    fit_iron_loss,
+    fit_torque_current,
+    limit_torque,
+    p_star,
+    torque_from_current,
+    torque_vertex,
+)
+from mdsel.units import RPM
+
+CATALOGS = Path(__file__).resolve().parents[2] / "catalogs"
+
+PAPER_FAMILIES = [
+    "elau_sh_selfcooled",  # Table 6
+    "elau_sh_forced",  # Table 5
+    "phase_u3_2000rpm",  # Table 4
+    "phase_u3_3000rpm",  # Table 4
+    "br_8lsa_3000rpm",  # Table 7
+]
+COMPLETE_FAMILIES = [*PAPER_FAMILIES, "siemens_1ft7044_ak7"]  # + the one complete datasheet
+
+# Sec. 2.3 / Fig. 3: ELAU SH100/30 (SH-10030100, Table 6 M10), self-cooled
+SH100_SEC23 = dict(
+    M_0=10.0, M_n=7.9, n_n=3000.0, n_max=6000.0, M_2=9.0, n_2=2000.0, R=1.81,
+    P_star=112.6, k_f1_Wrpm=0.0043, k_f2_Wrpm2=3.44e-6,
+)  # fmt: skip
+SH100_TABLE6 = dict(k_t1=1.627, k_t2=-1.1e-3, k_f1_Wrpm=12.3e-3)
+D_R = 1.5
+
+
+@pytest.fixture(scope="module")
+def raw():
+    return {stem: load_catalog(CATALOGS / f"{stem}.csv") for stem in COMPLETE_FAMILIES}
+
+
+@pytest.fixture(scope="module")
+def done(raw):
+    return {stem: complete_motors(cat) for stem, cat in raw.items()}
+
+
+# --- every family completes, consistently ---------------------------------------------------
+
+
+@pytest.mark.parametrize("stem", COMPLETE_FAMILIES)
+def test_family_completes_with_finite_values(done, stem):
+    d = done[stem].data
+    for col in NEEDED:
+        assert col in d, col
+        assert np.isfinite(d[col].to_numpy(float)).all(), col
+
+
+@pytest.mark.parametrize("stem", COMPLETE_FAMILIES)
+def test_completed_family_is_physically_consistent(done, stem):
+    d = done[stem].data
+    assert (d["R_ohm"] > 0).all()
+    assert (d["k_t1"] > 0).all() and (d["k_t2"] <= 0).all()  # concave Eq. 6
+    assert (d["k_f1"] >= 0).all() and (d["k_f2"] >= 0).all()
+    # the rated point leaves room for iron losses: P* > d_r R I_n² (Eq. 16 at ω_n)
+    assert (d["P_star_W"] > d["d_r"] * d["R_ohm"] * d["I_n_A"] ** 2).all()
+    # the peak lies on the rising branch of the parabola, below its vertex (Eq. 6-8)
+    assert (d["M_max_Nm"] < torque_vertex(d["k_t1"].to_numpy(), d["k_t2"].to_numpy())).all()
+    assert (d["I_0_A"] > d["I_n_A"]).all() and (d["M_0_Nm"] > d["M_n_Nm"]).all()
+    assert (d["M_max_Nm"] >= d["M_0_Nm"]).all() and (d["I_max_A"] >= d["I_0_A"]).all()
+    assert (d["omega_max_rad_s"] > d["omega_n_rad_s"]).all()
+    assert (d["mass_kg"] > 0).all()
+    # the currents are the law's: I = g⁻¹(M) at the stall and peak points
+    I_0 = current_from_torque(d["M_0_Nm"], d["k_t1"], d["k_t2"])
+    if stem != "siemens_1ft7044_ak7":  # the Siemens has datasheet currents, off its LSQ law
+        assert d["I_0_A"].to_numpy() == pytest.approx(I_0.to_numpy(), rel=1e-9)
+
+
+@pytest.mark.parametrize("stem", [s for s in PAPER_FAMILIES if s != "br_8lsa_3000rpm"])
+def test_limit_curve_passes_through_stall_and_rated_points(done, stem):
+    """Eq. 16-20 with the completed values: M_lim(0) = M_0 and M_lim(ω_n) = M_n."""
+    d = done[stem].data
+    if stem == "elau_sh_selfcooled":  # its given R = 1.81 Ω is not the rule's: see below
+        d = d.drop(index="SH-10030100")
+    args = (d["P_star_W"], d["R_ohm"], d["d_r"], d["k_f1"], d["k_f2"], d["k_t1"], d["k_t2"])
+    assert limit_torque(0 * d["omega_n_rad_s"], *args).to_numpy() == pytest.approx(
+        d["M_0_Nm"].to_numpy(), rel=1e-9
+    )
+    assert limit_torque(d["omega_n_rad_s"], *args).to_numpy() == pytest.approx(
+        d["M_n_Nm"].to_numpy(), rel=1e-9
+    )
+
+
+def test_sh100_rated_point_with_the_true_resistance(done):
+    """SH-10030100 keeps R = 1.81 Ω (Sec. 2.3) with Table 6's footnote-5 k_f1: its limit curve
+    passes 1.6 % above M_n at ω_n (footnote 5 with R = 1.81 would give k_f1 = 13.0e-3 W/rpm,
+    Table 6 prints 12.3e-3: the paper's currents are not g⁻¹(M) of its Table 6 law)."""
+    r = done["elau_sh_selfcooled"].data.loc["SH-10030100"]
+    args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], r["k_t1"], r["k_t2"])
+    assert limit_torque(r["omega_n_rad_s"], *args) / r["M_n_Nm"] == pytest.approx(1.016, abs=0.002)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="br_8lsa takes R (k_m law) and k_f1 (iron-loss law) from independent ELAU power "
+    "laws and M_0 from the stall ratio: the rated point of each 8LSA motor lies off its own "
+    "limit curve, M_lim(ω_n)/M_n from 1.16 (smallest) to 0.88 (largest)",
+)
+def test_br_8lsa_limit_curve_passes_through_the_rated_point(done):
+    d = done["br_8lsa_3000rpm"].data
+    args = (d["P_star_W"], d["R_ohm"], d["d_r"], d["k_f1"], d["k_f2"], d["k_t1"], d["k_t2"])
+    ratio = limit_torque(d["omega_n_rad_s"], *args) / d["M_n_Nm"]
+    assert ratio.to_numpy() == pytest.approx(1.0, abs=0.02)
+
+
+def test_br_8lsa_rated_point_offset_as_measured(done):
+    d = done["br_8lsa_3000rpm"].data
+    args = (d["P_star_W"], d["R_ohm"], d["d_r"], d["k_f1"], d["k_f2"], d["k_t1"], d["k_t2"])
+    ratio = (limit_torque(d["omega_n_rad_s"], *args) / d["M_n_Nm"]).to_numpy()
+    assert ratio.max() == pytest.approx(1.160, abs=0.01)
+    assert ratio.min() == pytest.approx(0.879, abs=0.01)
+
+
+# --- provenance -------------------------------------------------------------------------
+
+# values the paper itself sets for whole families, filled with a paper provenance:
+# d_m = 0 (Sec. 4.1, 4.2), k_f2 = 0 (Sec. 4.1 for Phase U3, Sec. 4.2 for ELAU and B&R)
+PAPER_SETTINGS = {"d_m", "k_f2"}
+
+
+@pytest.mark.parametrize("stem", COMPLETE_FAMILIES)
+def test_filled_values_name_their_rule_given_ones_keep_theirs(raw, done, stem):
+    r, c = raw[stem], done[stem]
+    for col in c.data.columns:
+        for name in c.names:
+            v, p = c.data.at[name, col], c.prov.at[name, col]
+            if not np.isfinite(v):
+                continue
+            given = col in r.data and np.isfinite(r.data.at[name, col])
+            if given:
+                assert p == r.prov.at[name, col], (name, col)
+                assert p.startswith(("paper:", "datasheet")), (name, col, p)
+                assert v == r.data.at[name, col], (name, col)
+            elif col in PAPER_SETTINGS and p.startswith("paper:Sec. 4."):
+                assert v == 0.0, (name, col)
+            else:
+                assert p.startswith(("estimated:", "derived:")), (name, col, p)
+
+
+@pytest.mark.parametrize("stem", PAPER_FAMILIES)
+def test_estimates_name_the_family_rule(done, stem):
+    rule = done[stem].meta["completion"][0]
+    assert rule in RULES
+    est = {p for p in done[stem].prov.to_numpy().ravel() if str(p).startswith("estimated:")}
+    assert any(p.startswith(f"estimated:{rule}(") for p in est)
+    assert "R_ohm" in done[stem].estimated(done[stem].names[0])
+
+
+def test_unknown_rule_is_an_error(raw):
+    cat = raw["phase_u3_2000rpm"].copy()
+    cat.meta["completion"] = ["phase_u4"]
+    with pytest.raises(CatalogError, match="phase_u3"):  # the closest rule is named
+        complete_motors(cat)
+
+
+def test_missing_quantity_without_rule_is_an_error(raw):
+    cat = raw["phase_u3_2000rpm"].copy()
+    cat.meta["completion"] = []
+    with pytest.raises(CatalogError, match="no completion rule provides it"):
+        complete_motors(cat)
+
+
+# --- validation on SH100/30 (Sec. 2.3) -------------------------------------------------------
+
+
+def test_elau_selfcooled_rule_recovers_sh100_resistance(raw):
+    """R from footnote 5 read backwards with Table 6's k_t1, k_t2, k_f1 and the SH100/30
+    stall ratio: 1.71 Ω against the true 1.81 Ω (−5 %)."""
+    cat = raw["elau_sh_selfcooled"].copy()
+    for col in ("R_ohm", "M_0_Nm", "omega_max_rad_s"):
+        cat.data.loc["SH-10030100", col] = np.nan
+        cat.prov.loc["SH-10030100", col] = ""
+    RULES["elau_selfcooled"](cat)
+    r = cat.data.loc["SH-10030100"]
+    assert cat.prov.loc["SH-10030100", "R_ohm"].startswith("estimated:elau_selfcooled(")
+    assert r["M_0_Nm"] == pytest.approx(SH100_SEC23["M_0"], rel=1e-12)  # the ratio is its own
+    assert r["omega_max_rad_s"] == pytest.approx(SH100_SEC23["n_max"] * RPM, rel=1e-12)
+    gap = r["R_ohm"] / SH100_SEC23["R"] - 1
+    assert r["R_ohm"] == pytest.approx(1.713, abs=0.005)
+    assert -0.08 <= gap <= -0.02
+
+
+@pytest.fixture(scope="module")
+def sh100_currents():
+    """I = g⁻¹(M) at the stall, rated and second points with Table 6's law."""
+    k1, k2 = SH100_TABLE6["k_t1"], SH100_TABLE6["k_t2"]
+    return {
+        key: float(current_from_torque(SH100_SEC23[key], k1, k2)) for key in ("M_0", "M_n", "M_2")
+    }
+
+
+def test_sh100_sec23_p_star(sh100_currents):
+    """Eq. 17 with R = 1.81 Ω and I_0 = g⁻¹(10 N m) = 6.17 A: P* = 103.4 W, −8.2 % from the
+    printed 112.6 W, which needs I_0 = 6.44 A (M_0/I_0 = 1.553 N m/A): the paper used the
+    datasheet current, not g⁻¹ of its Table 6 fit."""
+    P = float(p_star(SH100_SEC23["R"], sh100_currents["M_0"], D_R))
+    assert sh100_currents["M_0"] == pytest.approx(6.172, abs=0.001)
+    assert P == pytest.approx(103.43, abs=0.05)
+    assert P / SH100_SEC23["P_star"] - 1 == pytest.approx(-0.0815, abs=0.003)
+
+
+def test_sh100_sec23_iron_loss_coefficients(sh100_currents):
+    """Eq. 18 through (I_n, 3000 rpm) and (I_2 = g⁻¹(9 N m), 2000 rpm): k_f1 = 3.59e-3 W/rpm
+    (printed 4.3e-3, −17 %), k_f2 = 3.14e-6 W/rpm² (printed 3.44e-6, −9 %)."""
+    s = SH100_SEC23
+    P = p_star(s["R"], sh100_currents["M_0"], D_R)
+    I = [sh100_currents["M_n"], sh100_currents["M_2"]]
+    k1, k2 = fit_iron_loss(P, s["R"], D_R, I, [s["n_n"] * RPM, s["n_2"] * RPM])
+    k1_Wrpm, k2_Wrpm2 = float(k1) * RPM, float(k2) * RPM**2
+    assert k1_Wrpm == pytest.approx(3.588e-3, rel=2e-3)
+    assert k2_Wrpm2 == pytest.approx(3.137e-6, rel=2e-3)
+    assert k1_Wrpm / s["k_f1_Wrpm"] - 1 == pytest.approx(-0.166, abs=0.005)
+    assert k2_Wrpm2 / s["k_f2_Wrpm2"] - 1 == pytest.approx(-0.088, abs=0.005)
+
+
+def test_derive_applies_eq18_where_a_second_point_is_given(raw, sh100_currents):
+    """``derive`` on SH100/30 without Table 6's iron losses: Eq. 17 + Eq. 18 with (M_2, n_2)."""
+    cat = raw["elau_sh_selfcooled"].copy()
+    cat.data = cat.data.loc[["SH-10030100"]]
+    cat.prov = cat.prov.loc[["SH-10030100"]]
+    for col in ("k_f1", "k_f2"):
+        cat.data[col] = np.nan
+        cat.prov[col] = ""
+    derive(cat)
+    r, p = cat.data.iloc[0], cat.prov.iloc[0]
+    assert p["P_star_W"] == "derived:Eq.17" and p["k_f1"] == p["k_f2"] == "derived:Eq.18"
+    assert r["P_star_W"] == pytest.approx(103.43, abs=0.05)
+    assert r["k_f1"] * RPM == pytest.approx(3.588e-3, rel=2e-3)
+    assert r["k_f2"] * RPM**2 == pytest.approx(3.137e-6, rel=2e-3)
+    # the limit curve then passes through all three points (Eq. 19-20)
+    args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], r["k_t1"], r["k_t2"])
+    for M, n in ((10.0, 0.0), (7.9, 3000.0), (9.0, 2000.0)):
+        assert float(limit_torque(n * RPM, *args)) == pytest.approx(M, rel=1e-9)
+
+
+def test_table6_torque_current_law_round_trip(done):
+    """Eq. 7 least squares on points of the Table 6 laws gives k_t1, k_t2 back."""
+    d = done["elau_sh_selfcooled"].data
+    k1, k2 = d["k_t1"].to_numpy(), d["k_t2"].to_numpy()
+    I = np.stack([d["I_0_A"], d["I_n_A"], d["I_max_A"]], -1)
+    M = torque_from_current(I, k1[:, None], k2[:, None])
+    f1, f2 = fit_torque_current(I, M)
+    assert f1 == pytest.approx(k1, rel=1e-9)
+    assert f2 == pytest.approx(k2, rel=1e-7, abs=1e-12)
+
+
+def test_derive_uses_eq7_where_currents_are_given(done):
+    cat = done["elau_sh_selfcooled"].copy()
+    table6 = cat.data[["k_t1", "k_t2"]].copy()
+    for col in ("k_t1", "k_t2"):
+        cat.data[col] = np.nan
+        cat.prov[col] = ""
+    derive(cat)
+    assert set(cat.prov["k_t1"]) == {"derived:Eq.7"} == set(cat.prov["k_t2"])
+    assert cat.data["k_t1"].to_numpy() == pytest.approx(table6["k_t1"].to_numpy(), rel=1e-9)
+    assert cat.data["k_t2"].to_numpy() == pytest.approx(table6["k_t2"].to_numpy(), rel=1e-6)
+
+
+# --- validation on the Siemens 1FT7044-AK7 (the one complete datasheet) ------------------------
+
+
+def test_siemens_footnote5_iron_loss(done):
+    """Footnote 5 with the datasheet currents: k_f1 = d_r R (I_0² − I_n²)/ω_n = 0.0764 W s/rad
+    (docs/datasheet_families.md, section D)."""
+    c = done["siemens_1ft7044_ak7"]
+    r = c.data.iloc[0]
+    assert c.prov.iloc[0]["k_f1"] == "derived:footnote 5"
+    assert r["k_f1"] == pytest.approx(3 * 0.61 * (5.7**2 - 2.5**2) / (6000 * RPM), rel=1e-9)
+    assert r["k_f1"] == pytest.approx(0.0764, abs=1e-4) and r["k_f2"] == 0.0
+    assert r["k_t1"] == pytest.approx(0.8833, abs=1e-4)
+    assert r["k_t2"] == pytest.approx(-3.886e-3, abs=1e-6)
+
+
+# --- the other rules -----------------------------------------------------------------------
+
+
+def test_elau_forced_takes_the_self_cooled_winding(done):
+    sc, fc = done["elau_sh_selfcooled"].data, done["elau_sh_forced"].data
+    twin = sc.loc[fc.index]
+    for col in ("k_t1", "k_t2", "R_ohm", "k_f1", "k_f2"):
+        assert fc[col].to_numpy() == pytest.approx(twin[col].to_numpy(), rel=1e-12), col
+    assert fc.loc["SH-10030100", "R_ohm"] == 1.81  # the one known R carries over
+    # forced ventilation dissipates more: higher P* and stall torque than the self-cooled twin
+    assert (fc["P_star_W"] > twin["P_star_W"]).all()
+    assert (fc["M_0_Nm"] > twin["M_0_Nm"]).all()
+
+
+def test_phase_u3_windings_copper_loss_at_equal_torque(done):
+    """phase_u3: R = k_T²/(d_r k_m²) with k_m = c1 M_n^c2 of the ELAU forced family, taken at
+    each winding's own M_n. So R_3000/R_2000 = (k_T3000/k_T2000)² (k_m,2000/k_m,3000)², and
+    the copper loss at equal torque, M²/k_m², differs between the windings of one frame by
+    (M_n,2000/M_n,3000)^(2 c2): +2 … +15 %, not 0 as the module docstring says (the two
+    windings of a frame have different rated torques in Table 4)."""
+    a, b = done["phase_u3_2000rpm"].data, done["phase_u3_3000rpm"].data
+    assert list(a.index) == list(b.index)  # same frames
+    c1, c2 = km_law(done["elau_sh_forced"])
+    assert c1 == pytest.approx(0.3159, abs=1e-3) and c2 == pytest.approx(0.4116, abs=1e-3)
+    km_a = c1 * a["M_n_Nm"] ** c2
+    km_b = c1 * b["M_n_Nm"] ** c2
+    assert (b["R_ohm"] / a["R_ohm"]).to_numpy() == pytest.approx(
+        ((b["k_T_NmA"] / a["k_T_NmA"]) ** 2 * (km_a / km_b) ** 2).to_numpy(), rel=1e-9
+    )
+    M = 30.0  # same torque on both windings
+    cu_a = a["d_r"] * a["R_ohm"] * (M / a["k_t1"]) ** 2
+    cu_b = b["d_r"] * b["R_ohm"] * (M / b["k_t1"]) ** 2
+    ratio = (cu_b / cu_a).to_numpy()
+    assert ratio == pytest.approx(((a["M_n_Nm"] / b["M_n_Nm"]) ** (2 * c2)).to_numpy(), rel=1e-9)
+    assert ratio.min() == pytest.approx(1.017, abs=0.002)
+    assert ratio.max() == pytest.approx(1.152, abs=0.002)  # U313F30: 380 vs 320 N m
+
+
+def test_phase_u3_linear_law_and_rated_current(done):
+    d = done["phase_u3_2000rpm"].data
+    assert (d["k_t2"] == 0).all() and (d["k_t1"] == d["k_T_NmA"]).all()
+    assert d["I_n_A"].to_numpy() == pytest.approx((d["M_n_Nm"] / d["k_T_NmA"]).to_numpy())
+    assert d.loc["U307F30", "R_ohm"] == pytest.approx(2.207, abs=0.002)

@@ -1,0 +1,172 @@
+"""PMSM model (mdsel/model/motor.py): Eq. 6-11 and 16-20."""
+
+import numpy as np
+import pytest
+
+from mdsel.model.motor import (
+    copper_loss,
+    current_from_torque,
+    fit_iron_loss,
+    fit_torque_current,
+    iron_loss,
+    limit_current,
+    limit_radicand,
+    limit_torque,
+    p_star,
+    torque_from_current,
+    torque_vertex,
+)
+from mdsel.units import RPM
+
+# ELAU SH100/30: Table 6 law, Sec. 2.3 points and resistance
+K_T1, K_T2 = 1.627, -1.1e-3
+R, D_R = 1.81, 1.5
+M_0, M_N, M_2 = 10.0, 7.9, 9.0
+W_N, W_2 = 3000 * RPM, 2000 * RPM
+
+
+def eq8_as_printed(M, k_t1, k_t2):
+    """Eq. 8 exactly as printed: −k_t1/(2 k_t2) + √(k_t1² + 4 k_t2 |M|)/(2 k_t2)."""
+    a = np.abs(M)
+    return -k_t1 / (2 * k_t2) + np.sqrt(k_t1**2 + 4 * k_t2 * a) / (2 * k_t2)
+
+
+# --- Eq. 6-8 ---------------------------------------------------------------------------------
+
+
+def test_eq6_eq8_round_trip():
+    I = np.linspace(0.0, 0.99 * K_T1 / (-2 * K_T2), 201)  # rising branch, up to the vertex
+    M = torque_from_current(I, K_T1, K_T2)
+    assert current_from_torque(M, K_T1, K_T2) == pytest.approx(I, rel=1e-10, abs=1e-12)
+    assert current_from_torque(-M, K_T1, K_T2) == pytest.approx(I, rel=1e-10, abs=1e-12)  # |M|
+
+
+def test_rationalised_eq8_equals_the_printed_form():
+    M = np.linspace(-600.0, 600.0, 121)  # |M| up to 0.99 of the vertex (601.6 N m)
+    assert current_from_torque(M, K_T1, K_T2) == pytest.approx(
+        eq8_as_printed(M, K_T1, K_T2), rel=1e-9, abs=1e-12
+    )
+
+
+def test_eq8_linear_law_and_tiny_k_t2():
+    M = np.array([0.0, 1.0, 50.0])
+    assert current_from_torque(M, 2.0, 0.0) == pytest.approx(M / 2.0)  # k_t2 = 0: |M|/k_t1
+    # the printed form loses digits as k_t2 -> 0; the rationalised one tends to |M|/k_t1
+    assert current_from_torque(M, 2.0, -1e-13) == pytest.approx(M / 2.0, rel=1e-9)
+
+
+def test_vertex_and_nan_beyond_it():
+    vertex = torque_vertex(K_T1, K_T2)
+    assert vertex == pytest.approx(K_T1**2 / (-4 * K_T2))
+    assert float(torque_from_current(K_T1 / (-2 * K_T2), K_T1, K_T2)) == pytest.approx(vertex)
+    assert float(current_from_torque(vertex, K_T1, K_T2)) == pytest.approx(K_T1 / (-2 * K_T2))
+    beyond = current_from_torque(np.array([1.001 * vertex, -2 * vertex]), K_T1, K_T2)
+    assert np.isnan(beyond).all()  # no current gives that torque
+    assert torque_vertex(1.0, 0.0) == np.inf
+
+
+def test_eq7_least_squares_recovers_coefficients():
+    rng = np.random.default_rng(7)
+    k1 = rng.uniform(0.5, 3.0, 50)
+    k2 = -rng.uniform(0.0, 0.02, 50)
+    I = np.sort(rng.uniform(0.5, 10.0, (50, 3)), axis=1)  # (I_n, I_0, I_max)-like points
+    M = torque_from_current(I, k1[:, None], k2[:, None])
+    f1, f2 = fit_torque_current(I, M)
+    assert f1 == pytest.approx(k1, rel=1e-9)
+    assert f2 == pytest.approx(k2, rel=1e-6, abs=1e-12)
+
+
+def test_eq7_least_squares_is_the_overdetermined_optimum():
+    I = np.array([4.87, 6.17, 14.7])
+    M = np.array([7.9, 10.0, 23.0])  # not on one parabola through the origin
+    k1, k2 = fit_torque_current(I, M)
+    A = np.stack([I, I**2], -1)
+    expected, *_ = np.linalg.lstsq(A, M, rcond=None)
+    assert [float(k1), float(k2)] == pytest.approx(list(expected), rel=1e-10)
+
+
+def test_eq7_ignores_missing_points_and_falls_back_to_the_ratio():
+    k1, k2 = fit_torque_current([2.0, np.nan, 6.0], [3.0, np.nan, 8.0])
+    assert float(k1) * 2 + float(k2) * 4 == pytest.approx(3.0)  # exact through two points
+    k1, k2 = fit_torque_current([2.0, np.nan, np.nan], [3.0, np.nan, np.nan])
+    assert (float(k1), float(k2)) == (1.5, 0.0)  # one point: linear law
+
+
+# --- Eq. 9-11 --------------------------------------------------------------------------------
+
+
+def test_loss_terms():
+    assert copper_loss(np.array([-2.0, 2.0]), R, D_R) == pytest.approx([1.5 * R * 4] * 2)
+    assert iron_loss(np.array([-100.0, 100.0]), 0.1, 1e-4) == pytest.approx([11.0, 11.0])
+
+
+# --- Eq. 16-20 on SH100/30 (Sec. 2.3) -------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def sh100():
+    I_0, I_n, I_2 = (float(current_from_torque(M, K_T1, K_T2)) for M in (M_0, M_N, M_2))
+    P = float(p_star(R, I_0, D_R))  # Eq. 17
+    k_f1, k_f2 = (float(x) for x in fit_iron_loss(P, R, D_R, [I_n, I_2], [W_N, W_2]))  # Eq. 18
+    return dict(I_0=I_0, I_n=I_n, I_2=I_2, P=P, k_f1=k_f1, k_f2=k_f2)
+
+
+def test_eq17_p_star(sh100):
+    assert sh100["P"] == pytest.approx(1.5 * 1.81 * sh100["I_0"] ** 2)
+    assert sh100["P"] == pytest.approx(103.43, abs=0.05)  # paper: 112.6 W (test_completion)
+
+
+def test_eq18_solves_eq16_at_both_points(sh100):
+    s = sh100
+    for I, w in ((s["I_n"], W_N), (s["I_2"], W_2)):
+        assert D_R * R * I**2 + iron_loss(w, s["k_f1"], s["k_f2"]) == pytest.approx(s["P"])
+    assert s["k_f1"] * RPM == pytest.approx(3.588e-3, rel=2e-3)  # paper: 4.3e-3 W/rpm
+    assert s["k_f2"] * RPM**2 == pytest.approx(3.137e-6, rel=2e-3)  # paper: 3.44e-6 W/rpm²
+
+
+def test_eq18_footnote5_linear(sh100):
+    s = sh100
+    k1, k2 = fit_iron_loss(s["P"], R, D_R, [s["I_n"]], [W_N])
+    assert float(k2) == 0.0
+    assert float(k1) == pytest.approx(D_R * R * (s["I_0"] ** 2 - s["I_n"] ** 2) / W_N)  # fn. 5
+    k1q, k2q = fit_iron_loss(s["P"], R, D_R, [s["I_n"], s["I_2"]], [W_N, W_2], quadratic=False)
+    assert float(k2q) == 0.0 and float(k1q) > 0
+
+
+def test_eq19_eq20_limit_curve_through_the_three_points(sh100):
+    s = sh100
+    args = (s["P"], R, D_R, s["k_f1"], s["k_f2"])
+    w = np.array([0.0, W_2, W_N])
+    assert limit_current(w, *args) == pytest.approx([s["I_0"], s["I_2"], s["I_n"]], rel=1e-9)
+    assert limit_torque(w, *args, K_T1, K_T2) == pytest.approx([M_0, M_2, M_N], rel=1e-9)
+    # monotonically falling with speed
+    curve = limit_torque(np.linspace(0, W_N, 50), *args, K_T1, K_T2)
+    assert np.all(np.diff(curve) < 0)
+
+
+def test_limit_torque_zero_where_radicand_negative(sh100):
+    """With the Sec. 2.3 quadratic iron loss, iron losses alone reach P* near 5200 rpm:
+    beyond, Eq. 19's radicand is negative and no continuous torque remains (M_lim = 0)."""
+    s = sh100
+    args = (s["P"], R, D_R, s["k_f1"], s["k_f2"])
+    w = np.array([5000.0, 6000.0, 8000.0]) * RPM  # n_max = 6000 rpm
+    rad = limit_radicand(w, *args)
+    assert rad[0] > 0 and (rad[1:] < 0).all()
+    assert (limit_current(w[1:], *args) == 0).all()
+    assert (limit_torque(w[1:], *args, K_T1, K_T2) == 0).all()
+    assert limit_torque(w[:1], *args, K_T1, K_T2)[0] > 0
+
+
+def test_limit_torque_capped_at_the_vertex():
+    # a huge P*: I_lim beyond the vertex current; M_lim stops at the vertex torque
+    M = limit_torque(0.0, 1e6, 1.0, 1.5, 0.0, 0.0, K_T1, K_T2)
+    assert float(M) == pytest.approx(torque_vertex(K_T1, K_T2))
+
+
+def test_model_broadcasts_over_rows_and_samples():
+    k1 = np.array([[1.0], [2.0]])  # two catalog rows
+    k2 = np.array([[-0.01], [0.0]])
+    M = np.array([0.0, 5.0, 10.0])  # three samples
+    I = current_from_torque(M, k1, k2)
+    assert I.shape == (2, 3)
+    assert torque_from_current(I, k1, k2) == pytest.approx(np.broadcast_to(M, (2, 3)))
