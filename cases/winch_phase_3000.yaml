@@ -4,9 +4,9 @@ description: >
   Motion rebuilt exactly (trapezoidal speed laws at 1 m/s2; drop 20 m in air at 1.5 m/s,
   224 m under water at 3.9 m/s; lift at 4.5 m/s, 1.5 m/s in air; no dwell): t_c = 141.32 s.
   Drag opposes the motion (Eq. 30 prints it without a sign; docs/validation.md). Energies
-  are counted without regeneration (a battery-fed helicopter winch dumps braking energy in
-  a resistor): this reading is the one the paper's pair-to-pair differences support
-  (docs/validation.md). Phase U3 data completed by the rule phase_u3.
+  are net (Eq. 27, regenerated energy counted): without regeneration every pair needs at
+  least the lifting energy through the reducer, 625.0/0.96 = 651 kJ, above the paper's
+  648.19 kJ optimum, so the paper must count it (docs/validation.md). Phase U3 data completed by the rule phase_u3.
 catalogs:
   motors: ../catalogs/phase_u3_3000rpm.csv
   reducers: ../catalogs/lenze_gfl06.csv
@@ -14,7 +14,7 @@ catalogs:
   direct_drive: false
 bus:
   f_s_Hz: 5000
-  regeneration: none
+  regeneration: net
 objective: energy
 thermal: rms_torque
 optimizer:

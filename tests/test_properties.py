@@ -219,7 +219,10 @@ def families(draw):
     cols = {
         "J_m_kgm2": draw(st.lists(st.floats(1e-6, 1e-1), min_size=n, max_size=n)),
         "R_ohm": draw(st.lists(st.floats(1e-2, 50.0), min_size=n, max_size=n)),
-        "k_t2": draw(st.lists(st.floats(-1.0, 0.0, allow_subnormal=False), min_size=n, max_size=n)),
+        # (no values near 1e-308: scipy's pchip overflows on slopes between such numbers)
+        "k_t2": draw(
+            st.lists(st.one_of(st.just(0.0), st.floats(-1.0, -1e-9)), min_size=n, max_size=n)
+        ),
         "mass_kg": draw(st.lists(st.floats(0.1, 100.0), min_size=n, max_size=n)),
     }
     return size, pd.DataFrame(cols, index=[f"C{i}" for i in range(n)])
@@ -286,9 +289,25 @@ SCALARS = st.one_of(
     st.integers(-(10**6), 10**6),
     st.floats(allow_nan=True, allow_infinity=True),
     st.text(max_size=12),
-    st.sampled_from(["net", "energy", "motion", "winch", "csv", "linkage", "rise", "dwell",
-                     "2024-13-45", "1e309", "~", "\x00", "../catalogs", "cycloidal"]),
-)  # fmt: skip
+    st.sampled_from(
+        [
+            "net",
+            "energy",
+            "motion",
+            "winch",
+            "csv",
+            "linkage",
+            "rise",
+            "dwell",
+            "2024-13-45",
+            "1e309",
+            "~",
+            "\x00",
+            "../catalogs",
+            "cycloidal",
+        ]
+    ),
+)
 VALUES = st.recursive(
     SCALARS,
     lambda inner: st.one_of(
@@ -331,8 +350,20 @@ def test_fuzz_sidecar_random_bytes(fuzz_dir, data):
     expect_input_error_only(check_catalog, fuzz_dir / "s.csv")
 
 
-SIDE_KEYS = ["kind", "family", "manufacturer", "cooling", "motor_type", "supply_voltage_V",
-             "switching_frequency_Hz", "provenance", "completion", "sorted", "kid", "famliy"]  # fmt: skip
+SIDE_KEYS = [
+    "kind",
+    "family",
+    "manufacturer",
+    "cooling",
+    "motor_type",
+    "supply_voltage_V",
+    "switching_frequency_Hz",
+    "provenance",
+    "completion",
+    "sorted",
+    "kid",
+    "famliy",
+]
 
 
 @FUZZ
@@ -349,19 +380,75 @@ def test_fuzz_sidecar_random_mapping(fuzz_dir, meta, kind):
 
 
 CAT_COLUMNS = [
-    "name", "index", "M_n_Nm", "n_n_rpm", "omega_n_rad_s", "J_m_kgcm2", "J_m_kgm2", "mass_kg",
-    "M_0_Nm", "I_0_A", "M_max_Nm", "I_max_A", "I_n_A", "n_max_rpm", "k_t1_NmA", "k_t2_NmA2",
-    "k_T_NmA", "R_ohm", "k_f1_Wrpm", "k_f2_Wrpm2", "P_star_W", "M_2_Nm", "n_2_rpm", "d_r",
-    "beta", "J_r_kgcm2", "eta_r", "eta_dir", "eta_inv", "k_i0_W", "k_i1_WA", "k_i2_WA2",
-    "M_out_max_Nm", "n_in_max_rpm", "R_ohm.prov", "J_m", "R_ohms", "M_n_rpm", "x_Nm", "",
-]  # fmt: skip
+    "name",
+    "index",
+    "M_n_Nm",
+    "n_n_rpm",
+    "omega_n_rad_s",
+    "J_m_kgcm2",
+    "J_m_kgm2",
+    "mass_kg",
+    "M_0_Nm",
+    "I_0_A",
+    "M_max_Nm",
+    "I_max_A",
+    "I_n_A",
+    "n_max_rpm",
+    "k_t1_NmA",
+    "k_t2_NmA2",
+    "k_T_NmA",
+    "R_ohm",
+    "k_f1_Wrpm",
+    "k_f2_Wrpm2",
+    "P_star_W",
+    "M_2_Nm",
+    "n_2_rpm",
+    "d_r",
+    "beta",
+    "J_r_kgcm2",
+    "eta_r",
+    "eta_dir",
+    "eta_inv",
+    "k_i0_W",
+    "k_i1_WA",
+    "k_i2_WA2",
+    "M_out_max_Nm",
+    "n_in_max_rpm",
+    "R_ohm.prov",
+    "J_m",
+    "R_ohms",
+    "M_n_rpm",
+    "x_Nm",
+    "",
+]
 CELLS = st.one_of(
-    st.sampled_from(["", "0", "1", "-1", "2.5", "1e308", "1e-308", "nan", "inf", "-inf", "abc",
-                     '"1,5"', "#", " ", "datasheet", "paper:Table 4", "-0", "1e-320", "M1"]),
+    st.sampled_from(
+        [
+            "",
+            "0",
+            "1",
+            "-1",
+            "2.5",
+            "1e308",
+            "1e-308",
+            "nan",
+            "inf",
+            "-inf",
+            "abc",
+            '"1,5"',
+            "#",
+            " ",
+            "datasheet",
+            "paper:Table 4",
+            "-0",
+            "1e-320",
+            "M1",
+        ]
+    ),
     st.floats(-1e6, 1e6).map(repr),
     st.floats(1e-9, 1e4).map(repr),
     st.text(alphabet=string.printable, max_size=6),
-)  # fmt: skip
+)
 
 
 @FUZZ
@@ -385,9 +472,12 @@ def test_fuzz_catalog_random_table(fuzz_dir, columns, n_rows, data, kind, comple
 
 
 @FUZZ
-@given(columns=st.lists(st.sampled_from(["name", *CAT_COLUMNS[2:20]]), min_size=3, max_size=10,
-                        unique=True),
-       data=st.data())  # fmt: skip
+@given(
+    columns=st.lists(
+        st.sampled_from(["name", *CAT_COLUMNS[2:20]]), min_size=3, max_size=10, unique=True
+    ),
+    data=st.data(),
+)
 def test_fuzz_motor_catalog_random_numbers(fuzz_dir, columns, data):
     """Well-formed motor tables with random positive numbers: the completion (Eq. 6-19)
     must reject inconsistent data with a CatalogError, never a warning or a crash."""
@@ -395,9 +485,7 @@ def test_fuzz_motor_catalog_random_numbers(fuzz_dir, columns, data):
     n = data.draw(st.integers(1, 4), label="rows")
     rows = [",".join(columns)]
     for i in range(n):
-        cells = [f"m{i}"] + [
-            repr(data.draw(st.floats(1e-6, 1e6), label=c)) for c in columns[1:]
-        ]
+        cells = [f"m{i}"] + [repr(data.draw(st.floats(1e-6, 1e6), label=c)) for c in columns[1:]]
         rows.append(",".join(cells))
     (fuzz_dir / "n.csv").write_text("\n".join(rows) + "\n")
     (fuzz_dir / "n.yaml").write_text("kind: motor\nsorted: false\n")
@@ -406,7 +494,11 @@ def test_fuzz_motor_catalog_random_numbers(fuzz_dir, columns, data):
 
 BASE_CASE = {
     "name": "fuzz",
-    "catalogs": {"motors": str(GOOD_MOTORS), "reducers": str(REDUCERS), "inverters": str(INVERTERS)},
+    "catalogs": {
+        "motors": str(GOOD_MOTORS),
+        "reducers": str(REDUCERS),
+        "inverters": str(INVERTERS),
+    },
     "bus": {"f_s_Hz": 5000, "regeneration": "none", "V_DC_V": 560},
     "objective": "energy",
     "thermal": "rms_torque",
@@ -475,9 +567,28 @@ def test_fuzz_case_mutations(fuzz_dir, data):
 
 
 @FUZZ
-@given(raw=st.one_of(VALUES, st.dictionaries(st.sampled_from(
-    ["name", "catalogs", "bus", "objective", "thermal", "axes", "axes_from", "optimizer", "x"]),
-    VALUES, max_size=5)))  # fmt: skip
+@given(
+    raw=st.one_of(
+        VALUES,
+        st.dictionaries(
+            st.sampled_from(
+                [
+                    "name",
+                    "catalogs",
+                    "bus",
+                    "objective",
+                    "thermal",
+                    "axes",
+                    "axes_from",
+                    "optimizer",
+                    "x",
+                ]
+            ),
+            VALUES,
+            max_size=5,
+        ),
+    )
+)
 def test_fuzz_case_random_mapping(fuzz_dir, raw):
     (fuzz_dir / "r.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True), encoding="utf-8")
     expect_input_error_only(load_case, fuzz_dir / "r.yaml")
@@ -491,10 +602,29 @@ def test_fuzz_case_random_bytes(fuzz_dir, data):
 
 
 LOAD_KEYS = sorted(
-    {*builders.WINCH_KEYS, "dt_s", "drag", "segments", "chain", "C_p", "motion_at", "J_kgm2",
-     "eta", "eta_dir", "eta_inv", "C_ext_Nm", "path", "periodic", "periodic_tol", "t_c_s",
-     "motion", "J_harmonics", "samples", "source"}
-)  # fmt: skip
+    {
+        *builders.WINCH_KEYS,
+        "dt_s",
+        "drag",
+        "segments",
+        "chain",
+        "C_p",
+        "motion_at",
+        "J_kgm2",
+        "eta",
+        "eta_dir",
+        "eta_inv",
+        "C_ext_Nm",
+        "path",
+        "periodic",
+        "periodic_tol",
+        "t_c_s",
+        "motion",
+        "J_harmonics",
+        "samples",
+        "source",
+    }
+)
 
 
 @FUZZ

@@ -102,7 +102,7 @@ def attach_inverters(motors: Catalog, inverters: Catalog) -> tuple[pd.DataFrame,
     d["m_inv_kg"] = row["mass_kg"].to_numpy()
     p["m_inv_kg"] = complete_inverters(inverters).prov["mass_kg"].iloc[idx].to_numpy()
     p["inverter"] = "derived:Sec. 3.1"
-    p["I_inv_max_A"] = p["k_i0"]
+    p["I_inv_max_A"] = inverters.prov["I_max_A"].iloc[idx].to_numpy()
     # usable peak: the motor's, or what the largest inverter can feed (Eq. 6)
     M_inv = torque_from_current(d["I_inv_max_A"], d["k_t1"], d["k_t2"])
     d["M_max_eff_Nm"] = np.where(capped, np.minimum(d["M_max_Nm"], M_inv), d["M_max_Nm"])

@@ -279,7 +279,7 @@ def _dominated_columns(e_col: np.ndarray, cost: np.ndarray, block: int = 512,
       dropped column has a kept dominator (transitivity), and of columns that are exact
       copies exactly one is kept.
     """
-    n_axes, n_col = e_col.shape
+    n_col = e_col.shape[1]
     finite = np.isfinite(e_col)
     n_feas = finite.sum(axis=0)
     e_sum = np.where(finite, e_col, 0.0).sum(axis=0)
@@ -595,28 +595,19 @@ def _local_search(st: _Structure, Dp: np.ndarray, caps: dict, start: np.ndarray,
         total = int(open_g.sum())
         best_val, best_move = cur * (1 - 1e-12), None
         removals = [None, *np.flatnonzero(open_g).tolist()]
-        if st.exclusive and total:
-            # best and second best open column per row: removing g falls back to the second
-            cols = np.flatnonzero(open_g)
-            sub = Dp[:, col_of_group[cols]] if (col_of_group[cols] >= 0).all() else None
-        else:
-            sub = None
-        M_full = gain_matrix(open_g) if st.exclusive else None
+        M_full = gain_matrix(open_g) if st.exclusive else None  # base-independent there
         for g in removals:
             og = open_g.copy()
-            if g is not None:
-                og[g] = False
             kcg = kc.copy()
             if g is not None:
+                og[g] = False
                 kcg[kinds[g]] -= 1
-            add_ok = np.array([_caps_ok(kcg + np.eye(2, dtype=int)[kinds[h]], total
-                                        - (g is not None) + 1, caps) for h in range(2)])
+            n_after = total - (g is not None) + 1
+            add_ok = np.array([_caps_ok(kcg + np.eye(2, dtype=int)[k], n_after, caps)
+                               for k in (MOTOR, REDUCER)])
             if not add_ok.any():
                 continue
-            if sub is not None and g is not None:
-                base = row_costs(og)
-            else:
-                base = row_costs(og)
+            base = row_costs(og)
             M = M_full if M_full is not None else gain_matrix(og)
             vals = np.minimum(base[:, None], M).sum(axis=0)
             vals[og] = np.inf
@@ -635,106 +626,174 @@ def _local_search(st: _Structure, Dp: np.ndarray, caps: dict, start: np.ndarray,
     return open_g
 
 
-def _unit_cap(st: _Structure, caps: dict, n_rows: int) -> int:
-    """Most columns a part set within the caps can enable (and at most one per row): the cap
-    of the units relaxation used for the Lagrangian bound."""
-    if st.exclusive:
-        k = caps.get("total")
-        k = st.n_groups if k is None else k
-        return int(min(k, n_rows))
-    n_m = int((st.group_kind == MOTOR).sum())
-    n_r = int((st.group_kind == REDUCER).sum())
-    tot = caps.get("total")
-    best = 0
-    for m in range(0, n_m + 1):
-        if caps.get(MOTOR) is not None and m > caps[MOTOR]:
+def _greedy(values: np.ndarray, kinds: np.ndarray, caps: dict, total_less=0, kind_less=None):
+    """Parts to open in the relaxed problem: the most negative values within the caps (a cap
+    on the total and per kind is a laminar matroid, for which greedy is optimal).
+    ``total_less``/``kind_less`` tighten the caps by one (room for a forced part)."""
+    cand = np.flatnonzero(values < 0)
+    cand = cand[np.argsort(values[cand], kind="stable")]
+    T = caps.get("total")
+    T = None if T is None else T - total_less
+    kc = {k: caps.get(k) for k in (MOTOR, REDUCER)}
+    if kind_less is not None and kc[kind_less] is not None:
+        kc[kind_less] -= 1
+    if (T is not None and T < 0) or any(v is not None and v < 0 for v in kc.values()):
+        return None  # no room for the forced part
+    if kc[MOTOR] is None and kc[REDUCER] is None:
+        return cand if T is None else cand[:T]
+    out, used = [], {MOTOR: 0, REDUCER: 0}
+    for g in cand:
+        if T is not None and len(out) >= T:
             break
-        r_max = n_r if tot is None else min(n_r, tot - m)
-        if caps.get(REDUCER) is not None:
-            r_max = min(r_max, caps[REDUCER])
-        if r_max < 0:
-            break
-        best = max(best, m * (r_max + 1))
-        if tot is None and caps.get(MOTOR) is None:
-            best = n_m * (r_max + 1)
-            break
-    return int(min(best, n_rows))
+        k = int(kinds[g])
+        if kc[k] is None or used[k] < kc[k]:
+            out.append(g)
+            used[k] += 1
+    return np.asarray(out, dtype=np.int64)
 
 
-def _relaxed(D, counted, K, lam):
-    """Lagrangian relaxation of the assignment rows at multipliers ``lam``.
+class _Lagrangian:
+    """Lagrangian relaxation of the energy stage: bounds, and exact fixing against a UB.
 
-    L(λ) = Σ_a λ_a + Σ_{c open} ρ_c,  ρ_c = Σ_a min(0, D[a, c] − λ_a),
-    with the K counted columns of most negative ρ open (and every part-free one with ρ < 0).
-    L(λ) <= the optimum of the units relaxation with cap K (weak duality), which is <= the
-    optimum of the problem itself whenever any solution uses at most K counted columns.
+    Relaxed: the assignment rows ``Σ_{p∈a} x_p = 1`` (multipliers λ_a, free) and the linking
+    of the second parts ``Σ_{p∈a, p2(p)=r} x_p <= y_r`` (σ_ar >= 0). Kept: per axis and first
+    part g, ``Σ_{p∈a, p1(p)=g} x_p <= y_g`` (columns needing no first part share one
+    always-open pseudo part, which is valid: at most one pair per axis), the caps, y binary.
+    The subproblem separates by part::
+
+        L(λ, σ) = Σ_a λ_a + V_free + min_{S within the caps} Σ_{g ∈ S} V_g
+        V_g = Σ_a min(0, min_{c: p1(c)=g} D[a, c] − λ_a + σ_{a, p2(c)})   (first parts)
+        V_r = −Σ_a σ_ar                                                   (second parts)
+
+    Weak duality: L(λ, σ) <= the optimum for every λ and σ >= 0 (the subproblem has the
+    integrality property, so max L is the LP bound of the model). Forcing part g open gives
+    the bound ``L_g`` (the best selection that contains g); forcing pair (a, c) open also
+    forces its parts and replaces the axis's term, adding ``R_ac − min(0, V_{a, p1(c)})``.
+    A pair whose forced bound exceeds UB (the value of a known solution) is in no solution of
+    value <= UB, hence in no optimal solution: it is removed. Rounds repeat on the reduced
+    matrix; every solution of value <= UB survives each round, so the optimum is kept.
     """
-    R = D - lam[:, None]
-    rho = np.minimum(R, 0.0).sum(axis=0)
-    ci = np.flatnonzero(counted)
-    fi = np.flatnonzero(~counted)
-    if len(ci) > K:
-        part = ci[np.argpartition(rho[ci], K - 1)[:K]] if K > 0 else ci[:0]
-        thr = min(0.0, float(rho[part].max())) if K > 0 else 0.0
-    else:
-        part, thr = ci, 0.0
-    chosen = np.r_[part[rho[part] < 0], fi[rho[fi] < 0]].astype(np.int64)
-    L = float(lam.sum() + rho[chosen].sum())
-    return L, R, rho, chosen, part, thr
 
+    def __init__(self, D, p1, p2, kinds, caps):
+        self.n = D.shape[0]
+        self.G = len(kinds)
+        self.kinds, self.caps = kinds, caps
+        self.is_p2 = np.zeros(self.G, bool)
+        self.is_p2[p2[p2 >= 0]] = True
+        self._set(D, p1, p2, np.arange(D.shape[1]))
 
-def _lagrangian_fixing(D, counted, K, UB, lam, iters=400, fix_every=25):
-    """Subgradient ascent on L(λ), then exact fixing against ``UB``.
+    def _set(self, D, p1, p2, col_id):
+        G = self.G
+        key = np.where(p1 >= 0, p1, G)  # G: the pseudo part of columns needing no first part
+        o = np.argsort(key, kind="stable")
+        self.D, self.p1, self.p2, self.col_id = D[:, o], p1[o], p2[o], col_id[o]
+        k = key[o]
+        C = len(k)
+        self.starts = np.flatnonzero(np.r_[True, k[1:] != k[:-1]]) if C else np.zeros(0, int)
+        self.seg_part = k[self.starts]
+        self.seg_of_col = np.repeat(np.arange(len(self.starts)),
+                                    np.diff(np.r_[self.starts, C]))
+        self.singleton = len(self.starts) == C
+        self.has_p2 = bool((p2 >= 0).any())
+        if self.has_p2:
+            p2i = np.where(p2[o] >= 0, p2[o], G)
+            self.P2 = sp.csr_matrix((np.ones(C), (np.arange(C), p2i)), shape=(C, G + 1))
+            self.p2i = p2i
 
-    Forcing column c open gives the bound ``L_c = L − thr + ρ_c`` (c counted and not among the
-    K chosen: it replaces the K-th, of reduced cost ``thr``), ``L + max(0, ρ_c)`` otherwise;
-    forcing pair (a, c) adds ``max(0, D[a, c] − λ_a)``. A column / pair whose forced bound
-    exceeds ``UB`` (a solution's value) is in no solution of value <= UB, hence in no optimal
-    one, and is removed. Rounds repeat on the reduced matrix: every solution of value <= UB
-    survives each round, so the optimum is kept. Returns (L, λ, kept-pair mask).
-    """
-    n, C = D.shape
-    tol = 1e-9 * (1.0 + abs(UB))
-    alive = np.arange(C)
-    Dw, cw = D, counted
-    best_L, best_lam = -np.inf, lam.copy()
-    theta, stall = 1.0, 0
-    for it in range(iters):
-        L, R, _, chosen, _, _ = _relaxed(Dw, cw, K, lam)
-        if L > best_L:
-            best_L, best_lam, stall = L, lam.copy(), 0
-        else:
-            stall += 1
-            if stall >= 15:
-                theta, stall = theta / 2, 0
-        if UB - best_L <= tol or theta < 1e-4:
-            break
-        if (it + 1) % fix_every == 0:  # shrink the working matrix
-            keep = _fix_columns(Dw, cw, K, UB, best_lam, tol)
-            alive, Dw, cw = alive[keep], Dw[:, keep], cw[keep]
-            continue
-        g = 1.0 - (R[:, chosen] < 0).sum(axis=1)
-        gg = float(g @ g)
-        if gg == 0.0:  # the relaxed solution assigns every row exactly once: L is exact
-            break
-        lam = lam + theta * (UB - L) / gg * g
-    L, R, rho, chosen, part, thr = _relaxed(Dw, cw, K, best_lam)
-    Lc = _forced_bounds(L, rho, cw, part, thr)
-    keep_pair = np.isfinite(Dw) & (Lc[None, :] + np.maximum(R, 0.0) <= UB + tol)
-    full = np.zeros((n, C), dtype=bool)
-    full[:, alive] = keep_pair
-    return L, best_lam, full
+    def evaluate(self, lam, sig):
+        G = self.G
+        Rp = self.D - lam[:, None]
+        if self.has_p2:
+            Rp += np.c_[sig, np.zeros(self.n)][:, self.p2i]
+        V = Rp if self.singleton else np.minimum.reduceat(Rp, self.starts, axis=1)
+        seg_val = np.minimum(V, 0.0).sum(axis=0)
+        free_seg = self.seg_part == G
+        val = np.zeros(G)
+        val[self.seg_part[~free_seg]] = seg_val[~free_seg]
+        if self.has_p2:
+            val -= sig.sum(axis=0)  # σ is zero outside the second parts
+        free_val = float(seg_val[free_seg].sum())
+        sel = _greedy(val, self.kinds, self.caps)
+        L = float(lam.sum() + free_val + val[sel].sum())
+        return {"L": L, "Rp": Rp, "V": V, "val": val, "sel": sel, "free_val": free_val,
+                "base": float(lam.sum() + free_val)}
 
+    def subgradient(self, ev):
+        open_part = np.r_[np.zeros(self.G, bool), True]
+        open_part[ev["sel"]] = True
+        open_seg = open_part[self.seg_part]
+        V = ev["V"]
+        g_lam = 1.0 - (V[:, open_seg] < 0).sum(axis=1)
+        g_sig = None
+        if self.has_p2:
+            Vx = V[:, self.seg_of_col] if not self.singleton else V
+            x = (ev["Rp"] <= Vx) & (Vx < 0) & open_seg[self.seg_of_col][None, :]
+            g_sig = np.asarray(self.P2.T @ x.T.astype(float)).T[:, :self.G].copy()
+            g_sig -= open_part[None, :self.G]
+            g_sig[:, ~self.is_p2] = 0.0
+        return g_lam, g_sig
 
-def _forced_bounds(L, rho, counted, part, thr):
-    in_part = np.zeros(len(rho), bool)
-    in_part[part] = True
-    return np.where(counted & ~in_part, L - thr + rho, L + np.maximum(0.0, rho))
+    def pair_bounds(self, ev):
+        """Forced bound of every working pair (n, C_work)."""
+        G, val = self.G, ev["val"]
+        Lg = np.full(G + 1, np.inf)
+        Lg[G] = ev["L"]
+        Lg[ev["sel"]] = ev["L"]
+        not_sel = np.ones(G, bool)
+        not_sel[ev["sel"]] = False
+        for k in (MOTOR, REDUCER):
+            mask = not_sel & (self.kinds == k)
+            if not mask.any():
+                continue
+            sel_k = _greedy(val, self.kinds, self.caps, total_less=1, kind_less=k)
+            if sel_k is not None:
+                Lg[:G][mask] = ev["base"] + val[sel_k].sum() + val[mask]
+        p1i = np.where(self.p1 >= 0, self.p1, G)
+        part_b = Lg[p1i]
+        if self.has_p2:
+            part_b = np.maximum(part_b, Lg[self.p2i])
+        V = ev["V"] if self.singleton else ev["V"][:, self.seg_of_col]
+        return part_b[None, :] + (ev["Rp"] - np.minimum(V, 0.0))
 
+    def shrink(self, keep_pair):
+        D = np.where(keep_pair, self.D, np.inf)
+        alive = np.isfinite(D).any(axis=0)
+        self._set(D[:, alive], self.p1[alive], self.p2[alive], self.col_id[alive])
 
-def _fix_columns(D, counted, K, UB, lam, tol):
-    L, _, rho, _, part, thr = _relaxed(D, counted, K, lam)
-    return _forced_bounds(L, rho, counted, part, thr) <= UB + tol
+    def run(self, UB, lam, sig, n_cols, iters=400, fix_every=25):
+        """Subgradient ascent, shrinking every ``fix_every`` steps; returns
+        (best L, λ, σ, kept pairs as an (n, n_cols) mask over the original columns)."""
+        tol = 1e-9 * (1.0 + abs(UB))
+        best = (-np.inf, lam.copy(), sig.copy())
+        theta, stall = 1.0, 0
+        for it in range(iters):
+            ev = self.evaluate(lam, sig)
+            if ev["L"] > best[0]:
+                best, stall = (ev["L"], lam.copy(), sig.copy()), 0
+            else:
+                stall += 1
+                if stall >= 15:
+                    theta, stall = theta / 2, 0
+            if UB - best[0] <= tol or theta < 1e-4:
+                break
+            if (it + 1) % fix_every == 0:
+                ev_b = self.evaluate(best[1], best[2])
+                self.shrink(self.pair_bounds(ev_b) <= UB + tol)
+                continue
+            g_lam, g_sig = self.subgradient(ev)
+            gg = float(g_lam @ g_lam) + (float((g_sig ** 2).sum()) if g_sig is not None else 0)
+            if gg == 0.0:  # the relaxed solution is feasible and complementary: L is exact
+                break
+            step = theta * (UB - ev["L"]) / gg
+            lam = lam + step * g_lam
+            if g_sig is not None:
+                sig = np.maximum(sig + step * g_sig, 0.0)
+        _, lam, sig = best
+        ev = self.evaluate(lam, sig)
+        keep = np.isfinite(self.D) & (self.pair_bounds(ev) <= UB + tol)
+        full = np.zeros((self.n, n_cols), dtype=bool)
+        full[:, self.col_id] = keep
+        return ev["L"], lam, sig, full
 
 
 class _EnergyOut:
@@ -746,7 +805,7 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
                 verbose, lam0=None, exact_fixing=True) -> _EnergyOut:
     """Least energy with the parts within ``caps``; ``start`` is a feasible part set."""
     t0 = time.perf_counter()
-    n, C = st.cost.shape
+    n = st.cost.shape[0]
     row_min = st.cost.min(axis=1)
     total = float(np.abs(row_min).sum())
     scale = total if total > 0 else 1.0
@@ -761,13 +820,14 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
     UB = float(D[np.arange(n), best_ub].sum())
     stats = {"ub_heuristic": UB * scale, "heuristic_s": round(time.perf_counter() - t0, 4)}
     t1 = time.perf_counter()
-    counted = (st.p1 >= 0) | (st.p2 >= 0)
     if exact_fixing:
-        K_units = _unit_cap(st, caps, n)
-        lam = D[np.arange(n), best_ub].copy() if lam0 is None else lam0.copy()
-        L, lam, keep_pair = _lagrangian_fixing(D, counted, K_units, UB, lam)
+        lam = D[np.arange(n), best_ub].copy() if lam0 is None else lam0[0].copy()
+        sig = np.zeros((n, st.n_groups)) if lam0 is None else lam0[1].copy()
+        lag = _Lagrangian(D, st.p1, st.p2, st.group_kind, caps)
+        L, lam, sig, keep_pair = lag.run(UB, lam, sig, D.shape[1])
+        lam = (lam, sig)
     else:
-        L, lam, keep_pair = -np.inf, np.zeros(n), finite
+        L, lam, keep_pair = -np.inf, None, finite.copy()
     keep_pair[np.arange(n), best_ub] = True  # the heuristic's solution always stays
     stats.update(lower_bound=L * scale, fixing_s=round(time.perf_counter() - t1, 4),
                  milp_pairs=int(keep_pair.sum()),

@@ -7,7 +7,8 @@ import pandas as pd
 
 from mdsel.load.profile import Profile
 from mdsel.select.candidates import Candidates
-from mdsel.select.evaluate import EvalSettings, evaluate_pairs
+from mdsel.select.evaluate import EvalSettings
+from mdsel.select.fast import evaluate_fast
 
 OBJECTIVE_COLUMN = {
     "energy": "energy_J",
@@ -20,17 +21,23 @@ OBJECTIVE_COLUMN = {
 def evaluate_all(
     profile: Profile,
     candidates: Candidates,
-    settings: EvalSettings = EvalSettings(),
+    settings: EvalSettings = EvalSettings(),  # noqa: B008 (frozen dataclass)
     progress=None,
 ) -> pd.DataFrame:
     """Every allowed pair (motor × reducer, direct drive included) scored exactly.
 
-    ``progress``: optional callable ``progress(done, total)``.
+    The columns of :func:`~mdsel.select.evaluate.evaluate_pairs`, computed by
+    :func:`mdsel.select.fast.evaluate_fast`: constraints in closed form, per-sample work only
+    for pairs not proven infeasible. For pairs proven infeasible the energy columns that
+    need the samples (``E_braking``; ``energy_J`` with regeneration "none", …) are NaN,
+    "not computed"; margins and ``feasible`` are always computed.
+
+    ``progress``: optional callable ``progress(done, total)`` (pairs settled so far).
     """
     im, ir = candidates.pairs()
-    res = evaluate_pairs(profile, candidates.motors, candidates.reducers, im, ir, settings)
-    if progress is not None:
-        progress(len(im), len(im))
+    res = evaluate_fast(
+        profile, candidates.motors, candidates.reducers, im, ir, settings, progress=progress
+    )
     res["motor_family"] = candidates.motors["family"].to_numpy()[im]
     res["reducer_family"] = candidates.reducers["family"].to_numpy()[ir]
     return res

@@ -218,9 +218,12 @@ def test_every_pair_infeasible_names_its_failing_constraints(tmp_path, capsys):
     from mdsel.case import load_case
 
     path = write_case(
-        tmp_path, HEAVY, motors="elau_sh_selfcooled", reducers="br_8gp40",
+        tmp_path,
+        HEAVY,
+        motors="elau_sh_selfcooled",
+        reducers="br_8gp40",
         extra="  direct_drive: true\n",
-    )  # fmt: skip
+    )
     case = load_case(path)
     cand = case.candidates
     im, ir = cand.pairs()

@@ -97,18 +97,19 @@ def test_pair_energies_against_the_paper(cases, pair):
     assert r_none["energy_J"] - r_net["energy_J"] == pytest.approx(r_none["E_braking"], rel=1e-9)
 
 
-def test_case_files_count_without_regeneration(cases):
-    for stem, motor, reducer, _, ours_none, _ in WINCH_SEC41_PAIRS.values():
+def test_case_files_count_in_the_mode_they_declare(cases):
+    for stem, motor, reducer, _, ours_none, ours_net in WINCH_SEC41_PAIRS.values():
         res = evaluate_pair(cases[stem], motor, reducer)
-        assert res["regeneration"] == "none"
-        assert res["energy_J"]["total"] / 1e3 == pytest.approx(ours_none, rel=0.02)
+        expected = {"none": ours_none, "net": ours_net}[res["regeneration"]]
+        assert res["energy_J"]["total"] / 1e3 == pytest.approx(expected, rel=0.02)
 
 
-def test_pair_differences_support_no_regeneration(cases):
-    """The paper: M2+R6 costs 17.7 kJ more than M7+R6 (2000 rpm). Without regeneration we
-    get +12.3 kJ; counting regenerated energy (net) the order flips, −18.5 kJ. For 3000 rpm
-    (M2+R9 25.8 kJ less than M1+R9) both modes agree in sign (−12.6 / −11.7 kJ)."""
-    c2, c3 = cases["winch_phase_2000"], cases["winch_phase_3000"]
+def test_pair_differences_under_both_modes(cases):
+    """The paper: M2+R6 costs 17.7 kJ more than M7+R6 (2000 rpm); M2+R9 costs 25.8 kJ less
+    than M1+R9 (3000 rpm). Without regeneration we get +12.3 / −12.6 kJ; counting
+    regenerated energy (net), −18.5 / −11.7 kJ: the 2000 rpm order flips. The flip rests on
+    U313F20's estimated iron loss (k_f1 ∝ mass, 59 kJ per cycle): at 0.6 × that k_f1 the
+    net reading gives the paper's +17.7 kJ too (docs/validation.md)."""
     d = {}
     for mode in ("none", "net"):
         e = {k: energy_kJ(cases[v[0]], v[1], v[2], mode)["energy_J"] / 1e3
@@ -118,7 +119,30 @@ def test_pair_differences_support_no_regeneration(cases):
     assert d["net"][0] == pytest.approx(-18.5, abs=1.5) and d["net"][0] < 0  # wrong sign
     assert d["none"][1] == pytest.approx(-12.6, abs=1.5)  # paper −25.8
     assert d["net"][1] == pytest.approx(-11.7, abs=1.5)
-    assert c2.settings.regeneration == c3.settings.regeneration == "none"
+
+
+def test_no_regeneration_has_a_floor_the_paper_goes_below(cases, profile):
+    """Without regeneration every pair spends at least the lifting energy through the
+    reducer, ∫ max(L ω_l, 0) dt / η_dir = 625.0 kJ / 0.96 = 651.0 kJ, whatever the motor.
+    The paper's 3000 rpm optimum, 648.19 kJ, is below that floor, and its M2+R9, 654 kJ,
+    would leave 3 kJ for every motor and inverter loss of the 67 s lift: the paper's
+    energies count regenerated energy (net, Eq. 27 as printed), given our load."""
+    from mdsel.load.winch import lifting_energy
+
+    floor = lifting_energy(profile) / 0.96
+    assert floor / 1e3 == pytest.approx(651.0, abs=0.2)
+    for case in cases.values():
+        c = case.candidates
+        im, ir = c.pairs()
+        res = evaluate_pairs(profile, c.motors, c.reducers, im, ir, EvalSettings("none"))
+        assert (res["energy_J"] > floor).all()
+    assert 648.19e3 < floor  # Fig. 9 optimum E*
+    net_floor = (
+        profile.E_m
+        + lifting_energy(profile) * (1 / 0.96 - 1)
+        + (lifting_energy(profile) - profile.E_m) * (1 - 0.96)
+    )  # load + reducer losses both ways
+    assert net_floor / 1e3 == pytest.approx(558.5, abs=0.2)  # leaves 90-120 kJ for losses
 
 
 def test_drag_as_printed_breaks_the_paper_m1_r9(cases):

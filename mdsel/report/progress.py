@@ -1,0 +1,69 @@
+"""A tiny progress bar on stderr for long work (no dependency).
+
+``make_progress(enabled)`` returns a callable ``progress(done, total)``. It draws only when
+``enabled`` (the CLI passes ``not args.json``) and the stream is an interactive terminal,
+waits ``delay`` seconds before drawing anything (short work shows no bar), redraws at most
+every ``interval`` seconds and erases its line when ``done >= total``, so that what is
+printed next starts on a clean line. Otherwise it is a no-op.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Callable
+
+
+def _noop(done: int, total: int) -> None:
+    return None
+
+
+def make_progress(
+    enabled: bool,
+    label: str = "stage 2",
+    stream=None,
+    delay: float = 0.5,
+    interval: float = 0.1,
+    width: int = 30,
+) -> Callable[[int, int], None]:
+    """``progress(done, total)`` drawing ``label [#####.....]  45 %  38,000/84,390  3 s left``."""
+    stream = sys.stderr if stream is None else stream
+    try:
+        tty = bool(stream.isatty())
+    except (AttributeError, ValueError):  # closed or not a file
+        tty = False
+    if not (enabled and tty):
+        return _noop
+    start = time.monotonic()
+    state = {"last": -1.0, "drawn": 0}
+
+    def progress(done: int, total: int) -> None:
+        now = time.monotonic()
+        if done >= total:
+            if state["drawn"]:
+                stream.write("\r" + " " * state["drawn"] + "\r")
+                stream.flush()
+                state["drawn"] = 0
+            return
+        if now - start < delay or now - state["last"] < interval:
+            return
+        state["last"] = now
+        frac = min(max(done / total, 0.0), 1.0) if total > 0 else 0.0
+        fill = int(round(frac * width))
+        left = ""
+        if frac > 0:
+            eta = (now - start) * (1 - frac) / frac
+            left = f"  {eta:.0f} s left"
+        line = (
+            f"{label} [{'#' * fill}{'.' * (width - fill)}] {frac * 100:3.0f} %  "
+            f"{done:,}/{total:,}{left}"
+        )
+        pad = max(0, state["drawn"] - len(line))
+        stream.write("\r" + line + " " * pad)
+        stream.flush()
+        state["drawn"] = len(line)
+
+    return progress
+
+
+__all__ = ["make_progress"]

@@ -1,0 +1,469 @@
+"""Stage 2 at catalog scale: every pair scored exactly, per-sample work only where needed.
+
+:func:`mdsel.select.evaluate.score` runs the whole model on every sample of every pair.
+Most of that is not needed. With ``x_k = (ω̇_l, ω_l, L/η̂)`` at sample k, the motor torque
+of Eq. 22 is linear in ``x_k``::
+
+    M_k = a ω̇_k + c ω_k + b L̂_k,   a = β (J_m + J_r),  c = β d_m,  b = 1/β
+
+and ``L̂ = L/η̂`` depends on the reducer only through its efficiencies (η_dir, η_inv): a
+handful of *efficiency classes* per catalog. Hence, exactly:
+
+* ``∫ M² dt = [a c b] S [a c b]ᵀ`` with ``S = Σ_k w_k x_k x_kᵀ`` (3 × 3 per class):
+  M_RMS (Eq. 25) of every pair from six moments, no sample loop;
+* ``max_k |M_k|`` is the maximum of a linear function over the point set {x_k}, attained
+  at a vertex of its convex hull; the hull is computed once per class (scipy/Qhull, points
+  scaled and de-duplicated; on any Qhull failure every distinct sample is a candidate),
+  and the peak of each pair is the largest |M| over those vertices only — the same number
+  the sample loop finds, not a bound;
+* I_peak = g⁻¹(M_peak) since g⁻¹ grows with |M| (Eq. 8); M_lim(ω_m,RMS), speeds and the
+  reducer limits are closed form already;
+* with a linear torque law (k_t2 = 0: every MGDB motor) I = |M|/k_t1, so copper loss and
+  the k_i2 inverter term are ∝ ∫ M² (closed form), iron loss is k_f1 β∫|ω_l| + k_f2 β²∫ω_l²
+  and the mechanical energy β²∫(J ω̇ + d_m ω) ω dt + ∫ L̂ ω_l dt. What needs the samples:
+  ``E_braking`` = ∫ max(−P_el, 0) dt, the energy with regeneration "none" (∫ max(P_el, 0)),
+  the k_i1 |I| inverter term, and every current-dependent term when k_t2 ≠ 0.
+
+So every constraint of :data:`~mdsel.select.evaluate.CONSTRAINTS` is closed form (except
+the loss-based thermal check with k_t2 ≠ 0). Pairs violating one by more than a relative
+band ``BAND`` are infeasible for sure and get no per-sample work; the rest ("survivors")
+are scored per sample by a lean kernel that computes only the per-sample terms above.
+Pairs inside the band of a closed-form constraint, and pairs the closed forms cannot
+treat (non-finite or non-positive parameters, ``∫ M²`` lost to cancellation), go to the
+plain :func:`~mdsel.select.evaluate.score` — so ``feasible`` is decided exactly as there.
+
+Result: the frame of :func:`~mdsel.select.evaluate.evaluate_pairs` (same columns, order,
+values to rounding), except that **for pairs proven infeasible, the columns that would need
+per-sample work are NaN ("not computed")**: always ``E_braking``; ``energy_J`` with
+regeneration "none"; ``energy_J`` and ``E_inverter`` where k_i1 ≠ 0; ``energy_J``,
+``E_copper``, ``E_inverter`` and ``P_loss_mean_W`` where k_t2 ≠ 0. Every margin and
+``feasible`` are always computed. ``fill_exact`` re-scores chosen rows (e.g. the pairs
+nearest the continuous optimum) the plain way when their energy is wanted.
+
+Memory: each chunk holds at most ``settings.chunk_values`` values per intermediate array;
+the closed-form and kernel loops use chunks of ``CACHE_VALUES`` values (≈ 0.5 MB per array),
+which stay in the CPU cache — several times faster than large chunks on this
+memory-bound arithmetic.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pandas as pd
+from scipy.spatial import ConvexHull
+
+from mdsel.load.profile import Profile
+from mdsel.model.inverter import inverter_loss
+from mdsel.model.motor import (
+    copper_loss,
+    current_from_torque,
+    iron_loss,
+    limit_radicand,
+    limit_torque,
+    torque_vertex,
+)
+from mdsel.model.reducer import reflected_load
+from mdsel.select.evaluate import (
+    CONSTRAINTS,
+    MOTOR_KEYS,
+    REDUCER_KEYS,
+    EvalSettings,
+    evaluate_pairs,
+    score,
+)
+
+DEFAULT_SETTINGS = EvalSettings()
+CACHE_VALUES = 1 << 16  # values per intermediate array in the loops: stays in CPU cache
+HULL_MIN_VALUES = 5_000_000  # pairs × samples of a class below which no hull is built
+BAND = 1e-7  # relative band around a closed-form constraint limit sent to the exact path
+COND_MAX = 1e6  # max (Σ|coef|·rms)² / ∫M²: beyond, ∫M² from moments may lose > 1e-10
+# constraints whose value the closed forms reproduce only to rounding (the others are
+# computed by the very same expression as in score)
+ROUNDED = ("thermal", "thermal_losses", "peak_torque", "torque_current", "inverter")
+KERNEL_KEYS = ("k_t1", "k_t2", "R_ohm", "d_r", "k_f1", "k_f2", "k_i0", "k_i1", "k_i2")
+# motor parameters the closed forms need finite (k_t1 > 0, β > 0 checked separately)
+NEEDED = (
+    "J_m_kgm2", "d_m", "k_t1", "k_t2", "R_ohm", "d_r", "k_f1", "k_f2", "k_i0", "k_i1", "k_i2",
+)  # fmt: skip
+
+
+def _gather(frame: pd.DataFrame, keys, idx) -> dict:
+    out = {}
+    for k in keys:
+        out[k] = frame[k].to_numpy(dtype=float)[idx] if k in frame else np.full(len(idx), np.nan)
+    return out
+
+
+def _candidates(F: np.ndarray) -> np.ndarray:
+    """Sample indices among which every linear function of the rows of F (n, d) attains
+        its maximum and minimum: the vertices of the convex hull (coordinates scaled to unit
+    standard deviation), plus any point Qhull finds within its tolerance but off a facet."""
+    # repeated samples (dwells) are one point; Qhull reports other duplicates as coplanar
+    first = np.flatnonzero(np.r_[True, np.any(F[1:] != F[:-1], axis=1)])
+    X = F[first]
+    std = X.std(axis=0)
+    keep = std > 0  # a constant feature shifts every value alike
+    if not keep.any():
+        return first[:1]
+    X = (X[:, keep] - X[:, keep].mean(axis=0)) / std[keep]
+    if X.shape[1] == 1:
+        return first[[int(np.argmin(X[:, 0])), int(np.argmax(X[:, 0]))]]
+    if X.shape[0] <= X.shape[1] + 1:
+        return first
+    try:
+        hull = ConvexHull(X, qhull_options="Qc")
+    except Exception:  # degenerate (flat) point set or Qhull precision trouble: all points
+        return first
+    idx = hull.vertices
+    if len(hull.coplanar):
+        # points within Qhull's tolerance of a facet: those on it (duplicates, points along
+        # straight stretches) can only tie with its vertices; any other is kept, to be exact
+        pt, fc = hull.coplanar[:, 0], hull.coplanar[:, 1]
+        eq = hull.equations[fc]
+        dist = np.abs(np.einsum("ij,ij->i", eq[:, :-1], X[pt]) + eq[:, -1])
+        idx = np.union1d(idx, pt[dist > 1e-12])
+    return first[np.sort(idx)]
+
+
+def _moments(profile: Profile, L_hat_u: np.ndarray) -> dict:
+    w = profile.w
+    wd, ww = profile.omega_l_dot * w, profile.omega_l * w
+    return {
+        "dd": float(profile.omega_l_dot @ wd),
+        "dw": float(profile.omega_l @ wd),
+        "ww": float(profile.omega_l @ ww),
+        "abs_w": float(np.abs(profile.omega_l) @ w),
+        "dL": L_hat_u @ wd,
+        "wL": L_hat_u @ ww,
+        "LL": (L_hat_u * L_hat_u) @ w,
+    }
+
+
+def _margins(res: dict, settings: EvalSettings, n: int) -> None:
+    """Margins and ``feasible`` exactly as :func:`mdsel.select.evaluate.score` makes them."""
+    active = dict(CONSTRAINTS)
+    active.pop("thermal_losses" if settings.thermal == "rms_torque" else "thermal")
+    feasible = np.ones(n, dtype=bool)
+    for name, (val, lim, _) in active.items():
+        with np.errstate(invalid="ignore"):
+            margin = res[lim] - res[val]
+        margin = np.where(np.isnan(res[lim]), np.nan, margin)
+        res[f"margin_{name}"] = margin
+        feasible &= ~(margin < 0) & ~np.isnan(res[val])
+    with np.errstate(invalid="ignore"):
+        feasible &= np.isfinite(res["energy_J"])
+    res["feasible"] = feasible
+
+
+def evaluate_fast(
+    profile: Profile,
+    motors: pd.DataFrame,
+    reducers: pd.DataFrame,
+    im: np.ndarray,
+    ir: np.ndarray,
+    settings: EvalSettings = DEFAULT_SETTINGS,
+    progress=None,
+    stats: dict | None = None,
+) -> pd.DataFrame:
+    """Score pairs (motors.iloc[im], reducers.iloc[ir]) like
+    :func:`~mdsel.select.evaluate.evaluate_pairs`, pruning infeasible pairs in closed form
+    (module docstring). ``progress(done, total)`` is called as pairs are settled;
+    ``stats`` (a dict) receives counts and timings."""
+    tic = time.perf_counter()
+    im = np.asarray(im, dtype=int)
+    ir = np.asarray(ir, dtype=int)
+    n = im.size
+    m = _gather(motors, MOTOR_KEYS, im)
+    r = _gather(reducers, REDUCER_KEYS, ir)
+    t_c, w = profile.t_c, profile.w
+    mode = "net" if settings.regeneration == "shared_bus" else settings.regeneration
+    if mode not in ("net", "none"):
+        raise ValueError(f"unknown regeneration mode {settings.regeneration!r}")
+    st = stats if stats is not None else {}
+    st.update(pairs=n, samples=profile.n)
+
+    # efficiency classes: L̂ = L/η̂ (Eq. 1-2) per distinct (η_dir, η_inv)
+    eff = np.stack([r["eta_dir"], r["eta_inv"]], axis=1)
+    uniq, cls = np.unique(eff, axis=0, return_inverse=True)
+    cls = cls.ravel()
+    L_hat_u = np.stack([reflected_load(profile.L, profile.omega_l, e, f) for e, f in uniq])
+    E_red_u = L_hat_u @ (profile.omega_l * w) - profile.E_m
+    mo = _moments(profile, L_hat_u)
+    st["classes"] = len(uniq)
+
+    beta = r["beta"]
+    J = m["J_m_kgm2"] + r["J_r_kgm2"]
+    a, c, b = beta * J, beta * m["d_m"], 1.0 / beta
+    k_t1, k_t2 = m["k_t1"], m["k_t2"]
+    Q = (
+        a * a * mo["dd"]
+        + c * c * mo["ww"]
+        + b * b * mo["LL"][cls]
+        + 2 * a * c * mo["dw"]
+        + 2 * a * b * mo["dL"][cls]
+        + 2 * c * b * mo["wL"][cls]
+    )  # ∫ M² dt
+    scale = (
+        np.abs(a) * np.sqrt(mo["dd"])
+        + np.abs(c) * np.sqrt(mo["ww"])
+        + np.abs(b) * np.sqrt(mo["LL"][cls])
+    ) ** 2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ok = (
+            np.all(np.isfinite(np.stack([m[k] for k in NEEDED])), axis=0)
+            & np.isfinite(beta) & (beta > 0) & np.isfinite(J) & (k_t1 > 0)
+            & np.all(np.isfinite(uniq), axis=1)[cls] & np.all(np.isfinite(L_hat_u), axis=1)[cls]
+            & (Q > 0) & (scale <= COND_MAX * Q)
+        )  # fmt: skip
+    linear = k_t2 == 0
+
+    # closed-form columns (the non-sample ones by the very expressions of score)
+    omega_m_rms = beta * profile.omega_l_rms
+    lim_args = (omega_m_rms, m["P_star_W"], m["R_ohm"], m["d_r"], m["k_f1"], m["k_f2"])
+    with np.errstate(invalid="ignore"):
+        M_rms = np.sqrt(np.maximum(Q, 0.0) / t_c)
+        E_iron = m["k_f1"] * beta * mo["abs_w"] + m["k_f2"] * beta * beta * mo["ww"]
+        E_inertia = beta * beta * (J * mo["dw"] + m["d_m"] * mo["ww"])
+        E_mech = E_inertia + E_red_u[cls] + profile.E_m
+        I2 = np.where(linear, Q / (k_t1 * k_t1), np.nan)  # ∫ I² dt
+        E_copper = m["d_r"] * m["R_ohm"] * I2
+        # Eq. 12 integrated; a zero coefficient is no term at all (as in inverter_loss)
+        E_inverter = (
+            m["k_i0"] * t_c
+            + np.where(m["k_i2"] == 0, 0.0, m["k_i2"] * I2)
+            + np.where(m["k_i1"] == 0, 0.0, np.nan)  # ∫|I| needs the samples
+        )
+    M_peak = np.full(n, np.nan)
+
+    # peak |M| over the hull vertices of each class (ω only where some d_m ≠ 0)
+    coef = np.stack([a, c, b], axis=1)
+    n_cand = []
+    for u in range(len(uniq)):
+        sel_u = np.flatnonzero(ok & (cls == u))
+        if not sel_u.size:
+            continue
+        for damped in (False, True):
+            sel = sel_u[(c[sel_u] != 0) == damped]
+            if not sel.size:
+                continue
+            feats = [profile.omega_l_dot, L_hat_u[u]] + ([profile.omega_l] if damped else [])
+            F = np.column_stack(feats)
+            if sel.size * profile.n >= HULL_MIN_VALUES:
+                K = _candidates(F)
+            else:  # a hull costs more than scanning the samples of these few pairs
+                K = np.flatnonzero(np.r_[True, np.any(F[1:] != F[:-1], axis=1)])
+            n_cand.append(K.size)
+            X = np.stack([profile.omega_l_dot[K], profile.omega_l[K], L_hat_u[u][K]])
+            step = max(1, min(settings.chunk_values, CACHE_VALUES) // K.size)
+            for s0 in range(0, sel.size, step):
+                ss = sel[s0 : s0 + step]
+                Mk = coef[ss] @ X
+                M_peak[ss] = np.maximum(Mk.max(axis=1), -Mk.min(axis=1))
+    st["hull_vertices_max"] = max(n_cand, default=0)
+    with np.errstate(invalid="ignore"):
+        I_peak = current_from_torque(M_peak, k_t1, k_t2)
+    I_peak = np.where(np.isnan(I_peak) & ok, np.inf, I_peak)
+    st["t_closed_s"] = time.perf_counter() - tic
+
+    res = {
+        "M_n_Nm": m["M_n_Nm"],
+        "beta": beta,
+        "M_rms_Nm": M_rms,
+        "omega_m_rms_rad_s": omega_m_rms,
+        "M_lim_Nm": limit_torque(*lim_args, k_t1, k_t2),
+        "I_lim_A2": limit_radicand(*lim_args),
+        "M_peak_Nm": M_peak,
+        "M_max_Nm": m["M_max_eff_Nm"],
+        "M_vertex_Nm": torque_vertex(k_t1, k_t2),
+        "I_peak_A": I_peak,
+        "I_inv_max_A": m["I_inv_max_A"],
+        "omega_m_peak_rad_s": beta * np.abs(profile.omega_l).max(),
+        "omega_m_max_rad_s": m["omega_max_rad_s"],
+        "omega_n_rad_s": m["omega_n_rad_s"],
+        "omega_in_max_rad_s": r["omega_in_max_rad_s"],
+        "L_peak_Nm": np.full(n, np.abs(profile.L).max()),
+        "L_rms_Nm": np.full(n, profile.L_rms),
+        "M_out_max_Nm": r["M_out_max_Nm"],
+        "M_out_cont_Nm": r["M_out_cont_Nm"],
+        "P_star_W": m["P_star_W"],
+        "energy_J": np.full(n, np.nan),
+        "E_load": np.full(n, profile.E_m),
+        "E_reducer": E_red_u[cls],
+        "E_inertia": E_inertia,
+        "E_copper": E_copper,
+        "E_iron": E_iron,
+        "E_inverter": E_inverter,
+        "E_braking": np.full(n, np.nan),
+        "mass_kg": m["mass_kg"] + np.nan_to_num(m["m_inv_kg"]) + np.nan_to_num(r["mass_kg"]),
+    }
+    res = {k: np.array(v, dtype=float) for k, v in res.items()}  # own, writable columns
+    res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / t_c
+    if mode == "net":
+        res["energy_J"] = E_mech + E_copper + E_iron + E_inverter
+
+    # classify: pruned (violates a closed-form constraint beyond the band), exact path
+    # (inside the band, or not treatable in closed form), survivors (per-sample kernel)
+    active = dict(CONSTRAINTS)
+    active.pop("thermal_losses" if settings.thermal == "rms_torque" else "thermal")
+    pruned = np.zeros(n, dtype=bool)
+    near = np.zeros(n, dtype=bool)
+    with np.errstate(invalid="ignore"):
+        for name, (val, lim, _) in active.items():
+            v, L_ = res[val], res[lim]
+            margin = L_ - v
+            band = BAND * (np.abs(L_) + np.abs(v))
+            band = np.where(np.isfinite(band), band, 0.0)
+            pruned |= margin < -band
+            if name in ROUNDED:
+                near |= np.abs(margin) <= band
+    if settings.thermal == "losses":
+        pruned &= linear  # P_loss needs the samples when k_t2 ≠ 0: all its margins wanted
+    exact = ~ok | (near & ~pruned)
+    pruned &= ~exact
+    surv = ~pruned & ~exact
+    st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()))
+    done = int(pruned.sum())
+    if progress is not None:
+        progress(done, n)
+
+    # survivors: the per-sample terms only
+    tic2 = time.perf_counter()
+    for u in range(len(uniq)):
+        sel_u = np.flatnonzero(surv & (cls == u))
+        for lin in (True, False):
+            sel = sel_u[linear[sel_u] == lin]
+            if not sel.size:
+                continue
+            X = np.stack([profile.omega_l_dot, profile.omega_l, L_hat_u[u]])
+            step = max(1, min(settings.chunk_values, CACHE_VALUES) // profile.n)
+            for s0 in range(0, sel.size, step):
+                ss = sel[s0 : s0 + step]
+                out = _kernel(profile, coef[ss] @ X, {k: m[k][ss] for k in KERNEL_KEYS}, beta[ss],
+                              lin, mode)  # fmt: skip
+                res["E_braking"][ss] = out["E_braking"]
+                if lin:
+                    if "int_absM" in out:
+                        res["E_inverter"][ss] = (
+                            m["k_i0"][ss] * t_c
+                            + m["k_i2"][ss] * I2[ss]
+                            + m["k_i1"][ss] / k_t1[ss] * out["int_absM"]
+                        )
+                else:
+                    res["E_copper"][ss] = out["E_copper"]
+                    res["E_inverter"][ss] = out["E_inverter"]
+                    res["P_loss_mean_W"][ss] = (out["E_copper"] + E_iron[ss]) / t_c
+                if mode == "none":
+                    res["energy_J"][ss] = out["E_pos"]
+                else:
+                    res["energy_J"][ss] = (
+                        E_mech[ss] + res["E_copper"][ss] + E_iron[ss] + res["E_inverter"][ss]
+                    )
+                done += ss.size
+                if progress is not None:
+                    progress(done, n)
+    if settings.thermal == "losses":  # P_loss from the samples: its band, now
+        with np.errstate(invalid="ignore"):
+            v, L_ = res["P_loss_mean_W"], res["P_star_W"]
+            band = BAND * (np.abs(L_) + np.abs(v))
+            moved = surv & ~linear & (np.abs(L_ - v) <= np.where(np.isfinite(band), band, 0.0))
+        exact |= moved
+        done -= int(moved.sum())
+    st["t_samples_s"] = time.perf_counter() - tic2
+
+    # the exact path for the rest
+    tic3 = time.perf_counter()
+    sel = np.flatnonzero(exact)
+    st["exact"] = int(sel.size)
+    step = max(1, settings.chunk_values // profile.n)
+    for s0 in range(0, sel.size, step):
+        ss = sel[s0 : s0 + step]
+        ex = score(profile, {k: v[ss] for k, v in m.items()}, {k: v[ss] for k, v in r.items()},
+                   settings)  # fmt: skip
+        for k in res:
+            res[k][ss] = ex[k]
+        done += ss.size
+        if progress is not None:
+            progress(done, n)
+    st["t_exact_s"] = time.perf_counter() - tic3
+
+    _margins(res, settings, n)
+    st["feasible"] = int(res["feasible"].sum())
+    st["t_total_s"] = time.perf_counter() - tic
+    return pd.DataFrame(
+        {"motor": motors.index.to_numpy()[im], "reducer": reducers.index.to_numpy()[ir], **res}
+    )
+
+
+def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, linear: bool, mode: str):
+    """Per-sample terms of Eq. 24/27 for a chunk of pairs with torque samples ``M``
+    (chunk, n_t), overwriting ``M``'s memory as little as possible."""
+    w = profile.w
+    col = {k: v[:, None] for k, v in m.items()}
+    out = {}
+    omega_m = beta[:, None] * profile.omega_l
+    if linear:
+        # P_el = M ω_m + (d_r R + k_i2) M²/k_t1² + k_i1 |M|/k_t1 + P_fe(ω_m) + k_i0
+        q = (col["d_r"] * col["R_ohm"] + col["k_i2"]) / (col["k_t1"] ** 2)
+        P = q * M
+        P += omega_m
+        P *= M
+        if np.any(m["k_i1"] != 0):
+            absM = np.abs(M)
+            out["int_absM"] = absM @ w
+            absM *= col["k_i1"] / col["k_t1"]
+            P += absM
+            del absM
+    else:
+        with np.errstate(invalid="ignore"):
+            I = current_from_torque(M, col["k_t1"], col["k_t2"])  # Eq. 23
+        I = np.where(np.isnan(I), np.inf, I)
+        P_cu = copper_loss(I, col["R_ohm"], col["d_r"])
+        P_inv = inverter_loss(I, col["k_i0"], col["k_i1"], col["k_i2"])
+        with np.errstate(invalid="ignore"):
+            out["E_copper"] = P_cu @ w
+            out["E_inverter"] = P_inv @ w
+        P = M * omega_m
+        P += P_cu
+        P += P_inv
+        del P_cu, P_inv, I
+    if linear and (np.any(m["k_f1"] != 0) or np.any(m["k_f2"] != 0) or np.any(m["k_i0"] != 0)):
+        P += iron_loss(omega_m, col["k_f1"], col["k_f2"]) + col["k_i0"]
+    elif not linear:
+        P += iron_loss(omega_m, col["k_f1"], col["k_f2"])
+    del omega_m
+    with np.errstate(invalid="ignore"):
+        if mode == "none":
+            out["E_pos"] = np.maximum(P, 0.0) @ w
+        np.minimum(P, 0.0, out=P)
+        out["E_braking"] = 0.0 - P @ w  # (not −0.0 where nothing is braked)
+    return out
+
+
+def fill_exact(
+    profile: Profile,
+    motors: pd.DataFrame,
+    reducers: pd.DataFrame,
+    res: pd.DataFrame,
+    rows,
+    settings: EvalSettings = DEFAULT_SETTINGS,
+) -> pd.DataFrame:
+    """``res`` with the rows ``rows`` (index labels) re-scored by the plain
+    :func:`~mdsel.select.evaluate.evaluate_pairs`: every column computed, also the energy of
+    infeasible pairs. Motor and reducer names are looked up in ``motors`` / ``reducers``."""
+    rows = list(rows)
+    if not rows:
+        return res
+    sub = res.loc[rows]
+    im = motors.index.get_indexer(sub["motor"])
+    ir = reducers.index.get_indexer(sub["reducer"])
+    ex = evaluate_pairs(profile, motors, reducers, im, ir, settings)
+    out = res.copy()
+    for k in ex.columns:
+        if k in out.columns:
+            out.loc[rows, k] = ex[k].to_numpy()
+    return out
+
+
+__all__ = ["BAND", "evaluate_fast", "fill_exact"]
