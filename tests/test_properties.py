@@ -44,7 +44,8 @@ from mdsel.report.catalog import COMPLETE
 from mdsel.select.evaluate import EvalSettings, score
 
 ROOT = Path(__file__).resolve().parents[1]
-GOOD_MOTORS = ROOT / "tests" / "data" / "bad" / "cat_good_motors.csv"
+BAD = ROOT / "tests" / "data" / "bad"
+GOOD_MOTORS = BAD / "cat_good_motors.csv"
 REDUCERS = ROOT / "catalogs" / "lenze_gfl06.csv"
 INVERTERS = ROOT / "catalogs" / "br_acoposmulti_5kHz.csv"
 
@@ -639,6 +640,88 @@ def test_fuzz_load_specs(fuzz_dir, spec, kind):
     expect_input_error_only(
         builders.profile_from_spec, spec, base_dir=fuzz_dir, where="fuzz", name="ax"
     )
+
+
+SEGMENTS = [
+    {"kind": "rise", "duration_s": 0.3, "stroke_deg": 60.0, "law": "modified_sine"},
+    {"kind": "dwell", "duration_s": 0.1},
+    {
+        "kind": "return",
+        "duration_s": 0.3,
+        "stroke_deg": 60.0,
+        "law": "const_accel",
+        "cruise_fraction": 0.3,
+    },
+]
+BASE_LOADS = [
+    {
+        "type": "motion",
+        "dt_s": 0.01,
+        "J_kgm2": 0.5,
+        "eta_dir": 0.9,
+        "eta_inv": 0.8,
+        "C_ext_Nm": 2.0,
+        "segments": SEGMENTS,
+    },
+    {
+        "type": "motion",
+        "dt_s": 0.01,
+        "C_p": 1.0,
+        "motion_at": "end_effector",
+        "chain": [{"tau": 0.05, "J": 0.001, "eta": 0.95}, {"tau": 2.0, "J": 3.0, "dV": 1.0}],
+        "segments": [
+            {"kind": "move", "duration_s": 0.2, "stroke_m": 0.1},
+            {"kind": "move", "duration_s": 0.2, "stroke_m": -0.1},
+        ],
+    },
+    {"type": "winch", "dt_s": 1.0, "drag": "as_printed", "depth_m": 50.0},
+    {"type": "csv", "path": "profile_good.csv", "periodic": True, "periodic_tol": 1e-3},
+    {
+        "type": "linkage",
+        "t_c_s": 0.2,
+        "samples": 400,
+        "J_kgm2": 0.01,
+        "eta": 0.9,
+        "motion": {"law": "cycloidal", "stroke_rad": 1.0, "rise": 0.4, "return": 0.4},
+        "J_harmonics": [[0.2, 0.5, 1], [0.05, 0.0, 2]],
+    },
+    {
+        "type": "linkage",
+        "t_c_s": 0.2,
+        "samples": 400,
+        "J_kgm2": 0.01,
+        "motion": {"law": "poly345", "rotate": True, "rise": 0.8, "uniform": 0.3},
+    },
+    {
+        "type": "robot_joint",
+        "theta0_deg": -20.0,
+        "samples": 1000,
+        "payload_mass_kg": 1.0,
+        "link_mass_kg": 0.8,
+        "link_com_m": 0.15,
+        "segments": [{**SEGMENTS[0], "payload": True}, SEGMENTS[1], SEGMENTS[2]],
+    },
+]
+
+
+def test_fuzz_base_loads_are_valid():
+    for spec in BASE_LOADS:
+        prof = builders.profile_from_spec(spec, base_dir=BAD, where="base", name="ax")
+        assert prof.n >= 2
+
+
+@FUZZ
+@given(base=st.sampled_from(BASE_LOADS), data=st.data())
+def test_fuzz_load_spec_mutations(base, data):
+    spec = base
+    for _ in range(data.draw(st.integers(1, 2), label="mutations")):
+        spec = mutate(spec, data)
+    if isinstance(spec, dict) and isinstance(spec.get("samples"), int | float):
+        if not isinstance(spec["samples"], bool) and abs(spec["samples"]) > 5000:
+            spec = {**spec, "samples": 5000}  # keep each example quick
+    if isinstance(spec, dict) and isinstance(spec.get("dt_s"), float) and 0 < spec["dt_s"] < 1e-3:
+        spec = {**spec, "dt_s": 1e-3}
+    expect_input_error_only(builders.profile_from_spec, spec, base_dir=BAD, where="f", name="ax")
 
 
 @FUZZ

@@ -20,17 +20,20 @@ Rules (named in a family's sidecar ``completion:`` list):
                      (Eq. 16 at the rated point), and M_0 from Eq. 17/6.
 ``phase_u3``         Table 4 gives k_T: linear law (k_t1 = k_T, k_t2 = 0); I_n = M_n/k_T.
                      R from the motor constant k_m = k_T/√(d_r R), taken from the power law
-                     k_m(M_n) of the completed ELAU forced family (same cooling class);
-                     both windings of a frame then have the same copper loss at equal
-                     torque, as physics requires. Iron loss ∝ iron mass (Steinmetz: the
-                     hysteresis loss is proportional to volume and frequency): k_f1 = c·m
-                     with c the ELAU SH median of k_f1/m; k_f2 = 0 (Sec. 4.1). P* from
-                     Eq. 16 at the rated point, I_0 from Eq. 17. Peak ratio, n_max as above.
+                     k_m(mass) of the completed ELAU forced family (same cooling class, real
+                     Table 5 masses). Mass does not depend on the winding, so both windings
+                     of a frame get the same k_m, i.e. the same copper loss at equal torque,
+                     as physics requires (R scales with k_T²). Iron loss ∝ iron mass
+                     (Steinmetz: the hysteresis loss is proportional to volume and
+                     frequency): k_f1 = c·m with c the ELAU SH median of k_f1/m; k_f2 = 0
+                     (Sec. 4.1). P* from Eq. 16 at the rated point, I_0 from Eq. 17. Peak
+                     ratio, n_max as above.
 ``br_8lsa``          Table 7 gives only M_n, J_m, n_n: k_t1 from the ELAU self-cooled
                      product k_t1·ω_n (≈ constant for one supply voltage), k_t2 from the
                      ELAU median of k_t2 I_n/k_t1, k_m and the rated iron-loss fraction
                      k_f1 ω_n/(M_n ω_n) from power laws over the ELAU self-cooled family;
-                     stall, peak, n_max and mass as for ELAU.
+                     P* from Eq. 16 at the rated point (so the rated point lies on the
+                     limit curve), stall point from Eq. 17; peak, n_max, mass as for ELAU.
 
 After the rules, :func:`derive` applies the paper's equations to whatever is missing:
 Eq. 6/8 between torques and currents, Eq. 7 for k_t1/k_t2, Eq. 17 for P*, Eq. 18 or
@@ -176,10 +179,10 @@ def _elau_forced(cat: Catalog) -> None:
     cat.set("M_max_Nm", PEAK_RATIO * d["M_n_Nm"], f"estimated:{tag}(M_max=3 M_n)", rows=low)
 
 
-def km_law(ref: Catalog) -> tuple[float, float]:
-    """Power law k_m(M_n) = c1 M_n^c2 of a completed family, k_m = k_t1/√(d_r R) [N·m/√W]."""
+def km_law(ref: Catalog, size: str = "M_n_Nm") -> tuple[float, float]:
+    """Power law k_m(size) = c1 size^c2 of a completed family, k_m = k_t1/√(d_r R) [N·m/√W]."""
     d = ref.data
-    return _power_law(d["M_n_Nm"], d["k_t1"] / np.sqrt(d["d_r"] * d["R_ohm"]))
+    return _power_law(d[size], d["k_t1"] / np.sqrt(d["d_r"] * d["R_ohm"]))
 
 
 def iron_per_mass(ref: Catalog) -> float:
@@ -198,10 +201,12 @@ def _phase_u3(cat: Catalog) -> None:
     cat.set("I_n_A", d["M_n_Nm"] / d["k_T_NmA"], "derived:M_n=k_T I_n")
     cat.set("d_r", 1.5, "estimated:line-to-line R (d_r=3/2, Sec. 2.2.2)")
     ref = _sibling(cat, "elau_sh_forced")
-    c1, c2 = km_law(ref)
-    k_m = c1 * d["M_n_Nm"] ** c2
+    c1, c2 = km_law(ref, "mass_kg")  # mass: the same for both windings of a frame
+    k_m = c1 * d["mass_kg"] ** c2
     cat.set(
-        "R_ohm", (d["k_t1"] / k_m) ** 2 / d["d_r"], f"estimated:{tag}(k_m law of ELAU SH forced)"
+        "R_ohm",
+        (d["k_t1"] / k_m) ** 2 / d["d_r"],
+        f"estimated:{tag}(k_m-mass law of ELAU SH forced)",
     )
     cat.set("k_f1", iron_per_mass(ref) * d["mass_kg"], f"estimated:{tag}(k_f1/mass of ELAU SH)")
     cat.set("k_f2", 0.0, "paper:Sec. 4.1 (k_f2 = 0)")
@@ -230,6 +235,15 @@ def _br_8lsa(cat: Catalog) -> None:
     f1, f2 = _power_law(ref["M_n_Nm"], ref["k_f1"] / ref["M_n_Nm"])
     cat.set("k_f1", f1 * d["M_n_Nm"] ** f2 * d["M_n_Nm"], f"estimated:{tag}(iron loss of ELAU SH)")
     cat.set("k_f2", 0.0, "paper:Sec. 4.2")
+    # the rated point lies on the continuous-service curve: P* from Eq. 16 there, then
+    # the stall point from Eq. 17 (not from the stall ratio, which would move it off)
+    I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])
+    cat.set("I_n_A", I_n, "derived:Eq.8")
+    cat.set(
+        "P_star_W", d["d_r"] * d["R_ohm"] * I_n**2 + d["k_f1"] * d["omega_n_rad_s"], "derived:Eq.16"
+    )
+    cat.set("I_0_A", np.sqrt(d["P_star_W"] / (d["d_r"] * d["R_ohm"])), "derived:Eq.17")
+    cat.set("M_0_Nm", torque_from_current(d["I_0_A"], d["k_t1"], d["k_t2"]), "derived:Eq.6")
     _fill_common(cat, tag)
     _mass_from_inertia(cat, tag)
 

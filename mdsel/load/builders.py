@@ -145,7 +145,7 @@ def profile_from_spec(spec: Mapping, *, base_dir: Path, where: str, name: str) -
         raise CaseError("missing required key 'type'", where)
     load_plugins()
     kind = spec["type"]
-    if kind not in BUILDERS:
+    if not isinstance(kind, str) or kind not in BUILDERS:
         raise CaseError(
             f"unknown load type {kind!r}{closest(str(kind), BUILDERS)}; "
             f"valid types: {', '.join(sorted(BUILDERS))}",
@@ -174,7 +174,7 @@ def _number(spec: Mapping, key: str, where: str, default=None, *, lo=None, hi=No
 def _choice(spec: Mapping, key: str, choices, where: str, default=None) -> str:
     """``spec[key]`` (or ``default``), which must be one of ``choices``."""
     x = spec.get(key, default)
-    if x not in choices:
+    if not isinstance(x, str) or x not in choices:
         hint = closest(str(x), choices)
         raise CaseError(f"{key} must be one of {', '.join(choices)}, got {x!r}{hint}", where)
     return x

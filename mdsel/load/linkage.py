@@ -100,7 +100,7 @@ LAW_BREAKS = {"const_accel": (0.5,)}
 
 
 def _law(name, where: str):
-    if name not in LAWS:
+    if not isinstance(name, str) or name not in LAWS:
         raise CaseError(
             f"unknown motion law {name!r}{closest(str(name), LAWS)}; valid laws: {', '.join(LAWS)}",
             where,

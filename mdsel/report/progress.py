@@ -49,7 +49,7 @@ def make_progress(
             return
         state["last"] = now
         frac = min(max(done / total, 0.0), 1.0) if total > 0 else 0.0
-        fill = int(round(frac * width))
+        fill = round(frac * width)
         left = ""
         if frac > 0:
             eta = (now - start) * (1 - frac) / frac

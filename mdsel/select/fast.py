@@ -76,6 +76,7 @@ from mdsel.select.evaluate import (
 
 DEFAULT_SETTINGS = EvalSettings()
 CACHE_VALUES = 1 << 16  # values per intermediate array in the loops: stays in CPU cache
+RANK_TOL = 1e-12  # relative singular value below which the sample cloud is flat
 HULL_MIN_VALUES = 5_000_000  # pairs × samples of a class below which no hull is built
 BAND = 1e-7  # relative band around a closed-form constraint limit sent to the exact path
 COND_MAX = 1e6  # max (Σ|coef|·rms)² / ∫M²: beyond, ∫M² from moments may lose > 1e-10
@@ -108,6 +109,11 @@ def _candidates(F: np.ndarray) -> np.ndarray:
     if not keep.any():
         return first[:1]
     X = (X[:, keep] - X[:, keep].mean(axis=0)) / std[keep]
+    if X.shape[1] > 1:  # points on a line or plane: their coordinates in it (Qhull needs it)
+        U, sv, _ = np.linalg.svd(X, full_matrices=False)
+        r = int((sv > RANK_TOL * sv[0]).sum())
+        if r < X.shape[1]:
+            X = U[:, :r] * sv[:r]
     if X.shape[1] == 1:
         return first[[int(np.argmin(X[:, 0])), int(np.argmax(X[:, 0]))]]
     if X.shape[0] <= X.shape[1] + 1:
@@ -261,7 +267,7 @@ def evaluate_fast(
                 ss = sel[s0 : s0 + step]
                 Mk = coef[ss] @ X
                 M_peak[ss] = np.maximum(Mk.max(axis=1), -Mk.min(axis=1))
-    st["hull_vertices_max"] = max(n_cand, default=0)
+    st["candidates_max"] = max(n_cand, default=0)
     with np.errstate(invalid="ignore"):
         I_peak = current_from_torque(M_peak, k_t1, k_t2)
     I_peak = np.where(np.isnan(I_peak) & ok, np.inf, I_peak)

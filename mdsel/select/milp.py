@@ -760,21 +760,28 @@ class _Lagrangian:
         alive = np.isfinite(D).any(axis=0)
         self._set(D[:, alive], self.p1[alive], self.p2[alive], self.col_id[alive])
 
-    def run(self, UB, lam, sig, n_cols, iters=400, fix_every=25):
-        """Subgradient ascent, shrinking every ``fix_every`` steps; returns
-        (best L, λ, σ, kept pairs as an (n, n_cols) mask over the original columns)."""
+    def run(self, UB, lam, sig, n_cols, max_iter=3000, fix_every=25, patience=150,
+            time_budget_s=None):
+        """Subgradient ascent (Polyak steps towards UB, halved after 50 steps without
+        progress), shrinking the working matrix every ``fix_every`` steps; stops when L
+        reaches UB, after ``patience`` steps without real progress, or at the budget.
+        Returns (best L, λ, σ, kept pairs as an (n, n_cols) mask over the original columns)."""
+        t_end = None if time_budget_s is None else time.perf_counter() + time_budget_s
         tol = 1e-9 * (1.0 + abs(UB))
         best = (-np.inf, lam.copy(), sig.copy())
-        theta, stall = 1.0, 0
-        for it in range(iters):
+        theta, stall, last_progress, ref = 2.0, 0, 0, -np.inf
+        for it in range(max_iter):
             ev = self.evaluate(lam, sig)
             if ev["L"] > best[0]:
                 best, stall = (ev["L"], lam.copy(), sig.copy()), 0
             else:
                 stall += 1
-                if stall >= 15:
+                if stall >= 50:
                     theta, stall = theta / 2, 0
-            if UB - best[0] <= tol or theta < 1e-4:
+            if best[0] > ref + 1e-6 * (UB - ref if np.isfinite(ref) else 1.0):
+                ref, last_progress = best[0], it
+            if (UB - best[0] <= tol or theta < 1e-5 or it - last_progress > patience
+                    or (t_end is not None and time.perf_counter() > t_end)):
                 break
             if (it + 1) % fix_every == 0:
                 ev_b = self.evaluate(best[1], best[2])
@@ -788,6 +795,7 @@ class _Lagrangian:
             lam = lam + step * g_lam
             if g_sig is not None:
                 sig = np.maximum(sig + step * g_sig, 0.0)
+        self.iterations = it + 1
         _, lam, sig = best
         ev = self.evaluate(lam, sig)
         keep = np.isfinite(self.D) & (self.pair_bounds(ev) <= UB + tol)
@@ -826,6 +834,7 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
         lag = _Lagrangian(D, st.p1, st.p2, st.group_kind, caps)
         L, lam, sig, keep_pair = lag.run(UB, lam, sig, D.shape[1])
         lam = (lam, sig)
+        stats["lagrangian_iterations"] = lag.iterations
     else:
         L, lam, keep_pair = -np.inf, None, finite.copy()
     keep_pair[np.arange(n), best_ub] = True  # the heuristic's solution always stays
@@ -854,8 +863,12 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
         Lnk = sp.csr_matrix((np.ones(len(key)), (k_of, ent_p)), shape=(len(uniq), len(pr)))
         cons.append(Lnk @ x <= y[uniq % len(used)])
         cons += _cap_constraints(y, st.group_kind[used], caps)
-    prob = cp.Problem(cp.Minimize(D[pr, pc] @ x), cons)
-    s = _run_highs(prob, y, len(used), _opts(deadline, mip_rel_gap, mip_rel_gap), verbose)
+    # HiGHS treats objective changes below ~1e-6 as noise and its relative gap is taken
+    # against max(1, |objective|): the objective is rescaled so that the heuristic's excess
+    # reads 1000, and the stopping rule is the absolute gap mip_rel_gap × total energy.
+    f = 1000.0 / UB if UB > 0 else 1.0
+    prob = cp.Problem(cp.Minimize((f * D[pr, pc]) @ x), cons)
+    s = _run_highs(prob, y, len(used), _opts(deadline, 0.0, mip_rel_gap * f), verbose)
     stats["milp_s"] = round(s.seconds, 4)
     stats["milp_variables"] = s.n_variables
     open_g = open_ub
@@ -866,7 +879,7 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
         if (b >= 0).all() and D[np.arange(n), b].sum() <= UB:
             open_g = cand
     if s.gap is not None:
-        s.gap *= scale  # → J
+        s.gap *= scale / f  # → J
     return _EnergyOut(s, open_g, lam, stats)
 
 

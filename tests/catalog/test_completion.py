@@ -117,25 +117,12 @@ def test_sh100_rated_point_with_the_true_resistance(done):
     assert limit_torque(r["omega_n_rad_s"], *args) / r["M_n_Nm"] == pytest.approx(1.016, abs=0.002)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="br_8lsa takes R (k_m law) and k_f1 (iron-loss law) from independent ELAU power "
-    "laws and M_0 from the stall ratio: the rated point of each 8LSA motor lies off its own "
-    "limit curve, M_lim(ω_n)/M_n from 1.16 (smallest) to 0.88 (largest)",
-)
 def test_br_8lsa_limit_curve_passes_through_the_rated_point(done):
+    """br_8lsa takes P* from Eq. 16 at the rated point: M_lim(ω_n) = M_n for every motor."""
     d = done["br_8lsa_3000rpm"].data
     args = (d["P_star_W"], d["R_ohm"], d["d_r"], d["k_f1"], d["k_f2"], d["k_t1"], d["k_t2"])
     ratio = limit_torque(d["omega_n_rad_s"], *args) / d["M_n_Nm"]
-    assert ratio.to_numpy() == pytest.approx(1.0, abs=0.02)
-
-
-def test_br_8lsa_rated_point_offset_as_measured(done):
-    d = done["br_8lsa_3000rpm"].data
-    args = (d["P_star_W"], d["R_ohm"], d["d_r"], d["k_f1"], d["k_f2"], d["k_t1"], d["k_t2"])
-    ratio = (limit_torque(d["omega_n_rad_s"], *args) / d["M_n_Nm"]).to_numpy()
-    assert ratio.max() == pytest.approx(1.160, abs=0.01)
-    assert ratio.min() == pytest.approx(0.879, abs=0.01)
+    assert ratio.to_numpy() == pytest.approx(1.0, abs=1e-9)
 
 
 # --- provenance -------------------------------------------------------------------------
@@ -313,31 +300,24 @@ def test_elau_forced_takes_the_self_cooled_winding(done):
 
 
 def test_phase_u3_windings_copper_loss_at_equal_torque(done):
-    """phase_u3: R = k_T²/(d_r k_m²) with k_m = c1 M_n^c2 of the ELAU forced family, taken at
-    each winding's own M_n. So R_3000/R_2000 = (k_T3000/k_T2000)² (k_m,2000/k_m,3000)², and
-    the copper loss at equal torque, M²/k_m², differs between the windings of one frame by
-    (M_n,2000/M_n,3000)^(2 c2): +2 … +15 %, not 0 as the module docstring says (the two
-    windings of a frame have different rated torques in Table 4)."""
+    """phase_u3: R = k_T²/(d_r k_m²) with k_m = c1 m^c2 of the ELAU forced family (real Table
+    5 masses). The mass of a frame does not depend on its winding, so both windings get the
+    same k_m: R_3000/R_2000 = (k_T3000/k_T2000)² and equal copper loss at equal torque."""
     a, b = done["phase_u3_2000rpm"].data, done["phase_u3_3000rpm"].data
     assert list(a.index) == list(b.index)  # same frames
-    c1, c2 = km_law(done["elau_sh_forced"])
-    assert c1 == pytest.approx(0.3159, abs=1e-3) and c2 == pytest.approx(0.4116, abs=1e-3)
-    km_a = c1 * a["M_n_Nm"] ** c2
-    km_b = c1 * b["M_n_Nm"] ** c2
+    c1, c2 = km_law(done["elau_sh_forced"], "mass_kg")
+    assert c1 == pytest.approx(0.2952, abs=1e-3) and c2 == pytest.approx(0.4649, abs=1e-3)
     assert (b["R_ohm"] / a["R_ohm"]).to_numpy() == pytest.approx(
-        ((b["k_T_NmA"] / a["k_T_NmA"]) ** 2 * (km_a / km_b) ** 2).to_numpy(), rel=1e-9
+        ((b["k_T_NmA"] / a["k_T_NmA"]) ** 2).to_numpy(), rel=1e-9
     )
     M = 30.0  # same torque on both windings
     cu_a = a["d_r"] * a["R_ohm"] * (M / a["k_t1"]) ** 2
     cu_b = b["d_r"] * b["R_ohm"] * (M / b["k_t1"]) ** 2
-    ratio = (cu_b / cu_a).to_numpy()
-    assert ratio == pytest.approx(((a["M_n_Nm"] / b["M_n_Nm"]) ** (2 * c2)).to_numpy(), rel=1e-9)
-    assert ratio.min() == pytest.approx(1.017, abs=0.002)
-    assert ratio.max() == pytest.approx(1.152, abs=0.002)  # U313F30: 380 vs 320 N m
+    assert (cu_b / cu_a).to_numpy() == pytest.approx(1.0, rel=1e-9)
 
 
 def test_phase_u3_linear_law_and_rated_current(done):
     d = done["phase_u3_2000rpm"].data
     assert (d["k_t2"] == 0).all() and (d["k_t1"] == d["k_T_NmA"]).all()
     assert d["I_n_A"].to_numpy() == pytest.approx((d["M_n_Nm"] / d["k_T_NmA"]).to_numpy())
-    assert d.loc["U307F30", "R_ohm"] == pytest.approx(2.207, abs=0.002)
+    assert d.loc["U307F30", "R_ohm"] == pytest.approx(2.777, abs=0.002)

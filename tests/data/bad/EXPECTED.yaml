@@ -323,6 +323,14 @@
   argv: [evaluate, case_winch_misspelled_key.yaml, --motor, M2, --reducer, R6]
   code: 4
   contains: [case_winch_misspelled_key.yaml, 'axes[0].load: unknown key ''dt''', 'did you mean ''dt_s''?']
+- id: case_linkage_misspelled_key
+  argv: [evaluate, case_linkage_misspelled_key.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [case_linkage_misspelled_key.yaml, 'axes[0].load: unknown key ''J_harmonic''', 'did you mean ''J_harmonics''?']
+- id: case_csv_load_misspelled_key
+  argv: [evaluate, case_csv_load_misspelled_key.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [case_csv_load_misspelled_key.yaml, 'axes[0].load: unknown key ''periodical''', 'did you mean ''periodic''?']
 - id: case_unknown_load_type
   argv: [evaluate, case_unknown_load_type.yaml, --motor, M2, --reducer, R6]
   code: 4

@@ -1,0 +1,291 @@
+"""Stage 2 at catalog scale (mdsel/select/fast.py) against the plain model (evaluate_pairs).
+
+The fast path must give the same columns, the same ``feasible`` and the same values (to
+rounding) as :func:`mdsel.select.evaluate.evaluate_pairs`; only energy columns that need
+the samples may be NaN ("not computed"), and only on infeasible pairs. Checked on a few
+hundred random pairs of the MGDB robot case (skipped without MGDB) and on a synthetic
+catalog that walks every branch: d_m = 0 and ≠ 0, k_t2 < 0, inverter and iron losses,
+a NaN parameter (exact fallback), a pair on a limit (the band), hull on and off.
+"""
+
+import io
+import itertools
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import mdsel.select.fast as fast
+from mdsel.case import load_case
+from mdsel.exceptions import CaseError
+from mdsel.load.profile import Profile
+from mdsel.report.progress import make_progress
+from mdsel.report.text import table
+from mdsel.select.candidates import Candidates
+from mdsel.select.evaluate import EvalSettings, evaluate_pairs
+from mdsel.select.fast import evaluate_fast, fill_exact
+from mdsel.select.stage2 import evaluate_all, nearest, pareto, shortlist
+
+CASES = Path(__file__).resolve().parents[2] / "cases"
+ENERGY = ("energy_J", "E_load", "E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter",
+          "E_braking")  # fmt: skip
+# columns the fast path may leave NaN on pairs it proved infeasible
+NOT_COMPUTED = {"energy_J", "E_copper", "E_inverter", "E_braking", "P_loss_mean_W"}
+
+
+def assert_same(ref: pd.DataFrame, res: pd.DataFrame):
+    assert list(res.columns) == list(ref.columns)
+    assert (res["motor"].to_numpy() == ref["motor"].to_numpy()).all()
+    assert (res["reducer"].to_numpy() == ref["reducer"].to_numpy()).all()
+    feas = ref["feasible"].to_numpy()
+    np.testing.assert_array_equal(res["feasible"].to_numpy(), feas)
+    ok_e = np.isfinite(ref["energy_J"].to_numpy(float))
+    e_scale = np.abs(ref.loc[ok_e, ["energy_J", "E_load", "E_reducer"]].to_numpy(float)).max(
+        initial=1.0
+    )
+    for col in ref.columns[2:]:
+        if col == "feasible":
+            continue
+        x, y = ref[col].to_numpy(float), res[col].to_numpy(float)
+        missing = np.isnan(y) & ~np.isnan(x)
+        if missing.any():
+            assert col in NOT_COMPUTED, f"{col} not computed on {missing.sum()} pairs"
+            assert not feas[missing].any(), f"{col} not computed on a feasible pair"
+        both = ~np.isnan(y)
+        np.testing.assert_array_equal(np.isnan(x[both]), False, err_msg=col)
+        xx, yy = x[both], y[both]
+        np.testing.assert_array_equal(np.isinf(xx), np.isinf(yy), err_msg=col)
+        fin = np.isfinite(xx)
+        np.testing.assert_array_equal(xx[~fin], yy[~fin], err_msg=col)
+        # E_inertia = E_mech − (E_reducer + E_load) is rounding noise of E_mech in the plain
+        # model: energies are compared to the energy scale of the pairs as well
+        atol = 1e-11 * e_scale if col in ENERGY else 0.0
+        if col.startswith("margin_"):
+            lim = CONSTRAINT_LIMITS[col]
+            atol = 1e-12 * np.abs(ref[lim].to_numpy(float)[both][fin])
+        err = np.abs(yy[fin] - xx[fin])
+        bad = err > 1e-9 * np.abs(xx[fin]) + atol
+        assert not bad.any(), f"{col}: {yy[fin][bad][:3]} != {xx[fin][bad][:3]}"
+
+
+CONSTRAINT_LIMITS = {f"margin_{k}": v[1] for k, v in fast.CONSTRAINTS.items()}
+
+
+# --- synthetic catalog ------------------------------------------------------------------
+
+
+def synthetic_profile(n: int = 1501) -> Profile:
+    """Dwell, rise, dwell, return (sin² speed laws), gravity-like offset and friction."""
+    t = np.linspace(0.0, 2.0, n)
+    omega = np.zeros(n)
+    omega_dot = np.zeros(n)
+    for t0, T, W in ((0.3, 0.7, 3.0), (1.3, 0.7, -3.0)):
+        on = (t >= t0) & (t <= t0 + T)
+        s = (t[on] - t0) / T
+        omega[on] = W * np.sin(np.pi * s) ** 2
+        omega_dot[on] = W * np.pi / T * np.sin(2 * np.pi * s)
+    L = 0.02 * omega_dot + 1.5 + 0.3 * np.cos(t) + 0.1 * np.tanh(omega / 0.1)
+    return Profile(t, omega, omega_dot, L, name="synthetic")
+
+
+def synthetic_catalog(seed: int = 1):
+    rng = np.random.default_rng(seed)
+    nm = 14
+    M_n = np.geomspace(0.03, 0.8, nm)
+    k_t1 = rng.uniform(0.05, 0.4, nm)
+    motors = pd.DataFrame(
+        {
+            "family": "synthetic motors",
+            "J_m_kgm2": M_n * rng.uniform(5e-5, 2e-4, nm),
+            "d_m": np.where(np.arange(nm) % 2 == 0, 0.0, rng.uniform(1e-5, 2e-4, nm)),
+            "k_t1": k_t1,
+            "k_t2": np.where(np.arange(nm) % 3 == 0, -rng.uniform(1e-3, 0.05, nm), 0.0),
+            "R_ohm": rng.uniform(0.5, 5.0, nm),
+            "d_r": 1.5,
+            "k_f1": np.where(np.arange(nm) % 4 == 1, 0.0, rng.uniform(1e-5, 1e-3, nm)),
+            "k_f2": np.where(np.arange(nm) % 4 == 2, 0.0, rng.uniform(1e-8, 1e-6, nm)),
+            "k_i0": np.where(np.arange(nm) % 5 < 2, 0.0, 2.0),
+            "k_i1": np.where(np.arange(nm) % 5 < 3, 0.0, 0.3),
+            "k_i2": np.where(np.arange(nm) % 5 < 1, 0.0, 0.05),
+            "P_star_W": M_n * rng.uniform(40, 120, nm),
+            "M_max_eff_Nm": 3 * M_n,
+            "omega_max_rad_s": rng.uniform(250, 600, nm),
+            "I_inv_max_A": np.where(np.arange(nm) % 4 == 3, np.nan, 2.5 * M_n / k_t1),
+            "M_n_Nm": M_n,
+            "omega_n_rad_s": rng.uniform(150, 400, nm),
+            "mass_kg": 5 * M_n,
+            "m_inv_kg": 0.4,
+        },
+        index=[f"M{i}" for i in range(nm)],
+    )
+    motors.loc["M5", "J_m_kgm2"] = np.nan  # not treatable in closed form: exact fallback
+    nr = 9
+    reducers = pd.DataFrame(
+        {
+            "family": "synthetic reducers",
+            "beta": [3.0, 5, 8, 12, 20, 35, 60, 100, 150],
+            "J_r_kgm2": rng.uniform(1e-7, 1e-5, nr),
+            "eta_dir": [0.9, 0.9, 0.85, 0.9, 0.7, 0.85, 0.9, 0.7, 0.85],
+            "eta_inv": [0.9, 0.9, 0.8, 0.9, 0.6, 0.8, 0.9, 0.6, 0.8],
+            "mass_kg": 0.5,
+            "omega_in_max_rad_s": [600.0, np.nan, 500, 600, 600, 450, 600, 600, np.nan],
+            "M_out_max_Nm": [5.0, 5, 3, 5, 4, 5, 5, 2.5, 5],
+            "M_out_cont_Nm": [3.0, 2, 2, 3, 2, 3, 3, 1.5, 3],
+        },
+        index=[f"R{i}" for i in range(nr)],
+    )
+    return motors, reducers
+
+
+def all_pairs(motors, reducers):
+    im, ir = np.meshgrid(np.arange(len(motors)), np.arange(len(reducers)), indexing="ij")
+    return im.ravel(), ir.ravel()
+
+
+@pytest.fixture(scope="module")
+def synthetic():
+    motors, reducers = synthetic_catalog()
+    return synthetic_profile(), motors, reducers
+
+
+@pytest.mark.parametrize("hull", [False, True])
+@pytest.mark.parametrize("thermal", ["rms_torque", "losses"])
+@pytest.mark.parametrize("regeneration", ["net", "none", "shared_bus"])
+def test_synthetic_equals_plain(synthetic, regeneration, thermal, hull, monkeypatch):
+    profile, motors, reducers = synthetic
+    if hull:
+        monkeypatch.setattr(fast, "HULL_MIN_VALUES", 0)
+    im, ir = all_pairs(motors, reducers)
+    s = EvalSettings(regeneration=regeneration, thermal=thermal)
+    stats = {}
+    res = evaluate_fast(profile, motors, reducers, im, ir, s, stats=stats)
+    ref = evaluate_pairs(profile, motors, reducers, im, ir, s)
+    assert_same(ref, res)
+    assert 0 < ref["feasible"].sum() < len(ref)
+    assert stats["exact"] >= len(reducers)  # motor M5 (NaN inertia) at least
+    if thermal == "rms_torque":
+        assert stats["pruned"] > 0 and stats["survivors"] > 0
+
+
+def test_pair_on_a_limit_goes_exact(synthetic):
+    """A peak torque equal to the limit (to rounding) is decided by the plain model."""
+    profile, motors, reducers = synthetic
+    im, ir = all_pairs(motors, reducers)
+    ref = evaluate_pairs(profile, motors, reducers, im, ir)
+    row = ref[ref["feasible"]].iloc[0]
+    motors = motors.copy()
+    motors.loc[row["motor"], "M_max_eff_Nm"] = row["M_peak_Nm"]
+    stats = {}
+    res = evaluate_fast(profile, motors, reducers, im, ir, stats=stats)
+    ref = evaluate_pairs(profile, motors, reducers, im, ir)
+    assert_same(ref, res)
+    assert stats["exact"] > len(reducers)
+
+
+def test_hull_candidates_give_the_exact_extremes():
+    rng = np.random.default_rng(3)
+    t = np.linspace(0, 1, 4001)
+    curve = np.column_stack([np.sin(7 * t), np.cos(3 * t), t**2 - 0.3 * np.sin(11 * t)])
+    curve[1000:1400] = curve[1000]  # a dwell: repeated samples
+    for F in (curve, curve[:, :2], rng.normal(size=(500, 3)), rng.normal(size=(500, 2))):
+        K = fast._candidates(F)
+        assert K.size < len(F)
+        D = rng.normal(size=(200, F.shape[1]))
+        np.testing.assert_array_equal((F[K] @ D.T).max(0), (F @ D.T).max(0))
+        np.testing.assert_array_equal((F[K] @ D.T).min(0), (F @ D.T).min(0))
+    # degenerate point sets: collinear, a constant feature, a single point
+    line = np.column_stack([t, 2 * t + 1])
+    np.testing.assert_array_equal(np.sort(fast._candidates(line)), [0, 4000])
+    const = np.column_stack([np.sin(9 * t), np.full_like(t, 2.0)])
+    ends = {int(np.argmin(const[:, 0])), int(np.argmax(const[:, 0]))}
+    assert set(fast._candidates(const)) == ends
+    assert fast._candidates(np.ones((10, 3))).size == 1
+
+
+# --- the MGDB robot case ------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def robot():
+    try:
+        case = load_case(CASES / "robot_joint_mgdb.yaml")
+    except CaseError as exc:  # MGDB not beside the checkout and $MDSEL_MGDB_DIR unset
+        pytest.skip(f"MGDB robot case not loadable: {exc}")
+    return case
+
+
+@pytest.mark.parametrize(
+    "regeneration, thermal, hull",
+    [("none", "rms_torque", False), ("net", "rms_torque", True), ("none", "losses", True)],
+)
+def test_robot_random_pairs(robot, regeneration, thermal, hull, monkeypatch):
+    c = robot.candidates
+    profile = robot.axes[0].profile
+    im, ir = c.pairs()
+    pick = np.sort(np.random.default_rng(7).choice(im.size, 300, replace=False))
+    im, ir = im[pick], ir[pick]
+    if hull:
+        monkeypatch.setattr(fast, "HULL_MIN_VALUES", 0)
+    s = EvalSettings(regeneration=regeneration, thermal=thermal)
+    stats = {}
+    res = evaluate_fast(profile, c.motors, c.reducers, im, ir, s, stats=stats)
+    ref = evaluate_pairs(profile, c.motors, c.reducers, im, ir, s)
+    assert_same(ref, res)
+    assert stats["pruned"] > 100 and stats["survivors"] > 10
+    assert (c.motors["d_m"].to_numpy()[im] != 0).all()  # MGDB: viscous loss from I_0
+
+
+# --- stage 2 and its consumers -------------------------------------------------------------
+
+
+def test_evaluate_all_and_consumers_never_show_nan(synthetic):
+    profile, motors, reducers = synthetic
+    cand = Candidates(motors, motors.astype(object) * 0, reducers, reducers.astype(object) * 0)
+    s = EvalSettings(regeneration="none")
+    calls = []
+    res = evaluate_all(profile, cand, s, progress=lambda d, t: calls.append((d, t)))
+    im, ir = cand.pairs()
+    ref = evaluate_pairs(profile, motors, reducers, im, ir, s)
+    assert list(res.columns) == [*ref.columns, "motor_family", "reducer_family"]
+    assert calls[-1] == (len(ref), len(ref))
+    assert all(a[0] <= b[0] for a, b in itertools.pairwise(calls))
+    # NaN energy ("not computed") only where infeasible: shortlist and Pareto never see it
+    assert res.loc[~res["feasible"], "energy_J"].isna().any()
+    assert res.loc[res["feasible"], "energy_J"].notna().all()
+    for df in (shortlist(res, "energy"), shortlist(res, "mass"), pareto(res)):
+        assert len(df) and df["energy_J"].notna().all()
+    near = nearest(res, 0.2, 10.0, top=len(res))
+    text = table(near[["motor", "reducer", "energy_J", "E_braking"]])
+    assert "nan" not in text.lower() and "-" in text
+    # fill_exact computes the energy of chosen infeasible rows the plain way
+    rows = res.index[~res["feasible"]][:5]
+    full = fill_exact(profile, motors, reducers, res, rows, s)
+    np.testing.assert_allclose(
+        full.loc[rows, "energy_J"].to_numpy(float), ref.loc[rows, "energy_J"].to_numpy(float)
+    )
+    assert full.loc[rows, "feasible"].tolist() == ref.loc[rows, "feasible"].tolist()
+
+
+class _Tty(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_progress_bar_only_on_a_terminal():
+    quiet = io.StringIO()
+    for enabled in (True, False):
+        p = make_progress(enabled, stream=quiet)
+        p(1, 10)
+        p(10, 10)
+    assert quiet.getvalue() == ""
+    tty = _Tty()
+    make_progress(False, stream=tty)(1, 10)
+    assert tty.getvalue() == ""
+    p = make_progress(True, stream=tty, delay=0.0, interval=0.0)
+    p(0, 84390)
+    p(42195, 84390)
+    out = tty.getvalue()
+    assert "50 %" in out and "42,195/84,390" in out and "\n" not in out
+    p(84390, 84390)
+    assert tty.getvalue().endswith("\r")  # the bar's line erased at the end
