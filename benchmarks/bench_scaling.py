@@ -7,9 +7,9 @@ Run: python benchmarks/bench_scaling.py [case.yaml] [--runs N]
 * samples: the robot profile linearly interpolated onto 2,000 … 50,000 uniform samples per
   cycle (``Profile`` objects built here), all pairs.
 
-Prints the median wall time of ``--runs`` runs, ns per pair × sample, the number of pairs
-scored per sample (survivors) and the peak RSS; the cost should grow linearly or better in
-pairs × samples.
+Prints the median wall and CPU time of ``--runs`` runs, CPU ns per pair × sample, the
+number of pairs scored per sample (survivors) and the peak RSS; the cost should grow
+linearly or better in pairs × samples.
 """
 
 from __future__ import annotations
@@ -39,26 +39,29 @@ def resample(p: Profile, n: int) -> Profile:
 
 
 def run(prof, c, im, ir, s, runs):
-    times, stats = [], {}
+    times, cpus, stats = [], [], {}
     for _ in range(runs):
         stats = {}
-        t = time.perf_counter()
+        t, cp = time.perf_counter(), time.process_time()
         evaluate_fast(prof, c.motors, c.reducers, im, ir, s, stats=stats)
         times.append(time.perf_counter() - t)
-    return statistics.median(times), stats
+        cpus.append(time.process_time() - cp)
+    return statistics.median(times), statistics.median(cpus), stats
 
 
-def row(label, t, stats):
-    ns = t / (stats["pairs"] * stats["samples"]) * 1e9
+def row(label, t, cpu, stats):
+    ns = cpu / (stats["pairs"] * stats["samples"]) * 1e9
     return (
-        f"{label:>10s} {stats['pairs']:>8,} {stats['samples']:>8,} {t:>8.3f} {ns:>8.3f} "
+        f"{label:>10s} {stats['pairs']:>8,} {stats['samples']:>8,} {t:>8.3f} {cpu:>8.3f} "
+        f"{ns:>8.3f} "
         f"{stats['survivors']:>9,} {stats['t_closed_s']:>8.3f} {stats['t_samples_s']:>8.3f} "
         f"{stats['candidates_max']:>7,}"
     )
 
 
 HEAD = (
-    f"{'':>10s} {'pairs':>8s} {'samples':>8s} {'time s':>8s} {'ns/p·s':>8s} {'survivor':>9s} "
+    f"{'':>10s} {'pairs':>8s} {'samples':>8s} {'wall s':>8s} {'CPU s':>8s} {'ns/p·s':>8s} "
+    f"{'survivor':>9s} "
     f"{'closed s':>8s} {'kernel s':>8s} {'cand.':>7s}"
 )
 
@@ -79,12 +82,10 @@ def main(argv=None):
     for k in (1_000, 3_000, 10_000, 30_000, n):
         k = min(k, n)
         pick = np.sort(rng.choice(n, k, replace=False))
-        t, st = run(prof, c, im[pick], ir[pick], s, a.runs)
-        print(row("pairs", t, st))
+        print(row("pairs", *run(prof, c, im[pick], ir[pick], s, a.runs)))
     print("\nvs samples per cycle (all pairs, profile resampled)\n" + HEAD)
     for k in (2_000, 5_000, 12_000, 25_000, 50_000):
-        t, st = run(resample(prof, k), c, im, ir, s, a.runs)
-        print(row("samples", t, st))
+        print(row("samples", *run(resample(prof, k), c, im, ir, s, a.runs)))
     print(f"\npeak RSS {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB")
 
 

@@ -27,6 +27,13 @@ def optimum_line(o: dict, objective: str) -> str:
     )
 
 
+def beta_lim_text(res: dict) -> str:
+    b = res["beta_speed_limit"]
+    if isinstance(b, list):
+        return f"{fmt(min(b))} ... {fmt(max(b))} ({len(b)} rated speeds)"
+    return fmt(b)
+
+
 def pairs_table(records, objective) -> str:
     if not records:
         return "  (none)"
@@ -41,7 +48,10 @@ def pairs_table(records, objective) -> str:
 
 def run_axis(args) -> str:
     case = load_case(args.case)
-    res = solve_axis(case, args.axis, args.objective, args.top)
+    from mdsel.report.progress import make_progress
+
+    bar = make_progress(not args.json, "scoring pairs")
+    res = solve_axis(case, args.axis, args.objective, args.top, bar)
     if args.plot:
         from mdsel.report.plots import objective_map
 
@@ -64,7 +74,7 @@ def run_axis(args) -> str:
     lines = [
         f"{case.name} — axis {res['axis']} ({res['regeneration']} regeneration)",
         f"  t_c = {fmt(res['cycle_time_s'], 6)} s, omega_l,RMS = {fmt(res['omega_l_rms_rad_s'])} "
-        f"rad/s, L_RMS = {fmt(res['L_rms_Nm'])} N m, beta_lim = {res['beta_speed_limit']}",
+        f"rad/s, L_RMS = {fmt(res['L_rms_Nm'])} N m, beta_lim = {beta_lim_text(res)}",
         f"theoretical optimum ({res['objective']}, stage 1):",
         *[optimum_line(o, res["objective"]) for o in res["continuous_optima"]],
     ]

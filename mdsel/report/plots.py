@@ -26,7 +26,7 @@ def objective_map(prob, opt: dict | None, pairs, best=(), path: Path | None = No
         pass
     elif prob.objective == "energy":
         scale, unit = 1.0, "J"
-    fig, ax = plt.subplots(figsize=(7.5, 5.2))
+    fig, ax = plt.subplots(figsize=(7.5, 6.0))
     Z = g["objective"] * scale
     finite = np.isfinite(Z)
     one_d = prob.reducers is None
@@ -68,7 +68,8 @@ def objective_map(prob, opt: dict | None, pairs, best=(), path: Path | None = No
     ax.set_xscale("log")
     ax.set_xlabel("rated torque M_n [N m]")
     ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=7, loc="best")
+    # below the axes, so that no pair is hidden behind it
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False)
     fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=120)

@@ -33,7 +33,18 @@ def continuous_optima(
 ) -> list[dict]:
     """Stage 1 for every catalog combination (families with a single member are skipped)."""
     out = []
+    unsorted = {c.family for c in case.motor_families if c.meta.get("sorted", True) is False}
     for fam, red in combinations(case, direct_only):
+        if fam in unsorted:
+            out.append(
+                {
+                    "motor_family": fam,
+                    "reducer_family": red or "direct drive",
+                    "error": "not a size-ordered family (sorted: false): a continuous catalog "
+                    "needs one series of one cooling and winding (Sec. 3.1); stage 2 only",
+                }
+            )
+            continue
         try:
             prob = build_problem(
                 case.candidates, fam, red, profiles, case.settings, objective, case.optimizer.fit
@@ -86,15 +97,19 @@ def pair_records(df, extra=()) -> list[dict]:
 
 
 def solve_axis(
-    case: Case, axis: str | None = None, objective: str | None = None, top: int = 10
+    case: Case,
+    axis: str | None = None,
+    objective: str | None = None,
+    top: int = 10,
+    progress=None,
 ) -> dict:
-    """Stage 1 + stage 2 for one axis of ``case``."""
+    """Stage 1 + stage 2 for one axis of ``case``; ``progress(done, total)`` for stage 2."""
     ax = case.axis(axis)
     objective = objective or case.objective
     settings = case.settings
     optima = continuous_optima(case, [ax.profile], objective)
     best = best_optimum(optima)
-    res = evaluate_all(ax.profile, case.candidates, settings)
+    res = evaluate_all(ax.profile, case.candidates, settings, progress)
     col = OBJECTIVE_COLUMN[objective]
     sl = shortlist(res, objective, top, best["value"] if best else None)
     out = {"case": case.name, "axis": ax.name, **axis_summary(ax.profile, case.candidates.motors)}
