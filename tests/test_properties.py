@@ -327,7 +327,12 @@ def expect_input_error_only(fn, *args, **kwargs):
 
 @pytest.fixture(scope="module")
 def fuzz_dir(tmp_path_factory):
-    return tmp_path_factory.mktemp("fuzz")
+    """A scratch folder holding the reference families the completion rules read."""
+    d = tmp_path_factory.mktemp("fuzz")
+    for stem in ("elau_sh_forced", "elau_sh_selfcooled"):
+        for ext in (".csv", ".yaml"):
+            (d / (stem + ext)).write_bytes((ROOT / "catalogs" / (stem + ext)).read_bytes())
+    return d
 
 
 def check_catalog(path: Path):
@@ -478,10 +483,12 @@ def test_fuzz_catalog_random_table(fuzz_dir, columns, n_rows, data, kind, comple
         st.sampled_from(["name", *CAT_COLUMNS[2:20]]), min_size=3, max_size=10, unique=True
     ),
     data=st.data(),
+    completion=st.lists(st.sampled_from(sorted(RULES)), max_size=1),
 )
-def test_fuzz_motor_catalog_random_numbers(fuzz_dir, columns, data):
-    """Well-formed motor tables with random positive numbers: the completion (Eq. 6-19)
-    must reject inconsistent data with a CatalogError, never a warning or a crash."""
+def test_fuzz_motor_catalog_random_numbers(fuzz_dir, columns, data, completion):
+    """Well-formed motor tables with random positive numbers, with or without a completion
+    rule: the completion (Eq. 6-19) must reject inconsistent data with a CatalogError,
+    never a warning or a crash."""
     columns = ["name", *[c for c in columns if c != "name"]]
     n = data.draw(st.integers(1, 4), label="rows")
     rows = [",".join(columns)]
@@ -489,7 +496,8 @@ def test_fuzz_motor_catalog_random_numbers(fuzz_dir, columns, data):
         cells = [f"m{i}"] + [repr(data.draw(st.floats(1e-6, 1e6), label=c)) for c in columns[1:]]
         rows.append(",".join(cells))
     (fuzz_dir / "n.csv").write_text("\n".join(rows) + "\n")
-    (fuzz_dir / "n.yaml").write_text("kind: motor\nsorted: false\n")
+    meta = {"kind": "motor", "sorted": False, "completion": completion}
+    (fuzz_dir / "n.yaml").write_text(yaml.safe_dump(meta))
     expect_input_error_only(check_catalog, fuzz_dir / "n.csv")
 
 

@@ -245,7 +245,7 @@ def evaluate_fast(
 
     # peak |M| over the hull vertices of each class (ω only where some d_m ≠ 0)
     coef = np.stack([a, c, b], axis=1)
-    n_cand = []
+    n_cand, t_hull = [], 0.0
     for u in range(len(uniq)):
         sel_u = np.flatnonzero(ok & (cls == u))
         if not sel_u.size:
@@ -257,7 +257,9 @@ def evaluate_fast(
             feats = [profile.omega_l_dot, L_hat_u[u]] + ([profile.omega_l] if damped else [])
             F = np.column_stack(feats)
             if sel.size * profile.n >= HULL_MIN_VALUES:
+                th = time.perf_counter()
                 K = _candidates(F)
+                t_hull += time.perf_counter() - th
             else:  # a hull costs more than scanning the samples of these few pairs
                 K = np.flatnonzero(np.r_[True, np.any(F[1:] != F[:-1], axis=1)])
             n_cand.append(K.size)
@@ -265,9 +267,9 @@ def evaluate_fast(
             step = max(1, min(settings.chunk_values, CACHE_VALUES) // K.size)
             for s0 in range(0, sel.size, step):
                 ss = sel[s0 : s0 + step]
-                Mk = coef[ss] @ X
+                Mk = _torque(coef[ss], X)
                 M_peak[ss] = np.maximum(Mk.max(axis=1), -Mk.min(axis=1))
-    st["candidates_max"] = max(n_cand, default=0)
+    st.update(candidates_max=max(n_cand, default=0), t_hull_s=t_hull)
     with np.errstate(invalid="ignore"):
         I_peak = current_from_torque(M_peak, k_t1, k_t2)
     I_peak = np.where(np.isnan(I_peak) & ok, np.inf, I_peak)
@@ -346,8 +348,8 @@ def evaluate_fast(
             step = max(1, min(settings.chunk_values, CACHE_VALUES) // profile.n)
             for s0 in range(0, sel.size, step):
                 ss = sel[s0 : s0 + step]
-                out = _kernel(profile, coef[ss] @ X, {k: m[k][ss] for k in KERNEL_KEYS}, beta[ss],
-                              lin, mode)  # fmt: skip
+                par = {k: m[k][ss] for k in KERNEL_KEYS}
+                out = _kernel(profile, _torque(coef[ss], X), par, beta[ss], lin, mode)
                 res["E_braking"][ss] = out["E_braking"]
                 if lin:
                     if "int_absM" in out:
@@ -402,6 +404,23 @@ def evaluate_fast(
     )
 
 
+# The loops below work on small chunks (CACHE_VALUES). They avoid BLAS on purpose: a
+# threaded OpenBLAS gemv/gemm on a (1…5, n_t) block spins its worker threads and, on a busy
+# machine, was measured 5-20x slower than these single-threaded loops (docs/performance.md).
+def _torque(coef: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """M = a ω̇ + c ω + b L̂ for a chunk: coef (k, 3) = (a, c, b), X (3, n) = (ω̇, ω, L̂)."""
+    M = coef[:, 0:1] * X[0]
+    if np.any(coef[:, 1] != 0):
+        M += coef[:, 1:2] * X[1]
+    M += coef[:, 2:3] * X[2]
+    return M
+
+
+def _integral(x: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """x @ w row by row, without BLAS (see above)."""
+    return np.einsum("ij,j->i", x, w)
+
+
 def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, linear: bool, mode: str):
     """Per-sample terms of Eq. 24/27 for a chunk of pairs with torque samples ``M``
     (chunk, n_t), overwriting ``M``'s memory as little as possible."""
@@ -417,7 +436,7 @@ def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, linear: 
         P *= M
         if np.any(m["k_i1"] != 0):
             absM = np.abs(M)
-            out["int_absM"] = absM @ w
+            out["int_absM"] = _integral(absM, w)
             absM *= col["k_i1"] / col["k_t1"]
             P += absM
             del absM
@@ -428,8 +447,8 @@ def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, linear: 
         P_cu = copper_loss(I, col["R_ohm"], col["d_r"])
         P_inv = inverter_loss(I, col["k_i0"], col["k_i1"], col["k_i2"])
         with np.errstate(invalid="ignore"):
-            out["E_copper"] = P_cu @ w
-            out["E_inverter"] = P_inv @ w
+            out["E_copper"] = _integral(P_cu, w)
+            out["E_inverter"] = _integral(P_inv, w)
         P = M * omega_m
         P += P_cu
         P += P_inv
@@ -441,9 +460,9 @@ def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, linear: 
     del omega_m
     with np.errstate(invalid="ignore"):
         if mode == "none":
-            out["E_pos"] = np.maximum(P, 0.0) @ w
+            out["E_pos"] = _integral(np.maximum(P, 0.0), w)
         np.minimum(P, 0.0, out=P)
-        out["E_braking"] = 0.0 - P @ w  # (not −0.0 where nothing is braked)
+        out["E_braking"] = 0.0 - _integral(P, w)  # (not −0.0 where nothing is braked)
     return out
 
 

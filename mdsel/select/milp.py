@@ -84,7 +84,8 @@ COUNTS: tuple[str, ...] = ("units", "motors", "reducers", "parts")
 #: HiGHS's default stopping gap is 1e-4; machine energies are compared closer than that.
 DEFAULT_MIP_REL_GAP = 1e-7
 
-MOTOR, REDUCER = 0, 1  # part kinds, for caps on motors and reducers separately
+MOTOR, REDUCER = 0, 1
+_ENERGY_HIGHS_OPTIONS: dict = {}  # part kinds, for caps on motors and reducers separately
 
 
 # ---------------------------------------------------------------------------------------------
@@ -868,7 +869,8 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
     # reads 1000, and the stopping rule is the absolute gap mip_rel_gap × total energy.
     f = 1000.0 / UB if UB > 0 else 1.0
     prob = cp.Problem(cp.Minimize((f * D[pr, pc]) @ x), cons)
-    s = _run_highs(prob, y, len(used), _opts(deadline, 0.0, mip_rel_gap * f), verbose)
+    s = _run_highs(prob, y, len(used), {**_opts(deadline, 0.0, mip_rel_gap * f),
+                                        **_ENERGY_HIGHS_OPTIONS}, verbose)
     stats["milp_s"] = round(s.seconds, 4)
     stats["milp_variables"] = s.n_variables
     open_g = open_ub

@@ -251,6 +251,10 @@
   argv: [evaluate, case_binary_file.yaml, --motor, M2, --reducer, R6]
   code: 4
   contains: [case_binary_file.yaml, not a text file]
+- id: case_yaml_invalid_date
+  argv: [evaluate, case_yaml_invalid_date.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [case_yaml_invalid_date.yaml, malformed YAML, a value cannot be read, month must be in 1..12]
 - id: case_not_utf8
   argv: [evaluate, case_not_utf8.yaml, --motor, M2, --reducer, R6]
   code: 4
