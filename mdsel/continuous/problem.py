@@ -121,6 +121,8 @@ class ContinuousProblem:
 
         a_lo, a_hi = self.alpha_bounds
         b_lo, b_hi = self.beta_bounds
+        if b_lo == b_hi:  # one-dimensional (β fixed): a third of the starts cover the line
+            n_starts = max(4, n_starts // 3)
         res = multistart(
             lambda x: ev(x)[0],
             [(a_lo, a_hi), (b_lo, b_hi)],

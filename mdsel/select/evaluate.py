@@ -128,20 +128,42 @@ def score(
     """The exact model on arrays: ``m`` (MOTOR_KEYS) and ``r`` (REDUCER_KEYS), each of shape
     (n,). Returns a dict of (n,) arrays (the columns of :func:`evaluate_pairs`)."""
     n = np.asarray(r["beta"]).size
-    m = {k: np.broadcast_to(np.asarray(m.get(k, np.nan), float), (n,)) for k in MOTOR_KEYS}
-    r = {k: np.broadcast_to(np.asarray(r.get(k, np.nan), float), (n,)) for k in REDUCER_KEYS}
+    m = {k: _vector(m.get(k, np.nan), n) for k in MOTOR_KEYS}
+    r = {k: _vector(r.get(k, np.nan), n) for k in REDUCER_KEYS}
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        return _score(profile, m, r, n, settings, keep_power)
+
+
+def _vector(v, n: int) -> np.ndarray:
+    a = np.asarray(v, dtype=float)
+    return a if a.shape == (n,) else np.broadcast_to(a, (n,))
+
+
+def _reflected(profile: Profile, eta_dir: float, eta_inv: float):
+    """L/η̂ (Eq. 2) and ∫ (L/η̂ − L) ω_l dt for one efficiency pair, cached on the profile."""
+    cache = profile.__dict__.setdefault("_reflected", {})
+    key = (float(eta_dir), float(eta_inv))
+    if key not in cache:
+        L_hat = reflected_load(profile.L, profile.omega_l, *key)
+        cache[key] = (L_hat, float(L_hat @ (profile.omega_l * profile.w)) - profile.E_m)
+    return cache[key]
+
+
+def _score(profile, m, r, n, settings, keep_power) -> dict:
     t_c = profile.t_c
     w = profile.w
     mode = "net" if settings.regeneration == "shared_bus" else settings.regeneration
 
     # per reducer: L/η̂ (Eq. 2) only depends on the reducer's efficiencies
-    eff = np.stack([r["eta_dir"], r["eta_inv"]], axis=1)
-    uniq, inv_eff = np.unique(eff, axis=0, return_inverse=True)
-    inv_eff = inv_eff.ravel()
-    L_hat_u = np.stack(
-        [reflected_load(profile.L, profile.omega_l, e_dir, e_inv) for e_dir, e_inv in uniq]
-    )
-    E_red_u = L_hat_u @ (profile.omega_l * w) - profile.E_m  # ∫ (L/η̂ − L) ω_l dt
+    if n == 1:
+        uniq, inv_eff = [(r["eta_dir"][0], r["eta_inv"][0])], np.zeros(1, dtype=int)
+    else:
+        eff = np.stack([r["eta_dir"], r["eta_inv"]], axis=1)
+        uniq, inv_eff = np.unique(eff, axis=0, return_inverse=True)
+        inv_eff = inv_eff.ravel()
+    refl = [_reflected(profile, e_dir, e_inv) for e_dir, e_inv in uniq]
+    L_hat_u = np.stack([x[0] for x in refl])
+    E_red_u = np.array([x[1] for x in refl])  # ∫ (L/η̂ − L) ω_l dt
 
     keys = ("M_rms", "M_peak", "I_peak", "E_mech", "E_copper", "E_iron", "E_inverter", "E", "E_b")
     out = {k: np.empty(n) for k in keys}

@@ -85,7 +85,8 @@ COUNTS: tuple[str, ...] = ("units", "motors", "reducers", "parts")
 DEFAULT_MIP_REL_GAP = 1e-7
 
 MOTOR, REDUCER = 0, 1
-_ENERGY_HIGHS_OPTIONS: dict = {}  # part kinds, for caps on motors and reducers separately
+_ENERGY_HIGHS_OPTIONS: dict = {}
+_WARM = True  # part kinds, for caps on motors and reducers separately
 
 
 # ---------------------------------------------------------------------------------------------
@@ -440,13 +441,41 @@ class _Solve:
     seconds: float = 0.0
 
 
-def _run_highs(problem: cp.Problem, y, n_groups, opts, verbose) -> _Solve:
+def _highs_start(problem: cp.Problem, start) -> bool:
+    """Hand HiGHS a feasible start (an incumbent) through cvxpy's warm-start cache.
+
+    cvxpy passes HiGHS the previous solution of the same problem when ``warm_start=True``;
+    here the "previous solution" is ours, laid out in cvxpy's column order. This uses cvxpy
+    internals (``_solver_cache``, the stuffing's ``var_offsets``); if they are not there, the
+    start is skipped (slower, never wrong)."""
+    try:
+        import highspy
+
+        _, _, inverse = problem.get_problem_data(cp.HIGHS)
+        inv = next(i for i in inverse if hasattr(i, "var_offsets") and hasattr(i, "x_length"))
+        col = np.zeros(inv.x_length)
+        for var, val in start:
+            if var is not None and val is not None:
+                off = inv.var_offsets[var.id]
+                col[off:off + var.size] = val
+        sol = highspy.HighsSolution()
+        sol.col_value = col.tolist()
+        sol.value_valid = True
+        problem._solver_cache[cp.HIGHS] = (None, None, {"model_status": "kOptimal",
+                                                        "solution": sol})
+        return True
+    except Exception:  # cvxpy internals moved: run without the start
+        return False
+
+
+def _run_highs(problem: cp.Problem, y, n_groups, opts, verbose, start=None) -> _Solve:
     t0 = time.perf_counter()
+    warm = start is not None and _highs_start(problem, start)
     with warnings.catch_warnings():
         # cvxpy warns "Solution may be inaccurate" on user_limit: the status says it
         warnings.simplefilter("ignore")
         try:
-            problem.solve(solver=cp.HIGHS, verbose=verbose, **opts)
+            problem.solve(solver=cp.HIGHS, verbose=verbose, warm_start=warm, **opts)
         except cp.error.SolverError as exc:
             return _Solve(f"solver_error: {exc}", None)
         except ValueError as exc:  # cvxpy unpacking an empty HiGHS solution
@@ -869,8 +898,11 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
     # reads 1000, and the stopping rule is the absolute gap mip_rel_gap × total energy.
     f = 1000.0 / UB if UB > 0 else 1.0
     prob = cp.Problem(cp.Minimize((f * D[pr, pc]) @ x), cons)
+    x0 = (pc == best_ub[pr]).astype(float)
+    y0 = open_ub[used].astype(float) if len(used) else None
     s = _run_highs(prob, y, len(used), {**_opts(deadline, 0.0, mip_rel_gap * f),
-                                        **_ENERGY_HIGHS_OPTIONS}, verbose)
+                                        **_ENERGY_HIGHS_OPTIONS}, verbose,
+                   start=[(x, x0), (y, y0)] if _WARM else None)
     stats["milp_s"] = round(s.seconds, 4)
     stats["milp_variables"] = s.n_variables
     open_g = open_ub
