@@ -44,11 +44,16 @@ def main(path="cases/winch_phase_3000.yaml", repeats=3):
             break
         n *= 2
     ms = statistics.median(t_ms)
-    print(f"cores: {os.cpu_count()}, peak RSS: {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB")
-    print(f"multistart ({case.optimizer.n_starts} starts): median {ms:.3f} s over {repeats} runs, "
-          f"optimum {target / 1e3:.3f} kJ at M_n {res['M_n_Nm']:.2f} N m, beta {res['beta']:.3f}")
-    print(f"grid search {n}x{n}: {t_grid:.3f} s, best feasible {best / 1e3:.3f} kJ "
-          f"({(best / target - 1) * 100:+.3f} %)")
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"cores: {os.cpu_count()}, peak RSS: {rss:.0f} MB")
+    print(
+        f"multistart ({case.optimizer.n_starts} starts): median {ms:.3f} s over {repeats} runs, "
+        f"optimum {target / 1e3:.3f} kJ at M_n {res['M_n_Nm']:.2f} N m, beta {res['beta']:.3f}"
+    )
+    print(
+        f"grid search {n}x{n}: {t_grid:.3f} s, best feasible {best / 1e3:.3f} kJ "
+        f"({(best / target - 1) * 100:+.3f} %)"
+    )
     print(f"ratio grid / multistart: {t_grid / ms:.1f}")
 
 

@@ -245,8 +245,9 @@ def ideal_inverters() -> Catalog:
         {"I_max_A": [np.inf], "k_i0": [0.0], "k_i1": [0.0], "k_i2": [0.0]},
         index=pd.Index(["ideal"], name="name"),
     )
-    prov = pd.DataFrame("estimated:no inverter catalog (lossless)", index=data.index,
-                        columns=data.columns)
+    prov = pd.DataFrame(
+        "estimated:no inverter catalog (lossless)", index=data.index, columns=data.columns
+    )
     meta = {"kind": "inverter", "family": "ideal", "source": "no inverter catalog in the case"}
     return Catalog("inverter", "ideal", meta, data, prov, None)
 

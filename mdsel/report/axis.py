@@ -9,8 +9,12 @@ from mdsel.report.jsonout import dumps
 from mdsel.report.text import fmt, table
 from mdsel.select.axis import solve_axis
 
-OBJ_UNIT = {"energy": ("energy_J", 1e-3, "kJ"), "mass": ("mass_kg", 1, "kg"),
-            "rms_torque": ("M_rms_Nm", 1, "N m"), "rated_torque": ("M_n_Nm", 1, "N m")}
+OBJ_UNIT = {
+    "energy": ("energy_J", 1e-3, "kJ"),
+    "mass": ("mass_kg", 1, "kg"),
+    "rms_torque": ("M_rms_Nm", 1, "N m"),
+    "rated_torque": ("M_n_Nm", 1, "N m"),
+}
 
 
 def optimum_line(o: dict, objective: str) -> str:
@@ -38,8 +42,20 @@ def pairs_table(records, objective) -> str:
     if not records:
         return "  (none)"
     df = pd.DataFrame(records)
-    cols = [c for c in ("motor", "reducer", "M_n_Nm", "beta", "energy_J", "mass_kg", "M_rms_Nm",
-                        "gap_pct") if c in df]
+    cols = [
+        c
+        for c in (
+            "motor",
+            "reducer",
+            "M_n_Nm",
+            "beta",
+            "energy_J",
+            "mass_kg",
+            "M_rms_Nm",
+            "gap_pct",
+        )
+        if c in df
+    ]
     df = df[cols].copy()
     df["energy_J"] = df["energy_J"] / 1e3
     df = df.rename(columns={"energy_J": "energy_kJ"})
@@ -57,18 +73,29 @@ def run_axis(args) -> str:
 
         best = res["continuous_optimum"]
         opts = [o for o in res["_optima"] if "error" not in o]
-        o = best and next(x for x in opts if x["motor_family"] == best["motor_family"]
-                          and x["reducer_family"] == best["reducer_family"])
+        o = best and next(
+            x
+            for x in opts
+            if x["motor_family"] == best["motor_family"]
+            and x["reducer_family"] == best["reducer_family"]
+        )
         o = o or (opts[0] if opts else None)
         if o is not None:
             pairs = res["_pairs"]
             rf = o["reducer_family"]
-            sel = pairs[(pairs["motor_family"] == o["motor_family"])
-                        & (pairs["reducer_family"] == rf)]
+            sel = pairs[
+                (pairs["motor_family"] == o["motor_family"]) & (pairs["reducer_family"] == rf)
+            ]
             sl = pd.DataFrame(res["shortlist"][:1])
             top = list(sl.iterrows()) if len(sl) else []
-            objective_map(o["_problem"], o if o["feasible"] else None, sel, top, args.plot,
-                          title=f"{case.name} — {o['motor_family']} + {rf}")
+            objective_map(
+                o["_problem"],
+                o if o["feasible"] else None,
+                sel,
+                top,
+                args.plot,
+                title=f"{case.name} — {o['motor_family']} + {rf}",
+            )
     if args.json:
         return dumps({k: v for k, v in res.items() if not k.startswith("_")})
     lines = [
@@ -82,13 +109,17 @@ def run_axis(args) -> str:
         s = res["sensitivity"]
         lines.append(
             f"  sensitivity to the catalog fit ({s['fit']}): "
-            + (s["error"] if "error" in s else
-               f"M_n {fmt(s['shift_M_n_pct'], 3)} %, beta {fmt(s['shift_beta_pct'], 3)} %, "
-               f"value {fmt(s['shift_value_pct'], 3)} %")
+            + (
+                s["error"]
+                if "error" in s
+                else f"M_n {fmt(s['shift_M_n_pct'], 3)} %, beta {fmt(s['shift_beta_pct'], 3)} %, "
+                f"value {fmt(s['shift_value_pct'], 3)} %"
+            )
         )
     lines += [
         f"commercial pairs (stage 2): {res['pairs_feasible']} of {res['pairs_total']} feasible",
-        "shortlist (best feasible):", pairs_table(res["shortlist"], res["objective"]),
+        "shortlist (best feasible):",
+        pairs_table(res["shortlist"], res["objective"]),
     ]
     if res.get("nearest"):
         lines += ["nearest the optimum:", pairs_table(res["nearest"], res["objective"])]
@@ -96,7 +127,9 @@ def run_axis(args) -> str:
         lines.append(f"no feasible pair; binding constraints: {res['infeasible']}")
     n_est = sum(bool(r.get("estimated")) for r in res["shortlist"])
     if n_est:
-        lines.append(f"({n_est} shortlisted pairs rest on estimated catalog values; --json lists them)")
+        lines.append(
+            f"({n_est} shortlisted pairs rest on estimated catalog values; --json lists them)"
+        )
     return "\n".join(lines)
 
 

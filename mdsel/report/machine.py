@@ -25,45 +25,65 @@ def machine_text(res: dict) -> str:
     rows = []
     for a in res["axes"]:
         o, b = a["continuous_optimum"], a["best_pair"]
-        rows.append({
-            "axis": a["name"], "L_rms_Nm": a["L_rms_Nm"], "w_rms_rad_s": a["omega_l_rms_rad_s"],
-            "E_m_J": a["E_m_J"],
-            "opt_M_n": o["M_n_Nm"] if o else None, "opt_beta": o["beta"] if o else None,
-            "opt_E_J": o["energy_J"] if o else None,
-            "best_pair": f"{b['motor']}+{b['reducer']}" if b else "none feasible",
-            "best_E_J": b["energy_J"] if b else None,
-        })
-    lines += ["per axis (theoretical optimum, best commercial pair):",
-              table(pd.DataFrame(rows).set_index("axis"), 5)]
+        rows.append(
+            {
+                "axis": a["name"],
+                "L_rms_Nm": a["L_rms_Nm"],
+                "w_rms_rad_s": a["omega_l_rms_rad_s"],
+                "E_m_J": a["E_m_J"],
+                "opt_M_n": o["M_n_Nm"] if o else None,
+                "opt_beta": o["beta"] if o else None,
+                "opt_E_J": o["energy_J"] if o else None,
+                "best_pair": f"{b['motor']}+{b['reducer']}" if b else "none feasible",
+                "best_E_J": b["energy_J"] if b else None,
+            }
+        )
+    lines += [
+        "per axis (theoretical optimum, best commercial pair):",
+        table(pd.DataFrame(rows).set_index("axis"), 5),
+    ]
     cu = res["common_unit"]
-    for key, title in (("continuous", "common unit, continuous"),
-                       ("continuous_direct", "common unit, continuous, beta = 1")):
+    for key, title in (
+        ("continuous", "common unit, continuous"),
+        ("continuous_direct", "common unit, continuous, beta = 1"),
+    ):
         if key in cu:
             c = cu[key]
-            lines.append(f"{title}: M_n* = {fmt(c['M_n_Nm'])} N m, beta* = {fmt(c['beta'])}, "
-                         f"E~ = {fmt(c['energy_J'], 5)} J ({c['motor_family']} + "
-                         f"{c['reducer_family']}); active: {', '.join(c['active_constraints'])}")
+            lines.append(
+                f"{title}: M_n* = {fmt(c['M_n_Nm'])} N m, beta* = {fmt(c['beta'])}, "
+                f"E~ = {fmt(c['energy_J'], 5)} J ({c['motor_family']} + "
+                f"{c['reducer_family']}); active: {', '.join(c['active_constraints'])}"
+            )
     c = cu.get("commercial")
-    lines.append(f"common unit, commercial: {c['motor']} + {c['reducer']}, E~ = "
-                 f"{fmt(c['energy_J'], 5)} J" if c else "common unit, commercial: none drives every axis")
+    lines.append(
+        f"common unit, commercial: {c['motor']} + {c['reducer']}, E~ = {fmt(c['energy_J'], 5)} J"
+        if c
+        else "common unit, commercial: none drives every axis"
+    )
     fu = res.get("fewest_units")
     if fu and "error" not in fu:
-        lines.append(f"fewest distinct units ({fu['count_kind']}): {fu['count']}, E = "
-                     f"{fmt(fu['energy_J'], 5)} J, solver: {', '.join(fu['solver_status'])}")
+        lines.append(
+            f"fewest distinct units ({fu['count_kind']}): {fu['count']}, E = "
+            f"{fmt(fu['energy_J'], 5)} J, solver: {', '.join(fu['solver_status'])}"
+        )
         for ax, u in fu["assignment"].items():
             lines.append(f"  {ax}: {u}")
     elif fu:
         lines.append(f"fewest distinct units: {fu['error']}")
     if res["tradeoff"]:
         tr = pd.DataFrame(res["tradeoff"])[["max_units", "energy_J", "count", "status"]]
-        lines += ["trade-off (at most K distinct units -> least machine energy):",
-                  table(tr.set_index("max_units"), 5)]
+        lines += [
+            "trade-off (at most K distinct units -> least machine energy):",
+            table(tr.set_index("max_units"), 5),
+        ]
     if res.get("shared_bus") and "error" not in res["shared_bus"]:
         sb = res["shared_bus"]
-        lines.append(f"shared DC bus (fewest-units assignment): {fmt(sb['energy_J'], 5)} J drawn, "
-                     f"{fmt(sb['braking_J'], 4)} J to dump; per-axis net sum "
-                     f"{fmt(sb['net_sum_J'], 5)} J, without regeneration "
-                     f"{fmt(sb['no_regeneration_sum_J'], 5)} J")
+        lines.append(
+            f"shared DC bus (fewest-units assignment): {fmt(sb['energy_J'], 5)} J drawn, "
+            f"{fmt(sb['braking_J'], 4)} J to dump; per-axis net sum "
+            f"{fmt(sb['net_sum_J'], 5)} J, without regeneration "
+            f"{fmt(sb['no_regeneration_sum_J'], 5)} J"
+        )
     for u in res.get("uncovered_axes", []):
         lines.append(f"axis {u['axis']}: no unit can drive it; failing: {u['binding_constraints']}")
     if res["shortlist"]:
@@ -93,8 +113,14 @@ def write_out(res: dict, case, out: Path) -> None:
             if "error" in o or "_problem" not in o:
                 continue
             name = f"map_{o['motor_family']}_{o['reducer_family'].replace(' ', '_')}.png"
-            objective_map(o["_problem"], o if o["feasible"] else None, None, (), tmp / name,
-                          title=f"{case.name}: {o['motor_family']} + {o['reducer_family']}")
+            objective_map(
+                o["_problem"],
+                o if o["feasible"] else None,
+                None,
+                (),
+                tmp / name,
+                title=f"{case.name}: {o['motor_family']} + {o['reducer_family']}",
+            )
             maps.append(name)
         body = html.escape(machine_text(res))
         imgs = "".join(f'<p><img src="{m}" alt="{m}"></p>' for m in maps)
@@ -113,8 +139,9 @@ def write_out(res: dict, case, out: Path) -> None:
 
 def run_machine(args) -> str:
     case = load_case(args.case)
-    res = solve_machine(case, args.objective, args.max_units, args.count, args.direct_drive,
-                        args.top)
+    res = solve_machine(
+        case, args.objective, args.max_units, args.count, args.direct_drive, args.top
+    )
     if args.out:
         write_out(res, case, args.out)
     return dumps(public(res)) if args.json else machine_text(res)

@@ -8,17 +8,28 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-UNITS = {"energy": ("energy", 1e-3, "kJ"), "mass": ("mass", 1.0, "kg"),
-         "rms_torque": ("RMS torque", 1.0, "N m"), "rated_torque": ("rated torque", 1.0, "N m")}
-STYLES = {"thermal": ("k", "-"), "thermal_losses": ("k", "-"), "peak_torque": ("g", "--"),
-          "speed": ("b", ":"), "rms_speed": ("k", "-."), "torque_current": ("m", "--")}
+UNITS = {
+    "energy": ("energy", 1e-3, "kJ"),
+    "mass": ("mass", 1.0, "kg"),
+    "rms_torque": ("RMS torque", 1.0, "N m"),
+    "rated_torque": ("rated torque", 1.0, "N m"),
+}
+STYLES = {
+    "thermal": ("k", "-"),
+    "thermal_losses": ("k", "-"),
+    "peak_torque": ("g", "--"),
+    "speed": ("b", ":"),
+    "rms_speed": ("k", "-."),
+    "torque_current": ("m", "--"),
+}
 
 
-def objective_map(prob, opt: dict | None, pairs, best=(), path: Path | None = None, n: int = 60,
-                  title: str = ""):
+def objective_map(
+    prob, opt: dict | None, pairs, best=(), path: Path | None = None, n: int = 60, title: str = ""
+):
     """Draw one map; ``pairs`` is the stage-2 frame of this family combination."""
     g = prob.grid(n)
     name, scale, unit = UNITS[prob.objective]
@@ -38,33 +49,78 @@ def objective_map(prob, opt: dict | None, pairs, best=(), path: Path | None = No
         ax.set_ylabel(f"{name} [{unit}]")
     else:
         lo, hi = np.nanpercentile(Z[finite], [1, 99]) if finite.any() else (0, 1)
-        pc = ax.pcolormesh(g["M_n_Nm"], g["beta"], np.where(finite, Z, np.nan), shading="auto",
-                           cmap="viridis", vmin=lo, vmax=hi)
+        pc = ax.pcolormesh(
+            g["M_n_Nm"],
+            g["beta"],
+            np.where(finite, Z, np.nan),
+            shading="auto",
+            cmap="viridis",
+            vmin=lo,
+            vmax=hi,
+        )
         fig.colorbar(pc, ax=ax, label=f"{name} [{unit}]")
         for cname, m in g["margins"].items():
             if np.nanmin(m) < 0 < np.nanmax(m):
                 color, ls = STYLES.get(cname, ("w", "--"))
-                ax.contour(g["M_n_Nm"], g["beta"], m, levels=[0.0], colors=color,
-                           linestyles=ls, linewidths=1.4)
+                ax.contour(
+                    g["M_n_Nm"],
+                    g["beta"],
+                    m,
+                    levels=[0.0],
+                    colors=color,
+                    linestyles=ls,
+                    linewidths=1.4,
+                )
                 ax.plot([], [], color=color, ls=ls, label=f"{cname} limit")
         ax.set_ylabel("gear ratio β [-]")
         ax.set_yscale("log")
     if pairs is not None and len(pairs):
         yv = pairs["beta"] if not one_d else pairs["energy_J"] * scale
         f = pairs["feasible"].to_numpy()
-        ax.scatter(pairs["M_n_Nm"][f], yv[f], s=14, c="limegreen", edgecolors="k",
-                   linewidths=0.3, label="commercial, feasible", zorder=3)
-        ax.scatter(pairs["M_n_Nm"][~f], (yv[~f] if not one_d else np.full((~f).sum(), np.nan)),
-                   s=10, c="lightgrey", edgecolors="grey", linewidths=0.3,
-                   label="commercial, infeasible", zorder=3)
+        ax.scatter(
+            pairs["M_n_Nm"][f],
+            yv[f],
+            s=14,
+            c="limegreen",
+            edgecolors="k",
+            linewidths=0.3,
+            label="commercial, feasible",
+            zorder=3,
+        )
+        ax.scatter(
+            pairs["M_n_Nm"][~f],
+            (yv[~f] if not one_d else np.full((~f).sum(), np.nan)),
+            s=10,
+            c="lightgrey",
+            edgecolors="grey",
+            linewidths=0.3,
+            label="commercial, infeasible",
+            zorder=3,
+        )
         for _, row in best:
             yb = row["beta"] if not one_d else row["energy_J"] * scale
-            ax.scatter([row["M_n_Nm"]], [yb], s=160, marker="h", facecolors="none",
-                       edgecolors="lime", linewidths=2, zorder=4)
+            ax.scatter(
+                [row["M_n_Nm"]],
+                [yb],
+                s=160,
+                marker="h",
+                facecolors="none",
+                edgecolors="lime",
+                linewidths=2,
+                zorder=4,
+            )
     if opt is not None:
         yo = opt["beta"] if not one_d else opt["value"] * scale
-        ax.scatter([opt["M_n_Nm"]], [yo], marker="D", s=70, c="red", edgecolors="k", zorder=5,
-                   label=f"optimum {opt['value'] * scale:.5g} {unit}")
+        ax.scatter(
+            [opt["M_n_Nm"]],
+            [yo],
+            marker="D",
+            s=70,
+            c="red",
+            edgecolors="k",
+            zorder=5,
+            label=f"optimum {opt['value'] * scale:.5g} {unit}",
+        )
     ax.set_xscale("log")
     ax.set_xlabel("rated torque M_n [N m]")
     ax.set_title(title, fontsize=9)

@@ -30,7 +30,8 @@ def pair_summary(r: dict) -> str:
         f"{r['case']} — axis {r['axis']}",
         f"  motor {r['motor']} ({r['motor_family']}), inverter {r['inverter']}, "
         f"reducer {r['reducer']} (beta = {fmt(r['beta'])})",
-        f"  cycle t_c = {fmt(r['cycle_time_s'], 6)} s, omega_l,RMS = {fmt(r['omega_l_rms_rad_s'])} rad/s, "
+        f"  cycle t_c = {fmt(r['cycle_time_s'], 6)} s, "
+        f"omega_l,RMS = {fmt(r['omega_l_rms_rad_s'])} rad/s, "
         f"L_RMS = {fmt(r['L_rms_Nm'])} N m, beta_lim = {fmt(r['beta_speed_limit'])}",
         f"  thermal    M_RMS = {fmt(r['M_rms_Nm'])} N m  <=  M_lim = {fmt(r['M_lim_Nm'])} N m "
         f"(at omega_m,RMS = {fmt(r['omega_m_rms_rad_s'])} rad/s)",
@@ -39,7 +40,8 @@ def pair_summary(r: dict) -> str:
         f"{fmt(r['omega_m_max_rad_s'])} rad/s",
         f"  energy ({r['regeneration']} regeneration): total {fmt(e['total'] / 1e3, 5)} kJ = load "
         f"{fmt(e['load'] / 1e3)} + reducer {fmt(e['reducer'] / 1e3)} + copper "
-        f"{fmt(e['copper'] / 1e3)} + iron {fmt(e['iron'] / 1e3)} + inverter {fmt(e['inverter'] / 1e3)}"
+        f"{fmt(e['copper'] / 1e3)} + iron {fmt(e['iron'] / 1e3)} + inverter "
+        f"{fmt(e['inverter'] / 1e3)}"
         f" + inertia {fmt(e['inertia_damping'] / 1e3)} kJ; braking {fmt(e['braking'] / 1e3)} kJ",
         f"  feasible: {'yes' if r['feasible'] else 'NO'}",
     ]

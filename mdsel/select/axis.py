@@ -132,7 +132,7 @@ def solve_axis(
         )
     out["pareto_energy_mass"] = pair_records(pareto(res, "energy_J", "mass_kg"))
     out["pareto_energy_size"] = pair_records(pareto(res, "energy_J", "M_n_Nm"))
-    out["pairs_total"] = int(len(res))
+    out["pairs_total"] = len(res)
     out["pairs_feasible"] = int(res["feasible"].sum())
     if not res["feasible"].any():
         out["infeasible"] = {"binding_constraints": binding(res)}

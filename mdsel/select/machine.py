@@ -132,17 +132,24 @@ def solve_machine(
     profiles = [a.profile for a in case.axes]
     optima = continuous_optima(case, profiles, objective, direct_only)
     cont = {}
-    for key, o in (("continuous", best_optimum([x for x in optima if x.get("reducer_family")
-                                                != "direct drive"])),
-                   ("continuous_direct", best_optimum([x for x in optima if x.get(
-                       "reducer_family") == "direct drive"]))):
+    for key, o in (
+        (
+            "continuous",
+            best_optimum([x for x in optima if x.get("reducer_family") != "direct drive"]),
+        ),
+        (
+            "continuous_direct",
+            best_optimum([x for x in optima if x.get("reducer_family") == "direct drive"]),
+        ),
+    ):
         if o is not None:
             cont[key] = {k: v for k, v in o.items() if not k.startswith("_") and k != "starts"}
     common = {**cont}
     all_ok = feas.all(axis=0)
     total = np.where(all_ok, energy.sum(axis=0), np.inf)
-    tot_val = np.where(all_ok, value.sum(axis=0) if objective == "energy" else value.max(axis=0),
-                       np.inf)
+    tot_val = np.where(
+        all_ok, value.sum(axis=0) if objective == "energy" else value.max(axis=0), np.inf
+    )
     if all_ok.any():
         u = int(np.argmin(tot_val))
         row = units.iloc[u]
@@ -159,9 +166,7 @@ def solve_machine(
         sl["energy_J"] = total[order]
         sl["feasible"] = True
         best_cont = cont.get("continuous") or cont.get("continuous_direct")
-        sl["gap_pct"] = (
-            (sl["energy_J"] / best_cont["energy_J"] - 1) * 100 if best_cont else np.nan
-        )
+        sl["gap_pct"] = (sl["energy_J"] / best_cont["energy_J"] - 1) * 100 if best_cont else np.nan
         out["shortlist"] = pair_records(sl, ("gap_pct",))
     else:
         common["commercial"] = None
