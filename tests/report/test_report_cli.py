@@ -62,7 +62,7 @@ def test_machine_json_keys(capsys):
     fu = d["fewest_units"]
     assert {"count", "units", "assignment", "energy_J", "solver_status"} <= set(fu)
     assert fu["count"] <= 2 and len(fu["assignment"]) == 8
-    assert [p["max_units"] for p in d["tradeoff"]][0] == 1
+    assert d["tradeoff"][0]["max_units"] == 1
     assert all({"max_units", "energy_J"} <= set(p) for p in d["tradeoff"])
     assert d["shortlist"]
 

@@ -1,5 +1,6 @@
 """The IMA machine (Sec. 4.2): common unit, fewest units, trade-off, shared DC bus."""
 
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -41,7 +42,7 @@ def test_direct_drive_commercial_answer_is_the_machine_as_built(direct):
 def test_tradeoff_is_monotone_and_ends_at_the_per_axis_optimum(direct):
     tr = direct["tradeoff"]
     e = [p["energy_J"] for p in tr]
-    assert all(a >= b - 1e-9 for a, b in zip(e, e[1:], strict=False))
+    assert all(a >= b - 1e-9 for a, b in itertools.pairwise(e))
     best_each = sum(a["best_pair"]["energy_J"] for a in direct["axes"])
     assert e[-1] == pytest.approx(best_each, rel=1e-9)
     assert e[0] == pytest.approx(direct["fewest_units"]["energy_J"], rel=1e-9)
