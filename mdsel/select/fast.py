@@ -13,9 +13,10 @@ handful of *efficiency classes* per catalog. Hence, exactly:
   M_RMS (Eq. 25) of every pair from six moments, no sample loop;
 * ``max_k |M_k|`` is the maximum of a linear function over the point set {x_k}, attained
   at a vertex of its convex hull; the hull is computed once per class (scipy/Qhull, points
-  scaled and de-duplicated; on any Qhull failure every distinct sample is a candidate),
-  and the peak of each pair is the largest |M| over those vertices only — the same number
-  the sample loop finds, not a bound;
+  scaled, dwell repeats dropped, flat point sets reduced to their span; on any Qhull
+  failure every distinct sample is a candidate; classes with few pairs just scan every
+  distinct sample), and the peak of each pair is the largest |M| over those vertices only
+  — the same number the sample loop finds, not a bound;
 * I_peak = g⁻¹(M_peak) since g⁻¹ grows with |M| (Eq. 8); M_lim(ω_m,RMS), speeds and the
   reducer limits are closed form already;
 * with a linear torque law (k_t2 = 0: every MGDB motor) I = |M|/k_t1, so copper loss and
@@ -36,9 +37,11 @@ Result: the frame of :func:`~mdsel.select.evaluate.evaluate_pairs` (same columns
 values to rounding), except that **for pairs proven infeasible, the columns that would need
 per-sample work are NaN ("not computed")**: always ``E_braking``; ``energy_J`` with
 regeneration "none"; ``energy_J`` and ``E_inverter`` where k_i1 ≠ 0; ``energy_J``,
-``E_copper``, ``E_inverter`` and ``P_loss_mean_W`` where k_t2 ≠ 0. Every margin and
-``feasible`` are always computed. ``fill_exact`` re-scores chosen rows (e.g. the pairs
-nearest the continuous optimum) the plain way when their energy is wanted.
+``E_copper``, ``P_loss_mean_W`` (and ``E_inverter`` if k_i2 ≠ 0) where k_t2 ≠ 0. Every
+margin and ``feasible`` are always computed. (With ``thermal="losses"`` pairs with
+k_t2 ≠ 0 are never pruned: their mean-loss margin needs the samples.) ``fill_exact``
+re-scores chosen rows (e.g. the pairs nearest the continuous optimum) the plain way when
+their energy is wanted.
 
 Memory: each chunk holds at most ``settings.chunk_values`` values per intermediate array;
 the closed-form and kernel loops use chunks of ``CACHE_VALUES`` values (≈ 0.5 MB per array),
@@ -194,7 +197,8 @@ def evaluate_fast(
     eff = np.stack([r["eta_dir"], r["eta_inv"]], axis=1)
     uniq, cls = np.unique(eff, axis=0, return_inverse=True)
     cls = cls.ravel()
-    L_hat_u = np.stack([reflected_load(profile.L, profile.omega_l, e, f) for e, f in uniq])
+    L_hat_u = np.array([reflected_load(profile.L, profile.omega_l, e, f) for e, f in uniq])
+    L_hat_u = L_hat_u.reshape(len(uniq), profile.n)
     E_red_u = L_hat_u @ (profile.omega_l * w) - profile.E_m
     mo = _moments(profile, L_hat_u)
     st["classes"] = len(uniq)

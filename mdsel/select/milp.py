@@ -46,21 +46,24 @@ K — proofs at each function):
 1. merging units into columns by what is counted (``_collapse``);
 2. dominated columns (``_dominated_columns``, counts with one part per column) and, for
    "parts", pairs dominated by the direct drive of the same motor;
-3. for the energy stage only: a swap local search gives an upper bound ``UB``; a Lagrangian
-   relaxation of the assignment rows (subgradient, numpy) gives a lower bound and, per
-   column and per pair, the bound with that column/pair forced in; whatever cannot take part
-   in a solution of value ``<= UB`` is removed (``_lagrangian_fixing``). What is left is
-   handed to HiGHS through cvxpy, which proves optimality.
+3. for the energy stage only: a best-improvement swap search over part sets gives an upper
+   bound ``UB`` (a real solution); a Lagrangian relaxation (``_Lagrangian``: the assignment
+   rows and the linking of the second parts dualised, subgradient ascent in numpy) gives a
+   lower bound and, for every part and pair, the bound with it forced in; what cannot be in
+   any solution of value ``<= UB`` is removed. The rest goes to HiGHS through cvxpy,
+   warm-started with the UB solution, and HiGHS proves optimality.
 
-Measured on 200 axes × 5,040 units (``benchmarks/bench_milp.py``): solving the full p-median
-with HiGHS took ~35 s (and the count stage as an x-model ~170 s, the "aggregated" linking
-``Σ_a x_au <= n_u y_u`` ~285 s); with this presolve the reduced MILP has a few hundred pairs.
-One compiled model per K with a cvxpy Parameter for K was therefore *not* faster: each K gets
-its own (small) reduced model.
+Measured on 200 axes × 5,040 units, 2 cores (``benchmarks/bench_milp.py``): HiGHS on the
+whole energy-stage model (242,063 pairs) takes ~35 s with the per-axis linking and ~285 s with
+the aggregated ``Σ_a x_au <= n_u y_u``; the count stage written as an x-model took ~170 s, as
+set cover 0.4 s. With the presolve, the K_min energy stage hands HiGHS 200 pairs and
+``fewest_units`` takes ~2 s in all. A single compiled model with a cvxpy Parameter for K
+would keep every pair, so it is not used: each K of a trade-off gets its own reduced model.
 
-Energy optimality: HiGHS stops at a relative gap ``mip_rel_gap`` (default 1e-7) measured
-against the total machine energy Σ_a |min_u w_a E[a, u]|; every result keeps its statuses and
-gap.
+Energy optimality: HiGHS stops when the primal-dual gap is below ``mip_rel_gap`` (default
+1e-7) times the total machine energy Σ_a |min_u w_a E[a, u]|; every result keeps its statuses
+and gap. The fixing itself is exact (it only removes what provably cannot beat UB, with a
+1e-9 margin).
 """
 
 from __future__ import annotations
@@ -84,9 +87,7 @@ COUNTS: tuple[str, ...] = ("units", "motors", "reducers", "parts")
 #: HiGHS's default stopping gap is 1e-4; machine energies are compared closer than that.
 DEFAULT_MIP_REL_GAP = 1e-7
 
-MOTOR, REDUCER = 0, 1
-_ENERGY_HIGHS_OPTIONS: dict = {}
-_WARM = True  # part kinds, for caps on motors and reducers separately
+MOTOR, REDUCER = 0, 1  # part kinds, for caps on motors and reducers separately
 
 
 # ---------------------------------------------------------------------------------------------
@@ -619,13 +620,13 @@ def _local_search(st: _Structure, Dp: np.ndarray, caps: dict, start: np.ndarray,
         return Dp[:, en].min(axis=1) if en.any() else np.full(n, big)
 
     kinds = st.group_kind
+    M_full = gain_matrix(open_g) if st.exclusive else None  # base-independent there
     for _ in range(max_iter):
         cur = row_costs(open_g).sum()
         kc = np.bincount(kinds[open_g], minlength=2)
         total = int(open_g.sum())
         best_val, best_move = cur * (1 - 1e-12), None
         removals = [None, *np.flatnonzero(open_g).tolist()]
-        M_full = gain_matrix(open_g) if st.exclusive else None  # base-independent there
         for g in removals:
             og = open_g.copy()
             kcg = kc.copy()
@@ -840,8 +841,12 @@ class _EnergyOut:
 
 
 def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel_gap,
-                verbose, lam0=None, exact_fixing=True) -> _EnergyOut:
-    """Least energy with the parts within ``caps``; ``start`` is a feasible part set."""
+                verbose, lam0=None, exact_fixing=True, linking="per_axis") -> _EnergyOut:
+    """Least energy with the parts within ``caps``; ``start`` is a feasible part set.
+
+    ``exact_fixing=False`` hands HiGHS every pair and ``linking="aggregated"`` uses
+    ``Σ_{p uses g} x_p <= n_g y_g`` (n_g: axes that part g can serve) instead of the per-axis
+    rows: both only for the benchmark's comparisons."""
     t0 = time.perf_counter()
     n = st.cost.shape[0]
     row_min = st.cost.min(axis=1)
@@ -862,7 +867,8 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
         lam = D[np.arange(n), best_ub].copy() if lam0 is None else lam0[0].copy()
         sig = np.zeros((n, st.n_groups)) if lam0 is None else lam0[1].copy()
         lag = _Lagrangian(D, st.p1, st.p2, st.group_kind, caps)
-        L, lam, sig, keep_pair = lag.run(UB, lam, sig, D.shape[1])
+        budget = None if deadline is None else 0.3 * max(deadline - time.perf_counter(), 0)
+        L, lam, sig, keep_pair = lag.run(UB, lam, sig, D.shape[1], time_budget_s=budget)
         lam = (lam, sig)
         stats["lagrangian_iterations"] = lag.iterations
     else:
@@ -890,8 +896,14 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
         # Σ_{p ∈ row r, p uses g} x_p <= y_g, one row per (r, g) that occurs
         key = pr[ent_p] * len(used) + ent_g
         uniq, k_of = np.unique(key, return_inverse=True)
-        Lnk = sp.csr_matrix((np.ones(len(key)), (k_of, ent_p)), shape=(len(uniq), len(pr)))
-        cons.append(Lnk @ x <= y[uniq % len(used)])
+        if linking == "aggregated":
+            Lg = sp.csr_matrix((np.ones(len(ent_p)), (ent_g, ent_p)), shape=(len(used), len(pr)))
+            cons.append(Lg @ x <= cp.multiply(np.bincount(uniq % len(used),
+                                                          minlength=len(used)), y))
+        else:
+            Lnk = sp.csr_matrix((np.ones(len(key)), (k_of, ent_p)),
+                                shape=(len(uniq), len(pr)))
+            cons.append(Lnk @ x <= y[uniq % len(used)])
         cons += _cap_constraints(y, st.group_kind[used], caps)
     # HiGHS treats objective changes below ~1e-6 as noise and its relative gap is taken
     # against max(1, |objective|): the objective is rescaled so that the heuristic's excess
@@ -900,9 +912,8 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
     prob = cp.Problem(cp.Minimize((f * D[pr, pc]) @ x), cons)
     x0 = (pc == best_ub[pr]).astype(float)
     y0 = open_ub[used].astype(float) if len(used) else None
-    s = _run_highs(prob, y, len(used), {**_opts(deadline, 0.0, mip_rel_gap * f),
-                                        **_ENERGY_HIGHS_OPTIONS}, verbose,
-                   start=[(x, x0), (y, y0)] if _WARM else None)
+    s = _run_highs(prob, y, len(used), _opts(deadline, 0.0, mip_rel_gap * f), verbose,
+                   start=[(x, x0), (y, y0)])  # the heuristic's solution as incumbent
     stats["milp_s"] = round(s.seconds, 4)
     stats["milp_variables"] = s.n_variables
     open_g = open_ub
@@ -1096,6 +1107,11 @@ def fewest_units(
             f"is {k_min}{proven}")
     if max_units is None and not lexicographic:
         return m.result(m.assignment_of(s1.open_groups), statuses, s1.gap, s1.n_variables)
+    if max_units is not None:
+        free = _free_solution(m, deadline, verbose)
+        if max_units >= free.count:  # every axis can take its own best unit
+            statuses.append(f"energy: {free.solver_status[-1]}")
+            return m.result(np.asarray(free.assignment), statuses, 0.0, free.n_variables)
     K = k_min if max_units is None else max_units
     out = m.min_energy(K, s1.open_groups, deadline, mip_rel_gap, verbose)
     statuses.append(f"energy: {out.solve.status}")
