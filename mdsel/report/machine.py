@@ -52,7 +52,7 @@ def machine_text(res: dict) -> str:
             lines.append(
                 f"{title}: M_n* = {fmt(c['M_n_Nm'])} N m, beta* = {fmt(c['beta'])}, "
                 f"E~ = {fmt(c['energy_J'], 5)} J ({c['motor_family']} + "
-                f"{c['reducer_family']}); active: {', '.join(c['active_constraints'])}"
+                f"{c['reducer_family']}); active: {', '.join(c['active_constraints']) or 'none'}"
             )
     c = cu.get("commercial")
     lines.append(
@@ -68,6 +68,12 @@ def machine_text(res: dict) -> str:
         )
         for ax, u in fu["assignment"].items():
             lines.append(f"  {ax}: {u}")
+        for unit, est in fu.get("estimated", {}).items():
+            if est:
+                rules = sorted({e.split(": ", 1)[1] for e in est})
+                lines.append(
+                    f"  ~ {unit} rests on {len(est)} estimated catalog values: {'; '.join(rules)}"
+                )
     elif fu:
         lines.append(f"fewest distinct units: {fu['error']}")
     if res["tradeoff"]:

@@ -160,6 +160,7 @@ def solve_machine(
             "beta": row["beta"],
             "energy_J": float(total[u]),
             "energy_axes_J": [float(e) for e in energy[:, u]],
+            "estimated": case.candidates.estimated(int(row["im"]), int(row["ir"])),
         }
         order = np.argsort(tot_val)[: min(top, int(all_ok.sum()))]
         sl = units.iloc[order][["motor", "reducer", "M_n_Nm", "beta"]].copy()
@@ -204,6 +205,10 @@ def solve_machine(
         "solver_status": fu.solver_status,
         "optimal": fu.optimal,
         "mip_gap": fu.mip_gap,
+        "estimated": {
+            label[u]: case.candidates.estimated(int(units.iloc[u]["im"]), int(units.iloc[u]["ir"]))
+            for u in fu.units
+        },
     }
     tr = tradeoff(feas, energy, um, ur, count=count)
     out["tradeoff"] = [
