@@ -835,9 +835,12 @@ class _Lagrangian:
         return ev["L"], lam, sig, full
 
 
+@dataclass
 class _EnergyOut:
-    def __init__(self, solve: _Solve, open_groups, lam, stats):
-        self.solve, self.open_groups, self.lam, self.stats = solve, open_groups, lam, stats
+    solve: _Solve            # the reduced MILP's solve (status, gap in J)
+    open_groups: np.ndarray  # the best part set found (MILP or local search)
+    lam: tuple | None        # Lagrange multipliers (λ, σ), to start the next K
+    stats: dict
 
 
 def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel_gap,

@@ -87,8 +87,8 @@ class PoolResult:
     n_parts : int
         ``len(motors) + len(reducers)``.
     solver_status : list of str
-        Status of every stage (``"count: optimal"``, ``"energy: optimal"``, or
-        ``"energy: closed_form"`` with no cap at all).
+        Status of every stage (``"count: optimal"``, ``"energy: optimal"``), or
+        ``["energy: closed_form"]`` when every axis's own best unit fits the caps.
     optimal : bool
         Every stage returned optimal (the energy within ``mip_rel_gap``).
     mip_gap : float or None
@@ -251,11 +251,12 @@ def design_pool(
     stages: list[dict] = []
     statuses: list[str] = []
     gap = 0.0
-    if all(v is None for v in caps.values()):
-        best = np.argmin(st.cost, axis=1)
-        open_g = np.zeros(st.n_groups, bool)
-        for p in (st.p1[best], st.p2[best]):
-            open_g[p[p >= 0]] = True
+    # every axis its own best unit: optimal whenever those parts fit the caps
+    best = np.argmin(st.cost, axis=1)
+    open_g = np.zeros(st.n_groups, bool)
+    for p in (st.p1[best], st.p2[best]):
+        open_g[p[p >= 0]] = True
+    if _within_caps(open_g, st.group_kind, caps):
         statuses.append("energy: closed_form")
     else:
         kind_caps = {MOTOR: caps[MOTOR], REDUCER: caps[REDUCER]}
@@ -301,6 +302,13 @@ def design_pool(
         presolve={**st.stats, "stages": stages})
 
 
+def _within_caps(open_g, kinds, caps) -> bool:
+    n = {MOTOR: int((open_g & (kinds == MOTOR)).sum()),
+         REDUCER: int((open_g & (kinds == REDUCER)).sum())}
+    return ((caps["total"] is None or n[MOTOR] + n[REDUCER] <= caps["total"])
+            and all(caps[k] is None or n[k] <= caps[k] for k in (MOTOR, REDUCER)))
+
+
 def _caps_text(caps) -> str:
     parts = [f"{k}={caps[v]}" for k, v in (("max_motors", MOTOR), ("max_reducers", REDUCER))
              if caps[v] is not None]
@@ -309,20 +317,18 @@ def _caps_text(caps) -> str:
 
 def _kind_caps_message(st: _Structure, caps, deadline, verbose) -> str:
     """Why the motor/reducer caps cannot hold together: what each needs given the other."""
-    def least(kind, other):
+    def need(kind, other, label):
         other_cap = {other: caps[other]} if caps[other] is not None else {}
         s = _min_parts(st, other_cap, (st.group_kind == kind).astype(float), deadline, verbose)
         if s.open_groups is None:
-            return "no number"
-        return str(int(s.open_groups[st.group_kind == kind].sum()))
+            return "no number of " + label + " covers every axis"
+        return f"it needs at least {int(s.open_groups[st.group_kind == kind].sum())} {label}"
 
     text = []
     if caps[REDUCER] is not None:
-        text.append(f"with at most {caps[REDUCER]} reducers it needs at least "
-                    f"{least(MOTOR, REDUCER)} motors")
+        text.append(f"with at most {caps[REDUCER]} reducers {need(MOTOR, REDUCER, 'motors')}")
     if caps[MOTOR] is not None:
-        text.append(f"with at most {caps[MOTOR]} motors it needs at least "
-                    f"{least(REDUCER, MOTOR)} reducers")
+        text.append(f"with at most {caps[MOTOR]} motors {need(REDUCER, MOTOR, 'reducers')}")
     return f"no pool covers every axis{_caps_text(caps)}: {'; '.join(text)}"
 
 

@@ -7,7 +7,7 @@ import itertools
 import numpy as np
 import pytest
 
-from mdsel.exceptions import InfeasibleError, InputError
+from mdsel.exceptions import InfeasibleError, InputError, SolverError
 from mdsel.select import milp
 from mdsel.select.milp import COUNTS, fewest_units, tradeoff
 
@@ -167,6 +167,32 @@ def test_lexicographic_off_and_direct_drive_reducers():
     # direct drive needs no reducer: zero reducers suffice
     red = fewest_units(feasible, energy, motor, reducer, count="reducers")
     assert red.count == 0 and red.energy_J == 9.0
+
+
+def test_stopped_energy_stage_is_reported_not_hidden(monkeypatch):
+    feasible, energy, motor, reducer = random_instance(4)
+    real = milp._run_highs
+
+    def stopped(problem, y, n_groups, opts, verbose, start=None):
+        if start is None:  # the count stage runs normally
+            return real(problem, y, n_groups, opts, verbose)
+        return milp._Solve("user_limit", None)
+
+    monkeypatch.setattr(milp, "_run_highs", stopped)
+    res = fewest_units(feasible, energy, motor, reducer)
+    assert not res.optimal
+    assert res.solver_status == ["count: optimal", "energy: user_limit"]
+    a = np.asarray(res.assignment)  # the local-search solution: feasible, fewest units
+    assert feasible[np.arange(len(a)), a].all()
+    assert res.count == min(enumerate_best(feasible, energy, motor, reducer, "units"))
+
+
+def test_no_solution_at_all_raises_with_status(monkeypatch):
+    feasible, energy, motor, reducer = random_instance(4)
+    monkeypatch.setattr(milp, "_run_highs", lambda *a, **k: milp._Solve("user_limit", None))
+    with pytest.raises(SolverError, match="user_limit") as err:
+        fewest_units(feasible, energy, motor, reducer)
+    assert err.value.status == "user_limit"
 
 
 def test_input_errors():
