@@ -173,8 +173,9 @@ class TradeoffPoint:
 def _check_matrices(feasible, energy, unit_motor, unit_reducer, weights, where):
     feasible = np.asarray(feasible)
     if feasible.ndim != 2:
-        raise InputError(f"feasible must be a 2-D axes × units matrix, got {feasible.ndim}-D",
-                         where)
+        raise InputError(
+            f"feasible must be a 2-D axes × units matrix, got {feasible.ndim}-D", where
+        )
     if feasible.dtype != bool:
         if not np.isin(feasible, (0, 1)).all():
             raise InputError("feasible must be boolean (or 0/1)", where)
@@ -186,13 +187,17 @@ def _check_matrices(feasible, energy, unit_motor, unit_reducer, weights, where):
     bad = feasible & ~np.isfinite(energy)
     if bad.any():
         a, u = np.argwhere(bad)[0]
-        raise InputError(f"energy[{a}, {u}] = {energy[a, u]} is not finite on a feasible pair",
-                         where)
+        raise InputError(
+            f"energy[{a}, {u}] = {energy[a, u]} is not finite on a feasible pair", where
+        )
     unit_motor = list(unit_motor)
     unit_reducer = list(unit_reducer)
     if len(unit_motor) != n_units or len(unit_reducer) != n_units:
-        raise InputError(f"unit_motor ({len(unit_motor)}) and unit_reducer "
-                         f"({len(unit_reducer)}) must name all {n_units} units", where)
+        raise InputError(
+            f"unit_motor ({len(unit_motor)}) and unit_reducer "
+            f"({len(unit_reducer)}) must name all {n_units} units",
+            where,
+        )
     if any(m is None for m in unit_motor):
         raise InputError("every unit needs a motor name (unit_motor has None)", where)
     if weights is None:
@@ -200,8 +205,9 @@ def _check_matrices(feasible, energy, unit_motor, unit_reducer, weights, where):
     else:
         weights = np.asarray(weights, dtype=float)
         if weights.shape != (n_axes,):
-            raise InputError(f"weights must have one value per axis ({n_axes}), "
-                             f"got shape {weights.shape}", where)
+            raise InputError(
+                f"weights must have one value per axis ({n_axes}), got shape {weights.shape}", where
+            )
         if not (np.isfinite(weights).all() and (weights >= 0).all()):
             raise InputError("weights must be finite and >= 0", where)
     return feasible, energy, unit_motor, unit_reducer, weights
@@ -263,8 +269,9 @@ def _collapse(feasible, energy, keys: Sequence):
     return key_list, e_col, unit
 
 
-def _dominated_columns(e_col: np.ndarray, cost: np.ndarray, block: int = 512,
-                       probe: int = 16) -> np.ndarray:
+def _dominated_columns(
+    e_col: np.ndarray, cost: np.ndarray, block: int = 512, probe: int = 16
+) -> np.ndarray:
     """Columns that another column dominates, for counts with one part per column.
 
     Column ``u`` dominates column ``v`` when ``cost[u] <= cost[v]`` (parts it needs: 1, or 0
@@ -312,8 +319,8 @@ def _dominated_columns(e_col: np.ndarray, cost: np.ndarray, block: int = 512,
             rows = np.flatnonzero(F[:, v])
             ev = E[rows, v]
             for k in range(0, len(rows), probe):  # a few axes at a time: most fail early
-                rk = rows[k:k + probe]
-                us = us[(E[rk[:, None], us[None, :]] <= ev[k:k + probe, None]).all(axis=0)]
+                rk = rows[k : k + probe]
+                us = us[(E[rk[:, None], us[None, :]] <= ev[k : k + probe, None]).all(axis=0)]
                 if len(us) == 0:
                     break
             dominated[v] = len(us) > 0
@@ -326,12 +333,12 @@ def _dominated_columns(e_col: np.ndarray, cost: np.ndarray, block: int = 512,
 class _Structure:
     """Candidates merged into columns over the covered axes (rows), and their parts."""
 
-    cost: np.ndarray        # (n, C) weighted energy [J], +inf where infeasible
-    unit: np.ndarray        # (n, C) unit realising (row, column), -1 where infeasible
-    p1: np.ndarray          # (C,) first part of the column (-1: none)
-    p2: np.ndarray          # (C,) second part of the column (-1: none)
+    cost: np.ndarray  # (n, C) weighted energy [J], +inf where infeasible
+    unit: np.ndarray  # (n, C) unit realising (row, column), -1 where infeasible
+    p1: np.ndarray  # (C,) first part of the column (-1: none)
+    p2: np.ndarray  # (C,) second part of the column (-1: none)
     group_kind: np.ndarray  # (G,) MOTOR or REDUCER
-    group_name: list        # (G,) part names
+    group_name: list  # (G,) part names
     stats: dict = field(default_factory=dict)
 
     @property
@@ -413,8 +420,9 @@ def _presolve(st: _Structure) -> None:
         # pair (a, (m, r)) is dominated by (a, (m, direct drive)) when that is feasible at no
         # more energy: it needs a subset of the parts, so moving the axis there adds neither
         # a part nor energy, for every cap (exact). Ties go to the direct drive.
-        direct = {int(m): c for c, (m, r) in enumerate(zip(st.p1, st.p2, strict=True))
-                  if r < 0 and m >= 0}
+        direct = {
+            int(m): c for c, (m, r) in enumerate(zip(st.p1, st.p2, strict=True)) if r < 0 and m >= 0
+        }
         n_pairs = 0
         for c in np.flatnonzero(st.p2 >= 0):
             d = direct.get(int(st.p1[c]))
@@ -424,8 +432,11 @@ def _presolve(st: _Structure) -> None:
                 st.cost[hit, c] = np.inf
         st.stats["pairs_dominated"] = n_pairs
         st.drop_columns(empty | ~np.isfinite(st.cost).any(axis=0))
-    st.stats.update(columns_kept=st.cost.shape[1], pairs_kept=int(np.isfinite(st.cost).sum()),
-                    presolve_s=round(time.perf_counter() - t0, 4))
+    st.stats.update(
+        columns_kept=st.cost.shape[1],
+        pairs_kept=int(np.isfinite(st.cost).sum()),
+        presolve_s=round(time.perf_counter() - t0, 4),
+    )
 
 
 # ---------------------------------------------------------------------------------------------
@@ -436,8 +447,8 @@ def _presolve(st: _Structure) -> None:
 @dataclass
 class _Solve:
     status: str
-    open_groups: np.ndarray | None   # bool (G,), None if no solution
-    gap: float | None = None         # absolute primal-dual gap, in objective units
+    open_groups: np.ndarray | None  # bool (G,), None if no solution
+    gap: float | None = None  # absolute primal-dual gap, in objective units
     n_variables: int = 0
     seconds: float = 0.0
 
@@ -458,12 +469,15 @@ def _highs_start(problem: cp.Problem, start) -> bool:
         for var, val in start:
             if var is not None and val is not None:
                 off = inv.var_offsets[var.id]
-                col[off:off + var.size] = val
+                col[off : off + var.size] = val
         sol = highspy.HighsSolution()
         sol.col_value = col.tolist()
         sol.value_valid = True
-        problem._solver_cache[cp.HIGHS] = (None, None, {"model_status": "kOptimal",
-                                                        "solution": sol})
+        problem._solver_cache[cp.HIGHS] = (
+            None,
+            None,
+            {"model_status": "kOptimal", "solution": sol},
+        )
         return True
     except Exception:  # cvxpy internals moved: run without the start
         return False
@@ -485,7 +499,8 @@ def _run_highs(problem: cp.Problem, y, n_groups, opts, verbose, start=None) -> _
     info = getattr(problem.solver_stats, "extra_stats", None)
     n_var = sum(v.size for v in problem.variables())
     has_sol = status in cp.settings.SOLUTION_PRESENT and (
-        info is None or int(getattr(info, "primal_solution_status", 2)) == 2)
+        info is None or int(getattr(info, "primal_solution_status", 2)) == 2
+    )
     if has_sol and y is not None and y.value is None:
         has_sol = False
     if not has_sol:
@@ -494,8 +509,11 @@ def _run_highs(problem: cp.Problem, y, n_groups, opts, verbose, start=None) -> _
     gap = None
     if info is not None:
         bound = float(info.mip_dual_bound)
-        gap = max(float(info.objective_function_value) - bound, 0.0) \
-            if np.isfinite(bound) else float("inf")
+        gap = (
+            max(float(info.objective_function_value) - bound, 0.0)
+            if np.isfinite(bound)
+            else float("inf")
+        )
     return _Solve(status, open_g, gap, n_var, time.perf_counter() - t0)
 
 
@@ -541,8 +559,9 @@ def _min_parts(st: _Structure, caps: dict, objective: np.ndarray, deadline, verb
     rows_left, r_of = np.unique(k_row[keep_k], return_inverse=True)
     v = cp.Variable(n_k, nonneg=True, name="v")
     y = cp.Variable(G, boolean=True, name="y")
-    cons = [sp.csr_matrix((np.ones(n_k), (r_of, np.arange(n_k))),
-                          shape=(len(rows_left), n_k)) @ v == 1]
+    cons = [
+        sp.csr_matrix((np.ones(n_k), (r_of, np.arange(n_k))), shape=(len(rows_left), n_k)) @ v == 1
+    ]
     kq = np.flatnonzero(keep_k & (k_q >= 0))
     if len(kq):
         cons.append(v[new_k[kq]] <= y[k_q[kq]])
@@ -571,8 +590,9 @@ def _caps_ok(kind_count: np.ndarray, total: int, caps: dict) -> bool:
     return all(caps.get(k) is None or kind_count[k] <= caps[k] for k in (MOTOR, REDUCER))
 
 
-def _local_search(st: _Structure, Dp: np.ndarray, caps: dict, start: np.ndarray,
-                  max_iter: int = 200) -> np.ndarray:
+def _local_search(
+    st: _Structure, Dp: np.ndarray, caps: dict, start: np.ndarray, max_iter: int = 200
+) -> np.ndarray:
     """Best-improvement swap search over stocked part sets (add a part, or swap one part
     for another), within the caps. ``Dp``: scaled costs with a large penalty for an
     uncovered row, so any covering set beats any non-covering one. Returns the part set."""
@@ -634,8 +654,9 @@ def _local_search(st: _Structure, Dp: np.ndarray, caps: dict, start: np.ndarray,
                 og[g] = False
                 kcg[kinds[g]] -= 1
             n_after = total - (g is not None) + 1
-            add_ok = np.array([_caps_ok(kcg + np.eye(2, dtype=int)[k], n_after, caps)
-                               for k in (MOTOR, REDUCER)])
+            add_ok = np.array(
+                [_caps_ok(kcg + np.eye(2, dtype=int)[k], n_after, caps) for k in (MOTOR, REDUCER)]
+            )
             if not add_ok.any():
                 continue
             base = row_costs(og)
@@ -722,8 +743,7 @@ class _Lagrangian:
         C = len(k)
         self.starts = np.flatnonzero(np.r_[True, k[1:] != k[:-1]]) if C else np.zeros(0, int)
         self.seg_part = k[self.starts]
-        self.seg_of_col = np.repeat(np.arange(len(self.starts)),
-                                    np.diff(np.r_[self.starts, C]))
+        self.seg_of_col = np.repeat(np.arange(len(self.starts)), np.diff(np.r_[self.starts, C]))
         self.singleton = len(self.starts) == C
         self.has_p2 = bool((p2 >= 0).any())
         if self.has_p2:
@@ -746,8 +766,15 @@ class _Lagrangian:
         free_val = float(seg_val[free_seg].sum())
         sel = _greedy(val, self.kinds, self.caps)
         L = float(lam.sum() + free_val + val[sel].sum())
-        return {"L": L, "Rp": Rp, "V": V, "val": val, "sel": sel, "free_val": free_val,
-                "base": float(lam.sum() + free_val)}
+        return {
+            "L": L,
+            "Rp": Rp,
+            "V": V,
+            "val": val,
+            "sel": sel,
+            "free_val": free_val,
+            "base": float(lam.sum() + free_val),
+        }
 
     def subgradient(self, ev):
         open_part = np.r_[np.zeros(self.G, bool), True]
@@ -759,8 +786,8 @@ class _Lagrangian:
         if self.has_p2:
             Vx = V[:, self.seg_of_col] if not self.singleton else V
             x = (ev["Rp"] <= Vx) & (Vx < 0) & open_seg[self.seg_of_col][None, :]
-            g_sig = np.asarray(self.P2.T @ x.T.astype(float)).T[:, :self.G].copy()
-            g_sig -= open_part[None, :self.G]
+            g_sig = np.asarray(self.P2.T @ x.T.astype(float)).T[:, : self.G].copy()
+            g_sig -= open_part[None, : self.G]
             g_sig[:, ~self.is_p2] = 0.0
         return g_lam, g_sig
 
@@ -791,8 +818,9 @@ class _Lagrangian:
         alive = np.isfinite(D).any(axis=0)
         self._set(D[:, alive], self.p1[alive], self.p2[alive], self.col_id[alive])
 
-    def run(self, UB, lam, sig, n_cols, max_iter=3000, fix_every=25, patience=150,
-            time_budget_s=None):
+    def run(
+        self, UB, lam, sig, n_cols, max_iter=3000, fix_every=25, patience=150, time_budget_s=None
+    ):
         """Subgradient ascent (Polyak steps towards UB, halved after 50 steps without
         progress), shrinking the working matrix every ``fix_every`` steps; stops when L
         reaches UB, after ``patience`` steps without real progress, or at the budget.
@@ -811,15 +839,19 @@ class _Lagrangian:
                     theta, stall = theta / 2, 0
             if best[0] > ref + 1e-6 * (UB - ref if np.isfinite(ref) else 1.0):
                 ref, last_progress = best[0], it
-            if (UB - best[0] <= tol or theta < 1e-5 or it - last_progress > patience
-                    or (t_end is not None and time.perf_counter() > t_end)):
+            if (
+                UB - best[0] <= tol
+                or theta < 1e-5
+                or it - last_progress > patience
+                or (t_end is not None and time.perf_counter() > t_end)
+            ):
                 break
             if (it + 1) % fix_every == 0:
                 ev_b = self.evaluate(best[1], best[2])
                 self.shrink(self.pair_bounds(ev_b) <= UB + tol)
                 continue
             g_lam, g_sig = self.subgradient(ev)
-            gg = float(g_lam @ g_lam) + (float((g_sig ** 2).sum()) if g_sig is not None else 0)
+            gg = float(g_lam @ g_lam) + (float((g_sig**2).sum()) if g_sig is not None else 0)
             if gg == 0.0:  # the relaxed solution is feasible and complementary: L is exact
                 break
             step = theta * (UB - ev["L"]) / gg
@@ -837,14 +869,23 @@ class _Lagrangian:
 
 @dataclass
 class _EnergyOut:
-    solve: _Solve            # the reduced MILP's solve (status, gap in J)
+    solve: _Solve  # the reduced MILP's solve (status, gap in J)
     open_groups: np.ndarray  # the best part set found (MILP or local search)
-    lam: tuple | None        # Lagrange multipliers (λ, σ), to start the next K
+    lam: tuple | None  # Lagrange multipliers (λ, σ), to start the next K
     stats: dict
 
 
-def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel_gap,
-                verbose, lam0=None, exact_fixing=True, linking="per_axis") -> _EnergyOut:
+def _min_energy(
+    st: _Structure,
+    caps: dict,
+    start: np.ndarray,
+    deadline,
+    mip_rel_gap,
+    verbose,
+    lam0=None,
+    exact_fixing=True,
+    linking="per_axis",
+) -> _EnergyOut:
     """Least energy with the parts within ``caps``; ``start`` is a feasible part set.
 
     ``exact_fixing=False`` hands HiGHS every pair and ``linking="aggregated"`` uses
@@ -855,7 +896,7 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
     row_min = st.cost.min(axis=1)
     total = float(np.abs(row_min).sum())
     scale = total if total > 0 else 1.0
-    D = (st.cost - row_min[:, None]) / scale           # excess over each row's best, >= 0
+    D = (st.cost - row_min[:, None]) / scale  # excess over each row's best, >= 0
     finite = np.isfinite(D)
     big = (n + 1) * (float(D[finite].max()) if finite.any() else 1.0) + 1.0
     Dp = np.where(finite, D, big)
@@ -877,9 +918,12 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
     else:
         L, lam, keep_pair = -np.inf, None, finite.copy()
     keep_pair[np.arange(n), best_ub] = True  # the heuristic's solution always stays
-    stats.update(lower_bound=L * scale, fixing_s=round(time.perf_counter() - t1, 4),
-                 milp_pairs=int(keep_pair.sum()),
-                 milp_columns=int(keep_pair.any(axis=0).sum()))
+    stats.update(
+        lower_bound=L * scale,
+        fixing_s=round(time.perf_counter() - t1, 4),
+        milp_pairs=int(keep_pair.sum()),
+        milp_columns=int(keep_pair.any(axis=0).sum()),
+    )
     # the reduced MILP (parts not touched by any kept pair are irrelevant: dropped)
     pr, pc = np.nonzero(keep_pair)
     used = np.unique(np.r_[st.p1[pc], st.p2[pc]])
@@ -887,8 +931,9 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
     gmap = np.full(st.n_groups + 1, -1)
     gmap[used] = np.arange(len(used))
     x = cp.Variable(len(pr), nonneg=True, name="x")
-    cons = [sp.csr_matrix((np.ones(len(pr)), (pr, np.arange(len(pr)))), shape=(n, len(pr)))
-            @ x == 1]
+    cons = [
+        sp.csr_matrix((np.ones(len(pr)), (pr, np.arange(len(pr)))), shape=(n, len(pr))) @ x == 1
+    ]
     y = None
     if len(used):
         y = cp.Variable(len(used), boolean=True, name="y")
@@ -901,11 +946,11 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
         uniq, k_of = np.unique(key, return_inverse=True)
         if linking == "aggregated":
             Lg = sp.csr_matrix((np.ones(len(ent_p)), (ent_g, ent_p)), shape=(len(used), len(pr)))
-            cons.append(Lg @ x <= cp.multiply(np.bincount(uniq % len(used),
-                                                          minlength=len(used)), y))
+            cons.append(
+                Lg @ x <= cp.multiply(np.bincount(uniq % len(used), minlength=len(used)), y)
+            )
         else:
-            Lnk = sp.csr_matrix((np.ones(len(key)), (k_of, ent_p)),
-                                shape=(len(uniq), len(pr)))
+            Lnk = sp.csr_matrix((np.ones(len(key)), (k_of, ent_p)), shape=(len(uniq), len(pr)))
             cons.append(Lnk @ x <= y[uniq % len(used)])
         cons += _cap_constraints(y, st.group_kind[used], caps)
     # HiGHS treats objective changes below ~1e-6 as noise and its relative gap is taken
@@ -915,8 +960,9 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
     prob = cp.Problem(cp.Minimize((f * D[pr, pc]) @ x), cons)
     x0 = (pc == best_ub[pr]).astype(float)
     y0 = open_ub[used].astype(float) if len(used) else None
-    s = _run_highs(prob, y, len(used), _opts(deadline, 0.0, mip_rel_gap * f), verbose,
-                   start=[(x, x0), (y, y0)])  # the heuristic's solution as incumbent
+    s = _run_highs(
+        prob, y, len(used), _opts(deadline, 0.0, mip_rel_gap * f), verbose, start=[(x, x0), (y, y0)]
+    )  # the heuristic's solution as incumbent
     stats["milp_s"] = round(s.seconds, 4)
     stats["milp_variables"] = s.n_variables
     open_g = open_ub
@@ -939,11 +985,23 @@ def _min_energy(st: _Structure, caps: dict, start: np.ndarray, deadline, mip_rel
 class _Machine:
     """Checked inputs + presolved structure for one machine and one count kind."""
 
-    def __init__(self, feasible, energy, unit_motor, unit_reducer, *, count, weights,
-                 allow_uncovered, presolve, where):
+    def __init__(
+        self,
+        feasible,
+        energy,
+        unit_motor,
+        unit_reducer,
+        *,
+        count,
+        weights,
+        allow_uncovered,
+        presolve,
+        where,
+    ):
         count = _check_count(count)
         feasible, energy, unit_motor, unit_reducer, weights = _check_matrices(
-            feasible, energy, unit_motor, unit_reducer, weights, where)
+            feasible, energy, unit_motor, unit_reducer, weights, where
+        )
         self.feasible, self.energy, self.weights = feasible, energy, weights
         self.unit_motor, self.unit_reducer, self.count = unit_motor, unit_reducer, count
         n_axes = feasible.shape[0]
@@ -952,26 +1010,38 @@ class _Machine:
         if self.uncovered and not allow_uncovered:
             raise InfeasibleError(
                 f"{len(self.uncovered)} of {n_axes} axes have no feasible unit: axes "
-                f"{self.uncovered} (pass allow_uncovered=True to assign the others)")
+                f"{self.uncovered} (pass allow_uncovered=True to assign the others)"
+            )
         self.rows = np.flatnonzero(covered)
-        self.st = _structure_for(count, feasible[self.rows], energy[self.rows],
-                                 weights[self.rows], unit_motor, unit_reducer)
+        self.st = _structure_for(
+            count,
+            feasible[self.rows],
+            energy[self.rows],
+            weights[self.rows],
+            unit_motor,
+            unit_reducer,
+        )
         if presolve:
             _presolve(self.st)
         self.stages: list[dict] = []
 
     def min_count(self, deadline, verbose) -> tuple[_Solve, int]:
         s = _min_parts(self.st, {}, np.ones(self.st.n_groups), deadline, verbose)
-        self.stages.append({"stage": "count", "status": s.status,
-                            "milp_s": round(s.seconds, 4), "milp_variables": s.n_variables})
+        self.stages.append(
+            {
+                "stage": "count",
+                "status": s.status,
+                "milp_s": round(s.seconds, 4),
+                "milp_variables": s.n_variables,
+            }
+        )
         if s.open_groups is None:
             raise SolverError("the fewest-units MILP returned no solution", s.status)
         return s, int(s.open_groups.sum())
 
     def min_energy(self, K, start, deadline, mip_rel_gap, verbose, lam0=None) -> _EnergyOut:
         out = _min_energy(self.st, {"total": K}, start, deadline, mip_rel_gap, verbose, lam0)
-        self.stages.append({"stage": f"energy K={K}", "status": out.solve.status,
-                            **out.stats})
+        self.stages.append({"stage": f"energy K={K}", "status": out.solve.status, **out.stats})
         return out
 
     def assignment_of(self, open_groups) -> np.ndarray:
@@ -986,14 +1056,21 @@ class _Machine:
         axis_e[idx] = self.energy[idx, assignment[idx]]
         units = sorted({int(u) for u in assignment[idx]})
         return AssignmentResult(
-            count=self.count_of(units), units=units, assignment=[int(u) for u in assignment],
+            count=self.count_of(units),
+            units=units,
+            assignment=[int(u) for u in assignment],
             energy_J=float(np.dot(self.weights[idx], axis_e[idx])),
-            solver_status=list(statuses), optimal=all(_is_optimal(s) for s in statuses),
-            mip_gap=gap, n_variables=n_variables, count_kind=self.count,
-            uncovered=list(self.uncovered), axis_energy_J=[float(e) for e in axis_e],
+            solver_status=list(statuses),
+            optimal=all(_is_optimal(s) for s in statuses),
+            mip_gap=gap,
+            n_variables=n_variables,
+            count_kind=self.count,
+            uncovered=list(self.uncovered),
+            axis_energy_J=[float(e) for e in axis_e],
             motors=sorted({self.unit_motor[u] for u in units}),
             reducers=sorted({self.unit_reducer[u] for u in units} - {None}),
-            presolve={**self.st.stats, "stages": list(self.stages)})
+            presolve={**self.st.stats, "stages": list(self.stages)},
+        )
 
     def count_of(self, units) -> int:
         if self.count == "units":
@@ -1097,8 +1174,17 @@ def fewest_units(
     """
     deadline = _deadline(time_limit_s)
     max_units = _check_cap(max_units, "max_units")
-    m = _Machine(feasible, energy, unit_motor, unit_reducer, count=count, weights=weights,
-                 allow_uncovered=allow_uncovered, presolve=presolve, where="fewest_units")
+    m = _Machine(
+        feasible,
+        energy,
+        unit_motor,
+        unit_reducer,
+        count=count,
+        weights=weights,
+        allow_uncovered=allow_uncovered,
+        presolve=presolve,
+        where="fewest_units",
+    )
     if len(m.rows) == 0:
         return m.result(np.full(m.feasible.shape[0], -1), ["closed_form"], 0.0, 0)
     s1, k_min = m.min_count(deadline, verbose)
@@ -1107,7 +1193,8 @@ def fewest_units(
         proven = "" if _is_optimal(s1.status) else f" (not proven: {s1.status})"
         raise InfeasibleError(
             f"no assignment uses at most {max_units} distinct {count}; the least possible "
-            f"is {k_min}{proven}")
+            f"is {k_min}{proven}"
+        )
     if max_units is None and not lexicographic:
         return m.result(m.assignment_of(s1.open_groups), statuses, s1.gap, s1.n_variables)
     if max_units is not None:
@@ -1149,8 +1236,17 @@ def tradeoff(
     Other parameters as in :func:`fewest_units`; ``time_limit_s`` bounds the whole sweep.
     """
     deadline = _deadline(time_limit_s)
-    m = _Machine(feasible, energy, unit_motor, unit_reducer, count=count, weights=weights,
-                 allow_uncovered=allow_uncovered, presolve=presolve, where="tradeoff")
+    m = _Machine(
+        feasible,
+        energy,
+        unit_motor,
+        unit_reducer,
+        count=count,
+        weights=weights,
+        allow_uncovered=allow_uncovered,
+        presolve=presolve,
+        where="tradeoff",
+    )
     n_cov = len(m.rows)
     if n_cov == 0:
         return []
@@ -1169,18 +1265,27 @@ def tradeoff(
             points.append(TradeoffPoint(K, float("nan"), [], "infeasible"))
             continue
         if K >= k_free:
-            pt = TradeoffPoint(K, free.energy_J, free.units, free.solver_status[-1],
-                               free.count, free.assignment, free.mip_gap)
+            pt = TradeoffPoint(
+                K,
+                free.energy_J,
+                free.units,
+                free.solver_status[-1],
+                free.count,
+                free.assignment,
+                free.mip_gap,
+            )
         else:
             out = m.min_energy(K, start, deadline, mip_rel_gap, verbose, lam)
             r = m.energy_result(out, [out.solve.status])
-            pt = TradeoffPoint(K, r.energy_J, r.units, out.solve.status, r.count,
-                               r.assignment, r.mip_gap)
+            pt = TradeoffPoint(
+                K, r.energy_J, r.units, out.solve.status, r.count, r.assignment, r.mip_gap
+            )
             start, lam = out.open_groups, out.lam
         if prev is not None and pt.energy_J > prev.energy_J:
             # the K-1 solution is feasible for K: keep it (only a stopped solve gets here)
-            pt = TradeoffPoint(K, prev.energy_J, prev.units, pt.status, prev.count,
-                               prev.assignment, pt.mip_gap)
+            pt = TradeoffPoint(
+                K, prev.energy_J, prev.units, pt.status, prev.count, prev.assignment, pt.mip_gap
+            )
         points.append(pt)
         prev = pt
     return points
@@ -1201,8 +1306,9 @@ def _free_solution(m: _Machine, deadline, verbose) -> AssignmentResult:
         for p in (m.st.p1[cols], m.st.p2[cols]):
             open_g[p[p >= 0]] = True
         return m.result(m.assignment_of(open_g), ["closed_form"], 0.0, 0)
-    tied = _Structure(np.where(ties, cost, np.inf), m.st.unit, m.st.p1, m.st.p2,
-                      m.st.group_kind, m.st.group_name)
+    tied = _Structure(
+        np.where(ties, cost, np.inf), m.st.unit, m.st.p1, m.st.p2, m.st.group_kind, m.st.group_name
+    )
     s = _min_parts(tied, {}, np.ones(tied.n_groups), deadline, verbose)
     if s.open_groups is None:
         raise SolverError("the fewest-units MILP over the per-axis optima failed", s.status)

@@ -123,16 +123,21 @@ def _check_machines(machines: Sequence[MachineDemand]):
         w = float(m.weight)
         if not (np.isfinite(w) and w >= 0):
             raise InputError(f"weight must be finite and >= 0, got {m.weight!r}", where)
-        feas, en, um, ur, _ = _check_matrices(m.feasible, m.energy, m.unit_motor,
-                                              m.unit_reducer, None, where)
-        axes = ([f"a{i}" for i in range(feas.shape[0])] if m.axis_names is None
-                else [str(a) for a in m.axis_names])
+        feas, en, um, ur, _ = _check_matrices(
+            m.feasible, m.energy, m.unit_motor, m.unit_reducer, None, where
+        )
+        axes = (
+            [f"a{i}" for i in range(feas.shape[0])]
+            if m.axis_names is None
+            else [str(a) for a in m.axis_names]
+        )
         if len(axes) != feas.shape[0] or len(set(axes)) != len(axes):
             raise InputError(f"axis_names must be {feas.shape[0]} distinct names", where)
         bad = np.flatnonzero(~feas.any(axis=1))
         if len(bad):
-            raise InfeasibleError(f"machine {m.name!r}: axes {[axes[i] for i in bad]} have "
-                                  "no feasible unit")
+            raise InfeasibleError(
+                f"machine {m.name!r}: axes {[axes[i] for i in bad]} have no feasible unit"
+            )
         checked.append((m.name, w, feas, en, um, ur, axes))
     return checked
 
@@ -242,9 +247,11 @@ def design_pool(
     (('M2', 'G10'), 7200.0)
     """
     deadline = _deadline(time_limit_s)
-    caps = {"total": _check_cap(max_parts, "max_parts"),
-            MOTOR: _check_cap(max_motors, "max_motors"),
-            REDUCER: _check_cap(max_reducers, "max_reducers")}
+    caps = {
+        "total": _check_cap(max_parts, "max_parts"),
+        MOTOR: _check_cap(max_motors, "max_motors"),
+        REDUCER: _check_cap(max_reducers, "max_reducers"),
+    }
     checked = _check_machines(machines)
     st, rows = _pool_structure(checked)
     _presolve(st)
@@ -272,7 +279,8 @@ def design_pool(
             proven = "" if _is_optimal(s1.status) else f" (not proven: {s1.status})"
             raise InfeasibleError(
                 f"no pool of at most {caps['total']} parts covers every axis"
-                f"{_caps_text(caps)}; the least is {n_min}{proven}")
+                f"{_caps_text(caps)}; the least is {n_min}{proven}"
+            )
         out = _min_energy(st, caps, s1.open_groups, deadline, mip_rel_gap, verbose)
         stages.append({"stage": "energy", "status": out.solve.status, **out.stats})
         statuses.append(f"energy: {out.solve.status}")
@@ -285,7 +293,7 @@ def design_pool(
     machine_e: dict[str, float] = {}
     weighted, r0 = 0.0, 0
     for mname, w, _, en, um, ur, axes in checked:  # rows are the machines' axes, in order
-        u = units[r0:r0 + len(axes)]
+        u = units[r0 : r0 + len(axes)]
         r0 += len(axes)
         assignment[mname] = {ax: (um[k], ur[k]) for ax, k in zip(axes, u, strict=True)}
         unit_index[mname] = [int(k) for k in u]
@@ -294,29 +302,42 @@ def design_pool(
     motors = sorted({m for asg in assignment.values() for m, _ in asg.values()})
     reducers = sorted({g for asg in assignment.values() for _, g in asg.values()} - {None})
     return PoolResult(
-        motors=motors, reducers=reducers, assignment=assignment, unit_index=unit_index,
-        weighted_energy_J=weighted, machine_energy_J=machine_e,
-        n_parts=len(motors) + len(reducers), solver_status=statuses,
+        motors=motors,
+        reducers=reducers,
+        assignment=assignment,
+        unit_index=unit_index,
+        weighted_energy_J=weighted,
+        machine_energy_J=machine_e,
+        n_parts=len(motors) + len(reducers),
+        solver_status=statuses,
         optimal=all(_is_optimal(s) for s in statuses),
         mip_gap=None if gap is None else gap / max(abs(weighted), 1e-300),
-        presolve={**st.stats, "stages": stages})
+        presolve={**st.stats, "stages": stages},
+    )
 
 
 def _within_caps(open_g, kinds, caps) -> bool:
-    n = {MOTOR: int((open_g & (kinds == MOTOR)).sum()),
-         REDUCER: int((open_g & (kinds == REDUCER)).sum())}
-    return ((caps["total"] is None or n[MOTOR] + n[REDUCER] <= caps["total"])
-            and all(caps[k] is None or n[k] <= caps[k] for k in (MOTOR, REDUCER)))
+    n = {
+        MOTOR: int((open_g & (kinds == MOTOR)).sum()),
+        REDUCER: int((open_g & (kinds == REDUCER)).sum()),
+    }
+    return (caps["total"] is None or n[MOTOR] + n[REDUCER] <= caps["total"]) and all(
+        caps[k] is None or n[k] <= caps[k] for k in (MOTOR, REDUCER)
+    )
 
 
 def _caps_text(caps) -> str:
-    parts = [f"{k}={caps[v]}" for k, v in (("max_motors", MOTOR), ("max_reducers", REDUCER))
-             if caps[v] is not None]
+    parts = [
+        f"{k}={caps[v]}"
+        for k, v in (("max_motors", MOTOR), ("max_reducers", REDUCER))
+        if caps[v] is not None
+    ]
     return f" with {', '.join(parts)}" if parts else ""
 
 
 def _kind_caps_message(st: _Structure, caps, deadline, verbose) -> str:
     """Why the motor/reducer caps cannot hold together: what each needs given the other."""
+
     def need(kind, other, label):
         other_cap = {other: caps[other]} if caps[other] is not None else {}
         s = _min_parts(st, other_cap, (st.group_kind == kind).astype(float), deadline, verbose)

@@ -84,11 +84,13 @@ def test_caps_and_tradeoff_match_enumeration(count):
         best = enumerate_best(feasible, energy, motor, reducer, count, weights)
         k_min = min(best)
         with pytest.raises(InfeasibleError, match=f"the least possible is {k_min}"):
-            fewest_units(feasible, energy, motor, reducer, count=count, weights=weights,
-                         max_units=k_min - 1)
+            fewest_units(
+                feasible, energy, motor, reducer, count=count, weights=weights, max_units=k_min - 1
+            )
         for K in range(k_min, max(best) + 2):
-            res = fewest_units(feasible, energy, motor, reducer, count=count,
-                               weights=weights, max_units=K)
+            res = fewest_units(
+                feasible, energy, motor, reducer, count=count, weights=weights, max_units=K
+            )
             assert res.count <= K
             assert res.energy_J == pytest.approx(least_with_cap(best, K), rel=REL)
         points = tradeoff(feasible, energy, motor, reducer, count=count, weights=weights)
@@ -112,12 +114,8 @@ def test_tradeoff_given_counts_below_minimum_are_infeasible():
 
 def test_hand_made_counts_by_kind():
     # axis 0: M1 direct or M1+G1; axis 1: M2+G1 or M1+G2; axis 2: M2 direct or M1+G1
-    feasible = np.array([[1, 1, 0, 0, 0],
-                         [0, 0, 1, 1, 0],
-                         [0, 1, 0, 0, 1]], bool)
-    energy = np.array([[1.0, 2.0, 0, 0, 0],
-                       [0, 0, 1.0, 5.0, 0],
-                       [0, 1.0, 0, 0, 4.0]])
+    feasible = np.array([[1, 1, 0, 0, 0], [0, 0, 1, 1, 0], [0, 1, 0, 0, 1]], bool)
+    energy = np.array([[1.0, 2.0, 0, 0, 0], [0, 0, 1.0, 5.0, 0], [0, 1.0, 0, 0, 4.0]])
     motor = ["M1", "M1", "M2", "M1", "M2"]
     reducer = [None, "G1", "G1", "G2", None]
     units = fewest_units(feasible, energy, motor, reducer, count="units")
@@ -215,8 +213,7 @@ def test_input_errors():
 def test_dominance_keeps_a_dominator_for_every_dropped_column():
     rng = np.random.default_rng(7)
     for _ in range(20):
-        E = np.where(rng.random((6, 12)) < 0.6, rng.integers(1, 4, (6, 12)).astype(float),
-                     np.inf)
+        E = np.where(rng.random((6, 12)) < 0.6, rng.integers(1, 4, (6, 12)).astype(float), np.inf)
         E[:, 5] = E[:, 2]  # an exact copy: exactly one of the two may go
         cost = (rng.random(12) < 0.8).astype(float)
         dom = milp._dominated_columns(E, cost)
@@ -246,10 +243,28 @@ def test_fixing_agrees_with_plain_milp_on_a_larger_machine(count):
     energy *= 1 + 0.05 * rng.random(energy.shape)
     motor = [f"M{m}" for m in mi]
     reducer = [None if r == 0 else f"G{r}" for r in ri]
-    m = milp._Machine(feasible, energy, motor, reducer, count=count, weights=None,
-                      allow_uncovered=False, presolve=True, where="test")
-    plain = milp._Machine(feasible, energy, motor, reducer, count=count, weights=None,
-                          allow_uncovered=False, presolve=False, where="test")
+    m = milp._Machine(
+        feasible,
+        energy,
+        motor,
+        reducer,
+        count=count,
+        weights=None,
+        allow_uncovered=False,
+        presolve=True,
+        where="test",
+    )
+    plain = milp._Machine(
+        feasible,
+        energy,
+        motor,
+        reducer,
+        count=count,
+        weights=None,
+        allow_uncovered=False,
+        presolve=False,
+        where="test",
+    )
     s1, k_min = m.min_count(None, False)
     s0, k0 = plain.min_count(None, False)
     assert k_min == k0
@@ -257,8 +272,9 @@ def test_fixing_agrees_with_plain_milp_on_a_larger_machine(count):
         out_fast = m.min_energy(K, s1.open_groups, None, 1e-9, False)
         assert out_fast.stats["milp_pairs"] < m.st.stats["pairs_kept"] / 2  # fixing bites
         fast = m.energy_result(out_fast, ["x"])
-        out = milp._min_energy(plain.st, {"total": K}, s0.open_groups, None, 1e-9, False,
-                               exact_fixing=False)
+        out = milp._min_energy(
+            plain.st, {"total": K}, s0.open_groups, None, 1e-9, False, exact_fixing=False
+        )
         ref = plain.energy_result(out, ["x"])
         assert out.solve.status == "optimal"
         assert fast.energy_J == pytest.approx(ref.energy_J, rel=1e-8)

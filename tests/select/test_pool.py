@@ -17,10 +17,16 @@ def random_machine(rng, name, n_axes, n_units, motors, reducers):
         feasible[a, rng.integers(n_units)] = True
     energy = np.round(rng.uniform(1, 10, (n_axes, n_units)), 2)
     return MachineDemand(
-        name=name, weight=float(rng.integers(1, 100)), feasible=feasible, energy=energy,
+        name=name,
+        weight=float(rng.integers(1, 100)),
+        feasible=feasible,
+        energy=energy,
         unit_motor=[motors[i] for i in rng.integers(len(motors), size=n_units)],
-        unit_reducer=[None if rng.random() < 0.3 else reducers[i]
-                      for i in rng.integers(len(reducers), size=n_units)])
+        unit_reducer=[
+            None if rng.random() < 0.3 else reducers[i]
+            for i in rng.integers(len(reducers), size=n_units)
+        ],
+    )
 
 
 def enumerate_pools(machines, max_parts=None, max_motors=None, max_reducers=None):
@@ -30,17 +36,22 @@ def enumerate_pools(machines, max_parts=None, max_motors=None, max_reducers=None
     best = None
     for nm in range(len(motors) + 1):
         for nr in range(len(reducers) + 1):
-            if ((max_parts is not None and nm + nr > max_parts)
-                    or (max_motors is not None and nm > max_motors)
-                    or (max_reducers is not None and nr > max_reducers)):
+            if (
+                (max_parts is not None and nm + nr > max_parts)
+                or (max_motors is not None and nm > max_motors)
+                or (max_reducers is not None and nr > max_reducers)
+            ):
                 continue
             for ms in itertools.combinations(motors, nm):
                 for rs in itertools.combinations(reducers, nr):
                     total = 0.0
                     for d in machines:
-                        ok = np.array([m in ms and (r is None or r in rs)
-                                       for m, r in zip(d.unit_motor, d.unit_reducer,
-                                                       strict=True)])
+                        ok = np.array(
+                            [
+                                m in ms and (r is None or r in rs)
+                                for m, r in zip(d.unit_motor, d.unit_reducer, strict=True)
+                            ]
+                        )
                         e = np.where(d.feasible & ok[None, :], d.energy, np.inf).min(axis=1)
                         total += d.weight * e.sum()
                     if np.isfinite(total) and (best is None or total < best):
@@ -51,8 +62,10 @@ def enumerate_pools(machines, max_parts=None, max_motors=None, max_reducers=None
 def two_machines(seed):
     rng = np.random.default_rng(seed)
     motors, reducers = ["M1", "M2", "M3", "M4"], ["G1", "G2", "G3"]
-    return [random_machine(rng, "packer", 4, 6, motors, reducers),
-            random_machine(rng, "wrapper", 3, 5, motors[1:], reducers)]
+    return [
+        random_machine(rng, "packer", 4, 6, motors, reducers),
+        random_machine(rng, "wrapper", 3, 5, motors[1:], reducers),
+    ]
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -94,17 +107,25 @@ def test_pool_without_caps_is_each_axis_best():
     machines = two_machines(2)
     res = design_pool(machines, None)
     assert res.solver_status == ["energy: closed_form"]
-    expected = sum(d.weight * np.where(d.feasible, d.energy, np.inf).min(axis=1).sum()
-                   for d in machines)
+    expected = sum(
+        d.weight * np.where(d.feasible, d.energy, np.inf).min(axis=1).sum() for d in machines
+    )
     assert res.weighted_energy_J == pytest.approx(expected)
 
 
 def test_docstring_example_volumes_decide():
-    packer = MachineDemand("packer", 1000, np.array([[True, True], [True, False]]),
-                           np.array([[5.0, 3.0], [4.0, 0.0]]), ["M1", "M2"], [None, "G10"],
-                           axis_names=["feed", "cutter"])
-    palletiser = MachineDemand("palletiser", 10, np.array([[True]]), np.array([[20.0]]),
-                               ["M1"], [None])
+    packer = MachineDemand(
+        "packer",
+        1000,
+        np.array([[True, True], [True, False]]),
+        np.array([[5.0, 3.0], [4.0, 0.0]]),
+        ["M1", "M2"],
+        [None, "G10"],
+        axis_names=["feed", "cutter"],
+    )
+    palletiser = MachineDemand(
+        "palletiser", 10, np.array([[True]]), np.array([[20.0]]), ["M1"], [None]
+    )
     one = design_pool([packer, palletiser], 1)
     assert (one.motors, one.reducers, one.weighted_energy_J) == (["M1"], [], 9200.0)
     assert one.machine_energy_J == {"packer": 9.0, "palletiser": 20.0}
@@ -116,8 +137,9 @@ def test_docstring_example_volumes_decide():
 
 
 def test_pool_input_errors():
-    d = MachineDemand("m", 1, np.array([[True], [False]]), np.ones((2, 1)), ["M1"], [None],
-                      axis_names=["x", "z"])
+    d = MachineDemand(
+        "m", 1, np.array([[True], [False]]), np.ones((2, 1)), ["M1"], [None], axis_names=["x", "z"]
+    )
     with pytest.raises(InfeasibleError, match=r"machine 'm': axes \['z'\]"):
         design_pool([d], 2)
     ok = MachineDemand("m", 1, np.ones((1, 1), bool), np.ones((1, 1)), ["M1"], [None])
