@@ -103,8 +103,14 @@ class ContinuousProblem:
         out["margins"] = margins
         return out
 
-    def solve(self, n_starts: int = 24, seed: int = 0) -> dict:
-        """Multistart SLSQP on (α, β) (1-D when β is fixed); the optimum re-checked exactly."""
+    def solve(self, n_starts: int = 24, seed: int = 0, grid_seed: int = 0) -> dict:
+        """Multistart SLSQP on (α, β) (1-D when β is fixed); the optimum re-checked exactly.
+
+        ``grid_seed`` > 0: the objective is first evaluated on a ``grid_seed``² grid in one
+        vectorised call and the best feasible grid point is added to the starts (with
+        ``n_starts = 0`` it is the only start besides the box centre: a cheap, deterministic
+        mode used for the per-axis optima of a machine).
+        """
         cache: dict = {}
 
         def ev(x):
@@ -121,14 +127,23 @@ class ContinuousProblem:
 
         a_lo, a_hi = self.alpha_bounds
         b_lo, b_hi = self.beta_bounds
-        if b_lo == b_hi:  # one-dimensional (β fixed): a third of the starts cover the line
+        x0 = None
+        if grid_seed > 0:
+            g = self.grid(grid_seed)
+            ok = np.all([m >= 0 for m in g["margins"].values()], axis=0)
+            f = np.where(ok & np.isfinite(g["objective"]), g["objective"], np.inf)
+            if np.isfinite(f).any():
+                k = np.unravel_index(np.argmin(f), f.shape)
+                x0 = [[float(g["alpha"][k]), float(g["beta"][k])]]
+        elif b_lo == b_hi:  # one-dimensional (β fixed): a third of the starts cover the line
             n_starts = max(4, n_starts // 3)
         res = multistart(
             lambda x: ev(x)[0],
             [(a_lo, a_hi), (b_lo, b_hi)],
             [lambda x: ev(x)[1]],
-            n_starts=n_starts,
+            n_starts=n_starts if x0 is not None or grid_seed <= 0 else max(n_starts, 4),
             seed=seed,
+            x0=x0,
             log_scale="auto",
         )
         names = list(self.evaluate([a_lo], [b_lo])["margins"])

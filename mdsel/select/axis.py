@@ -29,7 +29,12 @@ def combinations(case: Case, direct_only: bool = False) -> list[tuple[str, str |
 
 
 def continuous_optima(
-    case: Case, profiles, objective: str, direct_only=False, n_starts: int | None = None
+    case: Case,
+    profiles,
+    objective: str,
+    direct_only=False,
+    n_starts: int | None = None,
+    grid_seed: int = 0,
 ) -> list[dict]:
     """Stage 1 for every catalog combination (families with a single member are skipped)."""
     out = []
@@ -52,7 +57,8 @@ def continuous_optima(
         except InputError as exc:
             out.append({"motor_family": fam, "reducer_family": red, "error": str(exc)})
             continue
-        r = prob.solve(n_starts or case.optimizer.n_starts, case.optimizer.seed)
+        n = case.optimizer.n_starts if n_starts is None else n_starts
+        r = prob.solve(n, case.optimizer.seed, grid_seed)
         r.update(motor_family=fam, reducer_family=red or "direct drive")
         r["M_ref_Nm"] = prob.motors.M_ref
         r["_problem"] = prob
