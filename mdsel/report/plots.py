@@ -33,9 +33,13 @@ def objective_map(
     """Draw one map; ``pairs`` is the stage-2 frame of this family combination."""
     g = prob.grid(n)
     name, scale, unit = UNITS[prob.objective]
-    if g["energy_J"].max() > 5e4 and prob.objective == "energy":
-        pass
-    elif prob.objective == "energy":
+    Z0 = g["objective"]
+    feasible = np.all([m >= 0 for m in g["margins"].values()], axis=0) & np.isfinite(Z0)
+    if (
+        prob.objective == "energy"
+        and np.isfinite(Z0).any()
+        and np.nanmedian(np.where(np.isfinite(Z0), Z0, np.nan)) < 1e4
+    ):
         scale, unit = 1.0, "J"
     fig, ax = plt.subplots(figsize=(7.5, 6.0))
     Z = g["objective"] * scale
@@ -48,7 +52,9 @@ def objective_map(
         ax.plot(x[feas], Z[0][feas], "g-", lw=3, alpha=0.5, label="feasible")
         ax.set_ylabel(f"{name} [{unit}]")
     else:
-        lo, hi = np.nanpercentile(Z[finite], [1, 99]) if finite.any() else (0, 1)
+        # colours span the feasible region (or everything finite): outliers do not wash it out
+        ref = Z[feasible] if feasible.any() else Z[finite]
+        lo, hi = np.nanpercentile(ref, [0, 95]) if ref.size else (0, 1)
         pc = ax.pcolormesh(
             g["M_n_Nm"],
             g["beta"],
