@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import base64
 import html
 import shutil
 import tempfile
@@ -129,7 +130,12 @@ def write_out(res: dict, case, out: Path) -> None:
             )
             maps.append(name)
         body = html.escape(machine_text(res))
-        imgs = "".join(f'<p><img src="{m}" alt="{m}"></p>' for m in maps)
+        # self-contained: the maps are embedded as data URIs (the PNGs are also written)
+        imgs = "".join(
+            f'<p><img alt="{m}" src="data:image/png;base64,'
+            f'{base64.b64encode((tmp / m).read_bytes()).decode()}"></p>'
+            for m in maps
+        )
         (tmp / "report.html").write_text(
             f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(case.name)}"
             f"</title></head><body><h1>{html.escape(case.name)}</h1><pre>{body}</pre>{imgs}"
