@@ -3,10 +3,6 @@ commercial shortlist (the public API behind ``mdsel axis``)."""
 
 from __future__ import annotations
 
-from dataclasses import replace
-
-import numpy as np
-
 from mdsel.case import Case
 from mdsel.continuous.problem import build_problem
 from mdsel.exceptions import InputError
@@ -147,9 +143,4 @@ def solve_axis(
     return out
 
 
-def with_settings(case: Case, **changes) -> Case:
-    return replace(case, settings=replace(case.settings, **changes))
-
-
 __all__ = ["best_optimum", "combinations", "continuous_optima", "solve_axis"]
-_ = np

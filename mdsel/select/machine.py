@@ -7,9 +7,8 @@ import numpy as np
 import pandas as pd
 
 from mdsel.case import Case
-from mdsel.continuous.problem import build_problem
-from mdsel.exceptions import InfeasibleError, InputError
-from mdsel.select.axis import best_optimum, combinations, continuous_optima, pair_records
+from mdsel.exceptions import InfeasibleError
+from mdsel.select.axis import best_optimum, continuous_optima, pair_records
 from mdsel.select.evaluate import EvalSettings, evaluate_pairs
 from mdsel.select.milp import fewest_units, tradeoff
 from mdsel.select.stage2 import OBJECTIVE_COLUMN, binding
@@ -229,4 +228,3 @@ def solve_machine(
 
 
 __all__ = ["axes_matrix", "shared_bus", "solve_machine"]
-_ = (build_problem, combinations, InputError)
