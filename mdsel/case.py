@@ -11,7 +11,7 @@ from pathlib import Path
 
 from mdsel.catalog.io import Catalog, load_catalog
 from mdsel.exceptions import CaseError, CatalogError
-from mdsel.keys import check_keys, closest, parse_yaml
+from mdsel.keys import check_keys, closest, parse_yaml, read_text
 from mdsel.load.profile import Profile
 from mdsel.select.candidates import Candidates, build_candidates
 from mdsel.select.evaluate import REGENERATION, THERMAL, EvalSettings
@@ -82,22 +82,7 @@ class Case:
 
 
 def _read_yaml(path: Path, error=CaseError):
-    try:
-        exists, is_file = path.exists(), path.is_file()
-        raw = path.read_bytes() if is_file else b""
-    except (OSError, ValueError) as exc:  # a name the OS refuses (NUL byte, too long, ...)
-        raise error(f"cannot read the file ({exc})", str(path)) from None
-    if not exists:
-        raise error("file not found", str(path))
-    if not is_file:
-        raise error("not a file", str(path))
-    if b"\x00" in raw[:4096]:
-        raise error("not a text file", str(path))
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError:
-        raise error("not UTF-8 text", str(path)) from None
-    return parse_yaml(text, str(path), error)
+    return parse_yaml(read_text(path, error), str(path), error)
 
 
 def _paths(value, base: Path, where: str) -> list[Path]:

@@ -1,13 +1,35 @@
-"""User-written YAML (case files, sidecars): parsing it and checking the keys of its mappings."""
+"""User-written files: reading them as text, parsing YAML, checking the keys of mappings."""
 
 from __future__ import annotations
 
 import difflib
 from collections.abc import Iterable, Mapping
+from pathlib import Path
 
 import yaml
 
 from mdsel.exceptions import CaseError, InputError
+
+
+def read_text(path: Path, error: type[InputError] = InputError) -> str:
+    """The UTF-8 text of a user's file; ``error`` (naming the file) if it is missing, not a
+    regular file, unreadable, binary (a NUL byte) or not UTF-8."""
+    where = str(path)
+    try:
+        exists, is_file = path.exists(), path.is_file()
+        raw = path.read_bytes() if is_file else b""
+    except (OSError, ValueError) as exc:  # no permission, NUL byte or too long a name ...
+        raise error(f"cannot read the file ({exc})", where) from None
+    if not exists:
+        raise error("file not found", where)
+    if not is_file:
+        raise error("not a file", where)
+    if b"\x00" in raw:
+        raise error("not a text file (binary content)", where)
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise error(f"not UTF-8 text (byte {exc.start})", where) from None
 
 
 def parse_yaml(text: str, where: str, error: type[InputError] = CaseError):
@@ -62,4 +84,4 @@ def closest(name: str, choices: Iterable[str]) -> str:
     return f"; did you mean {close[0]!r}?" if close else ""
 
 
-__all__ = ["check_keys", "closest", "parse_yaml"]
+__all__ = ["check_keys", "closest", "parse_yaml", "read_text"]

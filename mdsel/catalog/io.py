@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from mdsel.exceptions import CatalogError
-from mdsel.keys import check_keys, closest, parse_yaml
+from mdsel.keys import check_keys, closest, parse_yaml, read_text
 from mdsel.units import UNITS, to_si
 
 KINDS = ("motor", "reducer", "inverter")
@@ -156,21 +156,7 @@ class Catalog:
 
 
 def _read_text(path: Path) -> str:
-    try:
-        exists, is_file = path.exists(), path.is_file()
-        raw = path.read_bytes() if is_file else b""
-    except (OSError, ValueError) as exc:  # no permission, NUL byte or too long a name ...
-        raise CatalogError(f"cannot read the file ({exc})", str(path)) from None
-    if not exists:
-        raise CatalogError("file not found", str(path))
-    if not is_file:
-        raise CatalogError("not a file", str(path))
-    if b"\x00" in raw[:4096]:
-        raise CatalogError("not a text file", str(path))
-    try:
-        return raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise CatalogError(f"not UTF-8 text (byte {exc.start})", str(path)) from None
+    return read_text(path, CatalogError)
 
 
 def _exists(path: Path) -> bool:

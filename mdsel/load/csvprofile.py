@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from mdsel.exceptions import ProfileError
-from mdsel.keys import closest
+from mdsel.keys import closest, read_text
 from mdsel.load.profile import Profile
 from mdsel.units import RPM
 
@@ -49,22 +49,7 @@ COLUMNS = (TIME, SPEED, SPEED_RPM, ACCEL, TORQUE)
 
 
 def _text(path: Path) -> str:
-    where = str(path)
-    try:
-        exists, is_file = path.exists(), path.is_file()
-        data = path.read_bytes() if is_file else b""
-    except (OSError, ValueError) as exc:  # no permission, NUL byte or too long a name ...
-        raise ProfileError(f"cannot read the file ({exc})", where) from None
-    if not exists:
-        raise ProfileError("file not found", where)
-    if not is_file:
-        raise ProfileError("not a file", where)
-    if b"\x00" in data:
-        raise ProfileError("not a text file (binary content)", where)
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as e:
-        raise ProfileError(f"not a UTF-8 text file (byte {e.start})", where) from None
+    return read_text(path, ProfileError)
 
 
 def _rows(text: str):

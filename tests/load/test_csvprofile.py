@@ -101,7 +101,7 @@ def test_file_errors(tmp_path):
         read_csv_profile(tmp_path)
     with pytest.raises(ProfileError, match=r"not a text file \(binary content\)"):
         read_csv_profile(write(tmp_path, b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR"))
-    with pytest.raises(ProfileError, match="not a UTF-8 text file"):
+    with pytest.raises(ProfileError, match="not UTF-8 text"):
         read_csv_profile(write(tmp_path, b"t_s,L_Nm\n\xff\xfe1,2\n"))
 
 
