@@ -151,9 +151,13 @@ def write_out(res: dict, case, out: Path) -> None:
 
 def run_machine(args) -> str:
     case = load_case(args.case)
+    from mdsel.report.progress import make_progress
+
+    bar = make_progress(not args.json, "trade-off")
     res = solve_machine(
-        case, args.objective, args.max_units, args.count, args.direct_drive, args.top
+        case, args.objective, args.max_units, args.count, args.direct_drive, args.top, bar
     )
+
     if args.out:
         write_out(res, case, args.out)
     return dumps(public(res)) if args.json else machine_text(res)

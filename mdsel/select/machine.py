@@ -79,8 +79,10 @@ def solve_machine(
     count: str = "units",
     direct_only: bool = False,
     top: int = 10,
+    progress=None,
 ) -> dict:
-    """Everything ``mdsel machine`` reports, as one dict (SI)."""
+    """Everything ``mdsel machine`` reports, as one dict (SI); ``progress(done, total)``
+    follows the trade-off sweep."""
     objective = objective or case.objective
     col = OBJECTIVE_COLUMN[objective]
     frames, units = axes_matrix(case, direct_only=direct_only)
@@ -209,7 +211,7 @@ def solve_machine(
             for u in fu.units
         },
     }
-    tr = tradeoff(feas, energy, um, ur, count=count)
+    tr = tradeoff(feas, energy, um, ur, count=count, progress=progress)
     out["tradeoff"] = [
         {
             "max_units": p.max_units,

@@ -1222,8 +1222,11 @@ def tradeoff(
     mip_rel_gap: float = DEFAULT_MIP_REL_GAP,
     presolve: bool = True,
     verbose: bool = False,
+    progress=None,
 ) -> list[TradeoffPoint]:
     """The curve "at most K distinct parts → least machine energy".
+
+    ``progress``: optional callable ``progress(done, total)`` called after each K.
 
     ``counts`` are the caps K to evaluate (default: K_min … max(A, K_free), where K_min is the
     fewest parts possible and K_free the fewest with which every axis takes its own best
@@ -1288,6 +1291,8 @@ def tradeoff(
             )
         points.append(pt)
         prev = pt
+        if progress is not None:
+            progress(len(points), len(ks))
     return points
 
 
