@@ -70,7 +70,8 @@ class Case:
             if len(self.axes) != 1:
                 names = ", ".join(a.name for a in self.axes)
                 raise CaseError(
-                    f"the case has {len(self.axes)} axes ({names}); choose one with --axis"
+                    f"the case has {len(self.axes)} axes ({names}); choose one with --axis",
+                    str(self.path),
                 )
             return self.axes[0]
         for a in self.axes:

@@ -6,7 +6,7 @@ import pandas as pd
 
 from mdsel.case import load_case
 from mdsel.report.jsonout import dumps
-from mdsel.report.text import fmt, table
+from mdsel.report.text import energy_unit, fmt, table
 from mdsel.select.axis import solve_axis
 
 OBJ_UNIT = {
@@ -19,13 +19,16 @@ OBJ_UNIT = {
 
 def optimum_line(o: dict, objective: str) -> str:
     _, s, u = OBJ_UNIT[objective]
+    ek, eu = energy_unit(o.get("energy_J") or 0.0)
+    if objective == "energy":
+        s, u = 1 / ek, eu
     if "error" in o:
         return f"  {o['motor_family']} + {o['reducer_family'] or 'direct drive'}: {o['error']}"
     state = "optimal" if o["feasible"] else f"NOT feasible/converged ({o['message']})"
+    also = "" if objective == "energy" else f", energy = {fmt(o['energy_J'] / ek, 5)} {eu}"
     return (
         f"  {o['motor_family']} + {o['reducer_family']}: M_n* = {fmt(o['M_n_Nm'])} N m, "
-        f"beta* = {fmt(o['beta'])}, {objective} = {fmt(o['value'] * s, 5)} {u}, "
-        f"energy = {fmt(o['energy_J'] / 1e3, 5)} kJ; active: "
+        f"beta* = {fmt(o['beta'])}, {objective} = {fmt(o['value'] * s, 5)} {u}{also}; active: "
         f"{', '.join(o['active_constraints']) or 'none'}; {state}; "
         f"{sum(not s_['skipped'] for s_ in o['starts'])} starts"
     )
@@ -57,8 +60,9 @@ def pairs_table(records, objective) -> str:
         if c in df
     ]
     df = df[cols].copy()
-    df["energy_J"] = df["energy_J"] / 1e3
-    df = df.rename(columns={"energy_J": "energy_kJ"})
+    k, unit = energy_unit(float(df["energy_J"].abs().max()) if df["energy_J"].notna().any() else 0)
+    df["energy_J"] = df["energy_J"] / k
+    df = df.rename(columns={"energy_J": f"energy_{unit}"})
     return table(df, 5)
 
 

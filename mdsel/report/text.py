@@ -24,8 +24,18 @@ def table(df: pd.DataFrame, digits: int = 4) -> str:
     return shown.to_string()
 
 
+def energy_unit(value: float) -> tuple[float, str]:
+    """(divisor, unit) to print an energy: kJ from 10 kJ up, J below."""
+    return (1e3, "kJ") if abs(value) >= 1e4 else (1.0, "J")
+
+
 def pair_summary(r: dict) -> str:
-    e = r["energy_J"]
+    # J for small machines, kJ for large ones; round-off residues (1e-13 of the total) as 0
+    total = abs(r["energy_J"]["total"] or 0.0)
+    e = {
+        key: (v if v is None or abs(v) > 1e-9 * total else 0.0) for key, v in r["energy_J"].items()
+    }
+    k, unit = energy_unit(total)
     lines = [
         f"{r['case']} — axis {r['axis']}",
         f"  motor {r['motor']} ({r['motor_family']}), inverter {r['inverter']}, "
@@ -38,11 +48,11 @@ def pair_summary(r: dict) -> str:
         f"  peak       |M|max = {fmt(r['M_peak_Nm'])} N m  <=  M_max = {fmt(r['M_max_Nm'])} N m",
         f"  speed      omega_m,max = {fmt(r['omega_m_peak_rad_s'])} rad/s  <=  "
         f"{fmt(r['omega_m_max_rad_s'])} rad/s",
-        f"  energy ({r['regeneration']} regeneration): total {fmt(e['total'] / 1e3, 5)} kJ = load "
-        f"{fmt(e['load'] / 1e3)} + reducer {fmt(e['reducer'] / 1e3)} + copper "
-        f"{fmt(e['copper'] / 1e3)} + iron {fmt(e['iron'] / 1e3)} + inverter "
-        f"{fmt(e['inverter'] / 1e3)}"
-        f" + inertia {fmt(e['inertia_damping'] / 1e3)} kJ; braking {fmt(e['braking'] / 1e3)} kJ",
+        f"  energy ({r['regeneration']} regeneration): total {fmt(e['total'] / k, 5)} {unit} = "
+        f"load {fmt(e['load'] / k)} + reducer {fmt(e['reducer'] / k)} + copper "
+        f"{fmt(e['copper'] / k)} + iron {fmt(e['iron'] / k)} + inverter "
+        f"{fmt(e['inverter'] / k)} + inertia {fmt(e['inertia_damping'] / k)} {unit}; "
+        f"braking {fmt(e['braking'] / k)} {unit}",
         f"  feasible: {'yes' if r['feasible'] else 'NO'}",
     ]
     for v in r["violations"]:
@@ -55,4 +65,4 @@ def pair_summary(r: dict) -> str:
     return "\n".join(lines)
 
 
-__all__ = ["fmt", "pair_summary", "table"]
+__all__ = ["energy_unit", "fmt", "pair_summary", "table"]

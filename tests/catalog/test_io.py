@@ -22,24 +22,21 @@ CATALOGS = ROOT / "catalogs"
 
 MOTOR_YAML = "kind: motor\nfamily: test_motors\n"
 
-# shipped families that do not load: the premo sheet has no rated point (M_n, n_n are
-# required, docs/datasheet_families.md)
-NOT_LOADING = {"wittenstein_premo_320v"}
-
 
 def shipped():
-    """Every shipped catalog that loads (``NOT_LOADING`` aside)."""
-    return [p for p in sorted(CATALOGS.glob("*.csv")) if p.stem not in NOT_LOADING]
+    """Every shipped catalog (``catalogs/incomplete/`` holds the ones that cannot be used)."""
+    return sorted(CATALOGS.glob("*.csv"))
 
 
-def test_only_the_known_catalogs_fail_to_load():
-    failing = set()
-    for path in sorted(CATALOGS.glob("*.csv")):
-        try:
-            load_catalog(path)
-        except CatalogError:
-            failing.add(path.stem)
-    assert failing <= NOT_LOADING
+def test_every_shipped_catalog_loads():
+    for path in shipped():
+        load_catalog(path)
+
+
+def test_the_incomplete_premo_family_says_what_is_missing():
+    """The premo sheet has no rated point (M_n, n_n are required, docs/datasheet_families.md)."""
+    with pytest.raises(CatalogError, match=r"premo-1C\): M_n_Nm is required"):
+        load_catalog(CATALOGS / "incomplete" / "wittenstein_premo_320v.csv")
 
 
 def write_family(tmp_path: Path, csv_text: str, yaml_text: str = MOTOR_YAML, stem="fam") -> Path:
