@@ -203,20 +203,42 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
         if keep_power:
             P_keep[s] = P_el
 
+    res = limit_columns(profile, m, r, n)
+    res.update(
+        {
+            "M_rms_Nm": out["M_rms"],
+            "M_peak_Nm": out["M_peak"],
+            "I_peak_A": out["I_peak"],
+            "energy_J": out["E"],
+            "E_reducer": E_red_u[inv_eff],
+            "E_inertia": out["E_mech"] - (E_red_u[inv_eff] + profile.E_m),
+            "E_copper": out["E_copper"],
+            "E_iron": out["E_iron"],
+            "E_inverter": out["E_inverter"],
+            "E_braking": out["E_b"],
+        }
+    )
+    # mean motor losses for the loss-based thermal check (copper + iron, Eq. 11)
+    res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / t_c
+    mark_feasible(res, settings, n)
+    if keep_power:
+        res["P_el_samples"] = P_keep
+    return res
+
+
+def limit_columns(profile: Profile, m: dict, r: dict, n: int) -> dict:
+    """The columns of a result that need no per-sample work: limits (Eq. 19-20, 26),
+    speeds, load figures, mass (Eq. 28). Shared by :func:`score` and the fast path."""
     omega_m_rms = r["beta"] * profile.omega_l_rms
     lim_args = (omega_m_rms, m["P_star_W"], m["R_ohm"], m["d_r"], m["k_f1"], m["k_f2"])
-    M_lim = limit_torque(*lim_args, m["k_t1"], m["k_t2"])  # Eq. 19-20
-    res = {
+    return {
         "M_n_Nm": m["M_n_Nm"],
         "beta": r["beta"],
-        "M_rms_Nm": out["M_rms"],
         "omega_m_rms_rad_s": omega_m_rms,
-        "M_lim_Nm": M_lim,
+        "M_lim_Nm": limit_torque(*lim_args, m["k_t1"], m["k_t2"]),  # Eq. 19-20
         "I_lim_A2": limit_radicand(*lim_args),
-        "M_peak_Nm": out["M_peak"],
         "M_max_Nm": m["M_max_eff_Nm"],
         "M_vertex_Nm": torque_vertex(m["k_t1"], m["k_t2"]),
-        "I_peak_A": out["I_peak"],
         "I_inv_max_A": m["I_inv_max_A"],
         "omega_m_peak_rad_s": r["beta"] * np.abs(profile.omega_l).max(),
         "omega_m_max_rad_s": m["omega_max_rad_s"],
@@ -227,33 +249,26 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
         "M_out_max_Nm": r["M_out_max_Nm"],
         "M_out_cont_Nm": r["M_out_cont_Nm"],
         "P_star_W": m["P_star_W"],
-        "energy_J": out["E"],
         "E_load": np.full(n, profile.E_m),
-        "E_reducer": E_red_u[inv_eff],
-        "E_inertia": out["E_mech"] - (E_red_u[inv_eff] + profile.E_m),
-        "E_copper": out["E_copper"],
-        "E_iron": out["E_iron"],
-        "E_inverter": out["E_inverter"],
-        "E_braking": out["E_b"],
         "mass_kg": m["mass_kg"] + np.nan_to_num(m["m_inv_kg"]) + np.nan_to_num(r["mass_kg"]),
     }
-    # mean motor losses for the loss-based thermal check (copper + iron, Eq. 11)
-    res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / t_c
+
+
+def mark_feasible(res: dict, settings: EvalSettings, n: int) -> None:
+    """Add ``margin_<constraint>`` (limit − value; NaN where the catalog has no such limit)
+    and ``feasible`` to a result dict, for the constraints ``settings`` selects."""
     active = dict(CONSTRAINTS)
     active.pop("thermal_losses" if settings.thermal == "rms_torque" else "thermal")
     feasible = np.ones(n, dtype=bool)
-    for name, (val, lim, _) in active.items():
-        with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore"):
+        for name, (val, lim, _) in active.items():
             margin = res[lim] - res[val]
-        margin = np.where(np.isnan(res[lim]), np.nan, margin)  # no such limit in the catalog
-        res[f"margin_{name}"] = margin
-        feasible &= ~(margin < 0) & ~np.isnan(res[val])
-    # a non-finite result (current beyond the vertex) is never feasible
-    feasible &= np.isfinite(res["energy_J"])
+            margin = np.where(np.isnan(res[lim]), np.nan, margin)  # no such limit
+            res[f"margin_{name}"] = margin
+            feasible &= ~(margin < 0) & ~np.isnan(res[val])
+        # a non-finite result (current beyond the vertex) is never feasible
+        feasible &= np.isfinite(res["energy_J"])
     res["feasible"] = feasible
-    if keep_power:
-        res["P_el_samples"] = P_keep
-    return res
 
 
 def violations(row: pd.Series, thermal: str = "rms_torque") -> list[dict]:
@@ -284,4 +299,14 @@ def _finite(x):
     return x if np.isfinite(x) else None
 
 
-__all__ = ["CONSTRAINTS", "REGENERATION", "THERMAL", "EvalSettings", "evaluate_pairs", "violations"]
+__all__ = [
+    "CONSTRAINTS",
+    "REGENERATION",
+    "THERMAL",
+    "EvalSettings",
+    "evaluate_pairs",
+    "limit_columns",
+    "mark_feasible",
+    "score",
+    "violations",
+]

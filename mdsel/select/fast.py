@@ -63,9 +63,6 @@ from mdsel.model.motor import (
     copper_loss,
     current_from_torque,
     iron_loss,
-    limit_radicand,
-    limit_torque,
-    torque_vertex,
 )
 from mdsel.model.reducer import reflected_load
 from mdsel.select.evaluate import (
@@ -74,6 +71,8 @@ from mdsel.select.evaluate import (
     REDUCER_KEYS,
     EvalSettings,
     evaluate_pairs,
+    limit_columns,
+    mark_feasible,
     score,
 )
 
@@ -150,22 +149,6 @@ def _moments(profile: Profile, L_hat_u: np.ndarray) -> dict:
     }
 
 
-def _margins(res: dict, settings: EvalSettings, n: int) -> None:
-    """Margins and ``feasible`` exactly as :func:`mdsel.select.evaluate.score` makes them."""
-    active = dict(CONSTRAINTS)
-    active.pop("thermal_losses" if settings.thermal == "rms_torque" else "thermal")
-    feasible = np.ones(n, dtype=bool)
-    for name, (val, lim, _) in active.items():
-        with np.errstate(invalid="ignore"):
-            margin = res[lim] - res[val]
-        margin = np.where(np.isnan(res[lim]), np.nan, margin)
-        res[f"margin_{name}"] = margin
-        feasible &= ~(margin < 0) & ~np.isnan(res[val])
-    with np.errstate(invalid="ignore"):
-        feasible &= np.isfinite(res["energy_J"])
-    res["feasible"] = feasible
-
-
 def evaluate_fast(
     profile: Profile,
     motors: pd.DataFrame,
@@ -230,8 +213,6 @@ def evaluate_fast(
     linear = k_t2 == 0
 
     # closed-form columns (the non-sample ones by the very expressions of score)
-    omega_m_rms = beta * profile.omega_l_rms
-    lim_args = (omega_m_rms, m["P_star_W"], m["R_ohm"], m["d_r"], m["k_f1"], m["k_f2"])
     with np.errstate(invalid="ignore"):
         M_rms = np.sqrt(np.maximum(Q, 0.0) / t_c)
         E_iron = m["k_f1"] * beta * mo["abs_w"] + m["k_f2"] * beta * beta * mo["ww"]
@@ -279,37 +260,21 @@ def evaluate_fast(
     I_peak = np.where(np.isnan(I_peak) & ok, np.inf, I_peak)
     st["t_closed_s"] = time.perf_counter() - tic
 
-    res = {
-        "M_n_Nm": m["M_n_Nm"],
-        "beta": beta,
-        "M_rms_Nm": M_rms,
-        "omega_m_rms_rad_s": omega_m_rms,
-        "M_lim_Nm": limit_torque(*lim_args, k_t1, k_t2),
-        "I_lim_A2": limit_radicand(*lim_args),
-        "M_peak_Nm": M_peak,
-        "M_max_Nm": m["M_max_eff_Nm"],
-        "M_vertex_Nm": torque_vertex(k_t1, k_t2),
-        "I_peak_A": I_peak,
-        "I_inv_max_A": m["I_inv_max_A"],
-        "omega_m_peak_rad_s": beta * np.abs(profile.omega_l).max(),
-        "omega_m_max_rad_s": m["omega_max_rad_s"],
-        "omega_n_rad_s": m["omega_n_rad_s"],
-        "omega_in_max_rad_s": r["omega_in_max_rad_s"],
-        "L_peak_Nm": np.full(n, np.abs(profile.L).max()),
-        "L_rms_Nm": np.full(n, profile.L_rms),
-        "M_out_max_Nm": r["M_out_max_Nm"],
-        "M_out_cont_Nm": r["M_out_cont_Nm"],
-        "P_star_W": m["P_star_W"],
-        "energy_J": np.full(n, np.nan),
-        "E_load": np.full(n, profile.E_m),
-        "E_reducer": E_red_u[cls],
-        "E_inertia": E_inertia,
-        "E_copper": E_copper,
-        "E_iron": E_iron,
-        "E_inverter": E_inverter,
-        "E_braking": np.full(n, np.nan),
-        "mass_kg": m["mass_kg"] + np.nan_to_num(m["m_inv_kg"]) + np.nan_to_num(r["mass_kg"]),
-    }
+    res = limit_columns(profile, m, r, n)  # the very expressions of score
+    res.update(
+        {
+            "M_rms_Nm": M_rms,
+            "M_peak_Nm": M_peak,
+            "I_peak_A": I_peak,
+            "energy_J": np.full(n, np.nan),
+            "E_reducer": E_red_u[cls],
+            "E_inertia": E_inertia,
+            "E_copper": E_copper,
+            "E_iron": E_iron,
+            "E_inverter": E_inverter,
+            "E_braking": np.full(n, np.nan),
+        }
+    )
     res = {k: np.array(v, dtype=float) for k, v in res.items()}  # own, writable columns
     res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / t_c
     if mode == "net":
@@ -400,7 +365,7 @@ def evaluate_fast(
             progress(done, n)
     st["t_exact_s"] = time.perf_counter() - tic3
 
-    _margins(res, settings, n)
+    mark_feasible(res, settings, n)  # exactly as score decides
     st["feasible"] = int(res["feasible"].sum())
     st["t_total_s"] = time.perf_counter() - tic
     return pd.DataFrame(
