@@ -40,6 +40,30 @@ def axes_matrix(case: Case, settings: EvalSettings | None = None, direct_only: b
     return frames, units
 
 
+def machine_demand(case: Case, weight: float = 1.0, direct_only: bool = False):
+    """A case as a :class:`mdsel.select.pool.MachineDemand` (every axis × every allowed
+    unit scored exactly), for :func:`mdsel.select.pool.design_pool`.
+
+    >>> from mdsel.case import load_case                      # doctest: +SKIP
+    >>> from mdsel.select.pool import design_pool              # doctest: +SKIP
+    >>> pool = design_pool([machine_demand(load_case("cases/ima.yaml"), 1000),
+    ...                     machine_demand(load_case("cases/ima_br.yaml"), 200)],
+    ...                    max_parts=3)                         # doctest: +SKIP
+    """
+    from mdsel.select.pool import MachineDemand
+
+    frames, units = axes_matrix(case, direct_only=direct_only)
+    return MachineDemand(
+        name=case.name,
+        weight=weight,
+        feasible=np.stack([f["feasible"].to_numpy() for f in frames]),
+        energy=np.stack([f["energy_J"].to_numpy() for f in frames]),
+        unit_motor=units["motor"].tolist(),
+        unit_reducer=[None if r == "direct" else r for r in units["reducer"]],
+        axis_names=[a.name for a in case.axes],
+    )
+
+
 def shared_bus(case: Case, assignment: list[int], units: pd.DataFrame, n: int = 20000) -> dict:
     """Machine energy with one DC bus: axes' electric powers summed instant by instant
     before regeneration is clipped; the braking energy the bus must dump."""
@@ -229,4 +253,4 @@ def solve_machine(
     return out
 
 
-__all__ = ["axes_matrix", "shared_bus", "solve_machine"]
+__all__ = ["axes_matrix", "machine_demand", "shared_bus", "solve_machine"]

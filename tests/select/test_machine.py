@@ -84,3 +84,24 @@ def test_an_axis_no_unit_can_drive_is_reported_not_a_crash(ima):
     (u,) = res["uncovered_axes"]
     assert u["axis"] == "heavy" and u["binding_constraints"]
     assert np.isfinite([a["L_rms_Nm"] for a in res["axes"]]).all()
+
+
+def test_pool_for_two_machines_from_their_cases(ima):
+    """Procurement: the ELAU and the B&R machine share the 8GP40 reducers; a pool of at
+    most 3 parts covers both, and its weighted energy is what the assignment costs."""
+    from mdsel.select.machine import machine_demand
+    from mdsel.select.pool import design_pool
+
+    br = load_case(CASES / "ima_br.yaml")
+    demands = [machine_demand(ima, 1000.0), machine_demand(br, 200.0)]
+    pool = design_pool(demands, max_parts=3)
+    assert pool.optimal and pool.n_parts <= 3
+    for d in demands:
+        used = pool.assignment[d.name]
+        assert len(used) == 8
+        for motor, reducer in used.values():
+            assert motor in pool.motors and (reducer is None or reducer in pool.reducers)
+    total = sum(d.weight * pool.machine_energy_J[d.name] for d in demands)
+    assert pool.weighted_energy_J == pytest.approx(total, rel=1e-9)
+    # a bigger pool can only help
+    assert design_pool(demands, max_parts=6).weighted_energy_J <= pool.weighted_energy_J + 1e-9
