@@ -98,6 +98,7 @@ def run_axis(args) -> str:
                 sel,
                 top,
                 args.plot,
+                n=case.optimizer.grid,
                 title=f"{case.name} — {o['motor_family']} + {rf}",
             )
     if args.json:

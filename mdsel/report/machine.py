@@ -126,6 +126,7 @@ def write_out(res: dict, case, out: Path) -> None:
                 None,
                 (),
                 tmp / name,
+                n=case.optimizer.grid,
                 title=f"{case.name}: {o['motor_family']} + {o['reducer_family']}",
             )
             maps.append(name)
