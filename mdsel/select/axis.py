@@ -128,10 +128,10 @@ def solve_axis(
         near = near.assign(gap_pct=(near[col] - best["value"]) / abs(best["value"]) * 100)
         out["nearest"] = pair_records(near, ("gap_pct", "distance"))
     out["shortlist"] = pair_records(sl, ("gap_pct",))
-    for rec, (_, row) in zip(out["shortlist"], sl.iterrows(), strict=True):
-        rec["estimated"] = case.candidates.estimated(
-            case.candidates.motor_index(row["motor"]), case.candidates.reducer_index(row["reducer"])
-        )
+    cand = case.candidates
+    for rec in out["shortlist"] + out.get("nearest", []):
+        im, ir = cand.motor_index(rec["motor"]), cand.reducer_index(rec["reducer"])
+        rec["estimated"] = cand.estimated(im, ir)
     out["pareto_energy_mass"] = pair_records(pareto(res, "energy_J", "mass_kg"))
     out["pareto_energy_size"] = pair_records(pareto(res, "energy_J", "M_n_Nm"))
     out["pairs_total"] = len(res)
