@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from mdsel.exceptions import CatalogError
-from mdsel.keys import closest
+from mdsel.keys import closest, read_text
 
 
 @dataclass
@@ -90,12 +90,7 @@ def _rows(source) -> tuple[str, Iterable[tuple[int, list[str]]]]:
     """(where, iterator of (line number, fields)) for a path or in-memory rows."""
     if isinstance(source, str | Path):
         path = Path(source)
-        if not path.is_file():
-            raise CatalogError("compatibility file not found", str(path))
-        try:
-            text = path.read_text(encoding="utf-8-sig")
-        except UnicodeDecodeError as exc:
-            raise CatalogError(f"not UTF-8 text (byte {exc.start})", str(path)) from None
+        text = read_text(path, CatalogError)
         reader = csv.reader(io.StringIO(text))
         return str(path), ((reader.line_num, row) for row in reader)
 

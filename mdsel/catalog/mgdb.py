@@ -89,6 +89,7 @@ import yaml
 from mdsel.catalog.compat import Compatibility, read_compatibility, write_compatibility
 from mdsel.catalog.io import PROVENANCE, Catalog, _validate_values
 from mdsel.exceptions import CaseError, CatalogError
+from mdsel.keys import read_text
 from mdsel.units import to_si
 
 MGDB_REF = "ekrimsk/MGDB 215cacc"
@@ -241,12 +242,7 @@ class MgdbImport(dict):
 
 def _read_table(path: Path, fields: tuple[str, ...]):
     """Rows of an MGDB CSV: (line numbers, text columns, float columns)."""
-    if not path.is_file():
-        raise CatalogError("MGDB file not found", str(path))
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise CatalogError(f"not UTF-8 text (byte {exc.start})", str(path)) from None
+    text = read_text(path, CatalogError)
     reader = csv.reader(io.StringIO(text))
     header = [h.strip() for h in next(reader, [])]
     missing = [f for f in fields if f not in header]
