@@ -488,28 +488,22 @@ def _polish(P, u0, box, cons, opts, penalty, feas_tol, d):
         options={"xatol": 1e-9, "fatol": 1e-13, "maxiter": 400 * d, "maxfev": 800 * d,
                  "initial_simplex": np.array(simplex)},
     )  # fmt: skip
-    candidates = []
-    u_nm = np.clip(nm.x, 0, 1)
-    f, cv = P.f_raw(u_nm), P.maxcv(u_nm)
-    candidates.append(
-        OptimizeResult(
-            method="Nelder-Mead", u=u_nm, fun=f, maxcv=cv, nit=int(nm.nit),
+
+    def candidate(method, res):
+        u = np.clip(res.x, 0, 1)
+        f, cv = P.f_raw(u), P.maxcv(u)
+        return OptimizeResult(
+            method=method, u=u, fun=f, maxcv=cv, nit=int(res.nit),
             feasible=bool(math.isfinite(f) and cv <= feas_tol),
-            converged=bool(nm.status == 0), message=str(nm.message),
-        )
-    )  # fmt: skip
+            converged=bool(res.status == 0), message=str(res.message),
+        )  # fmt: skip
+
+    candidates = [candidate("Nelder-Mead", nm)]
+    u_nm = candidates[0].u
     try:
         tight = opts | {"maxiter": max(opts["maxiter"], 500), "ftol": min(opts["ftol"], 1e-12)}
         r = _minimize(P.f, u_nm, method="SLSQP", bounds=box, constraints=cons, options=tight)
-        u_sq = np.clip(r.x, 0, 1)
-        f, cv = P.f_raw(u_sq), P.maxcv(u_sq)
-        candidates.append(
-            OptimizeResult(
-                method="SLSQP", u=u_sq, fun=f, maxcv=cv, nit=int(r.nit),
-                feasible=bool(math.isfinite(f) and cv <= feas_tol),
-                converged=bool(r.status == 0), message=str(r.message),
-            )
-        )  # fmt: skip
+        candidates.append(candidate("SLSQP", r))
     except (ValueError, ArithmeticError, np.linalg.LinAlgError):
         pass
     for c in candidates:
