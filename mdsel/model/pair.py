@@ -70,11 +70,14 @@ REDUCER_KEYS = (
 class ProfileLike(Protocol):
     """What the model reads from a load profile (see :class:`mdsel.load.profile.Profile`)."""
 
-    omega_l: np.ndarray
-    omega_l_dot: np.ndarray
-    L: np.ndarray
-    w: np.ndarray
-
+    @property
+    def omega_l(self) -> np.ndarray: ...
+    @property
+    def omega_l_dot(self) -> np.ndarray: ...
+    @property
+    def L(self) -> np.ndarray: ...
+    @property
+    def w(self) -> np.ndarray: ...
     @property
     def t_c(self) -> float: ...
     @property
@@ -167,8 +170,8 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
     mode = "net" if settings.regeneration == "shared_bus" else settings.regeneration
     cls, L_hat_u, E_red_u, _ = efficiency_classes(profile, r["eta_dir"], r["eta_inv"])
 
-    keys = ("M_rms", "I_rms", "M_peak", "I_peak", "E_mech", "E_copper", "E_iron", "E_inverter")
-    keys += ("E", "E_b")
+    keys: tuple[str, ...] = ("M_rms", "I_rms", "M_peak", "I_peak", "E_mech", "E_copper")
+    keys += ("E_iron", "E_inverter", "E", "E_b")
     out = {k: np.empty(n) for k in keys}
     P_keep = np.empty((n, profile.n)) if keep_power else None
     step = max(1, settings.chunk_values // max(profile.n, 1))
@@ -190,7 +193,7 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
             out["E_iron"][s] = p["P_fe"] @ w
             out["E_inverter"][s] = p["P_inv"] @ w
             out["E"][s], out["E_b"][s] = cycle_energy(p["P_el"], w, mode)  # Eq. 27
-        if keep_power:
+        if P_keep is not None:
             P_keep[s] = p["P_el"]
 
     res = limit_columns(profile, m, r, n, settings.inertia_ratio_max)
