@@ -236,7 +236,7 @@ def write_compatibility(
     for i, m in enumerate(motor_names):
         cols = np.flatnonzero(matrix[i])
         if cols.size:
-            w.writerow([m, *(reducer_names[j] for j in cols)])
+            w.writerow([m, *(reducer_names[int(j)] for j in cols)])
             n += 1
     Path(path).write_text(buf.getvalue(), encoding="utf-8")
     return n

@@ -150,7 +150,9 @@ class Catalog:
     def estimated(self, name: str) -> dict[str, str]:
         """The estimated values of one component: {column: provenance}."""
         row = self.prov.loc[name]
-        return {c: p for c, p in row.items() if isinstance(p, str) and p.startswith("estimated:")}
+        return {
+            str(c): p for c, p in row.items() if isinstance(p, str) and p.startswith("estimated:")
+        }
 
     def resolve(self, name: str) -> str:
         """Find a component by name or by its paper label (``M2``, ``R6``)."""
@@ -158,7 +160,7 @@ class Catalog:
             return name
         hits = [n for n, lab in self.labels.items() if lab == name]
         if len(hits) == 1:
-            return hits[0]
+            return str(hits[0])
         raise KeyError(name)
 
     def copy(self) -> Catalog:
@@ -278,7 +280,8 @@ def _positive_number(x) -> bool:
 
 
 def _kind_of(x) -> str:
-    return {dict: "a mapping", list: "a list", str: "text"}.get(type(x), type(x).__name__)
+    names: dict[type, str] = {dict: "a mapping", list: "a list", str: "text"}
+    return names.get(type(x), type(x).__name__)
 
 
 def _parse_csv(text: str, where: str) -> tuple[list[str], list[list[str]], list[int]]:
@@ -385,7 +388,9 @@ def load_catalog(path: str | Path, *, partial: bool = False) -> Catalog:
         if c not in raw.columns:
             raise CatalogError(f"provenance given for unknown column {c!r}", where)
 
-    data, prov, file_col = {}, {}, {}
+    data: dict[str, np.ndarray] = {}  # SI column -> values
+    prov: dict[str, np.ndarray] = {}  # SI column -> provenance of each value
+    file_col: dict[str, str] = {}  # SI column -> the file's column it came from
     for col in raw.columns:
         if col in ("name", "index") or col.endswith(".prov"):
             continue

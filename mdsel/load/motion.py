@@ -353,7 +353,7 @@ class PiecewiseMotion:
     p: np.ndarray
     v: np.ndarray
     a: np.ndarray
-    zone: np.ndarray = field(default=None)
+    zone: np.ndarray | None = field(default=None)  # None: zone 0 on every interval
 
     def __post_init__(self):
         for name in ("t", "p", "v", "a"):

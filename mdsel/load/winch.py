@@ -183,6 +183,7 @@ def winch_profile(
     """
     motion = winch_motion(params)
     kin = motion.sample(dt_s)
+    assert motion.zone is not None  # __post_init__ sets zone on every PiecewiseMotion
     L, T = winch_load(kin, motion.zone[kin.segment], params, drag)
     if np.any(T < 0):
         i = int(np.flatnonzero(T < 0)[0])
