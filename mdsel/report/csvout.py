@@ -67,8 +67,8 @@ def clean_frame(df: pd.DataFrame) -> pd.DataFrame:
             )
             groups.setdefault(why, []).append(csv_name(num[j]))
         reasons.append("; ".join(f"{w}: {' '.join(cols)}" for w, cols in groups.items()))
-    for j, c in enumerate(num):
-        out[c] = np.where(bad[:, j], np.nan, values[:, j])
+    for k, c in enumerate(num):
+        out[c] = np.where(bad[:, k], np.nan, values[:, k])
     if bad.any():
         out["reason"] = reasons
     return out.rename(columns=csv_name)

@@ -61,7 +61,7 @@ def fmt_unit(x, unit: str, **kw) -> str:
 
 def energy_scale(value: float | None) -> tuple[float, str]:
     """(divisor, unit) to show an energy: kJ from 10 kJ up, J below."""
-    v = 0.0 if is_missing(value) or not math.isfinite(value) else abs(value)
+    v = 0.0 if value is None or is_missing(value) or not math.isfinite(value) else abs(value)
     return (1e3, "kJ") if v >= 1e4 else (1.0, "J")
 
 

@@ -14,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib import colors, ticker
+from matplotlib.artist import Artist
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
@@ -49,14 +50,15 @@ def _plain_log_ticks(axis) -> None:
     axis.set_minor_formatter(ticker.NullFormatter())
 
 
-def _limits(ax, g, feasible) -> list:
+def _limits(ax, g, feasible) -> list[Artist]:
     """Zero contours of the checks; on a machine, each piece coloured by the axis that binds
     there (the axis with the smallest margin of that check). Returns legend handles."""
     X, Y = g["M_n_Nm"], g["beta"]
     names = g["axis_names"]
     many = len(names) > 1
     palette = plt.get_cmap("tab10")
-    handles, used_axes = [], set()
+    handles: list[Artist] = []
+    used_axes: set[int] = set()
     for cname, m in g["margins"].items():
         if not (np.nanmin(m) < 0 < np.nanmax(m)):
             continue

@@ -35,19 +35,21 @@ def make_progress(
     if not (enabled and tty):
         return _noop
     start = time.monotonic()
-    state = {"last": -1.0, "drawn": 0}
+    last_s = -1.0  # when the bar was last drawn [s, monotonic clock]
+    drawn = 0  # characters of the bar on the terminal now
 
     def progress(done: int, total: int) -> None:
+        nonlocal last_s, drawn
         now = time.monotonic()
         if done >= total:
-            if state["drawn"]:
-                stream.write("\r" + " " * state["drawn"] + "\r")
+            if drawn:
+                stream.write("\r" + " " * drawn + "\r")
                 stream.flush()
-                state["drawn"] = 0
+                drawn = 0
             return
-        if now - start < delay or now - state["last"] < interval:
+        if now - start < delay or now - last_s < interval:
             return
-        state["last"] = now
+        last_s = now
         frac = min(max(done / total, 0.0), 1.0) if total > 0 else 0.0
         fill = round(frac * width)
         left = ""
@@ -58,10 +60,10 @@ def make_progress(
             f"{label} [{'#' * fill}{'.' * (width - fill)}] {frac * 100:3.0f} %  "
             f"{done:,}/{total:,}{left}"
         )
-        pad = max(0, state["drawn"] - len(line))
+        pad = max(0, drawn - len(line))
         stream.write("\r" + line + " " * pad)
         stream.flush()
-        state["drawn"] = len(line)
+        drawn = len(line)
 
     return progress
 
