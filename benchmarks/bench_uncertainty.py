@@ -32,7 +32,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     pin_blas_threads()
     print(f"cores: {os.cpu_count()}, load average {os.getloadavg()[0]:.2f}")
-    case = load_case(a.case)
+    case = load_case(a.case).machine_problem()
     spec = nominal_spec(case, top=5)
     t = time.perf_counter()
     ref = summarise(spec, [score_sample(case, spec, 0, k) for k in range(4)], 0)

@@ -5,7 +5,7 @@ CLI stay quick)::
 
     import mdsel
     case = mdsel.load_case("cases/ima.yaml")
-    res = mdsel.solve_machine(case)          # -> mdsel.MachineResult
+    res = mdsel.solve_machine(case.machine_problem())   # -> mdsel.MachineResult
     res.common_unit.commercial.motor, res.to_dict(), res.to_frame()
 """
 
@@ -20,6 +20,13 @@ _EXPORTS = {
     "load_case": "mdsel.case",
     "Case": "mdsel.case",
     "Profile": "mdsel.load.profile",
+    # what the library solves (a case builds them; a script may build its own)
+    "Axis": "mdsel.select.problem",
+    "AxisProblem": "mdsel.select.problem",
+    "MachineProblem": "mdsel.select.problem",
+    "OptimizerCfg": "mdsel.select.problem",
+    "Candidates": "mdsel.select.candidates",
+    "build_candidates": "mdsel.select.candidates",
     # the pair model and its checks
     "EvalSettings": "mdsel.model.pair",
     "score_pairs": "mdsel.model.pair",

@@ -9,24 +9,16 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from mdsel.catalog.completion import check_complete
 from mdsel.catalog.io import Catalog, load_catalog
 from mdsel.catalog.shipped import shipped_path
 from mdsel.continuous.segments import GAP_MODES
 from mdsel.exceptions import CaseError, CatalogError
 from mdsel.keys import check_keys, closest, number_hint, parse_yaml, read_text
-from mdsel.load.profile import Profile
-from mdsel.select.candidates import Candidates, build_candidates
-from mdsel.select.evaluate import REGENERATION, THERMAL, EvalSettings
+from mdsel.model.pair import REGENERATION, THERMAL, EvalSettings
+from mdsel.select.candidates import Candidates, build_candidates, uses_losses
+from mdsel.select.problem import Axis, AxisProblem, MachineProblem, OptimizerCfg
 
 OBJECTIVES = ("energy", "mass", "rms_torque", "rated_torque")
-TORQUE_ONLY = ("rms_torque", "rated_torque")
-
-
-def uses_losses(objective: str, thermal: str) -> bool:
-    """Whether a sizing needs the motors' loss data: every objective but a torque-only one
-    (rms_torque, rated_torque), and the loss-based thermal check (``thermal: losses``)."""
-    return objective not in TORQUE_ONLY or thermal == "losses"
 
 
 TOP_KEYS = (
@@ -49,30 +41,6 @@ AXIS_KEYS = ("name", "mechanism", "description", "load")
 
 
 @dataclass
-class Axis:
-    name: str
-    profile: Profile
-    mechanism: str = ""
-
-
-@dataclass
-class OptimizerCfg:
-    """Stage-1 settings: multistart size, seed, catalog fitting (interpolation | approximation)."""
-
-    n_starts: int = 24
-    seed: int = 0
-    fit: str = "interpolation"
-    grid: int = 60
-    # stage 1 seeds: a seed_grid² grid plus n_starts Sobol points scored in one call, one
-    # SLSQP from the best; 0: the paper's multistart from every Sobol start
-    seed_grid: int = 16
-    # reducer families with gaps (continuous/segments.py): interpolate (the paper's single
-    # family, default; an optimum in a gap is flagged in words) | split (one continuous
-    # family per segment: no invented gearbox)
-    reducer_gaps: str = "interpolate"
-
-
-@dataclass
 class Case:
     path: Path
     name: str
@@ -86,21 +54,6 @@ class Case:
     motor_families: list[Catalog] = field(default_factory=list)
     reducer_families: list[Catalog] = field(default_factory=list)
     inverters: Catalog | None = None  # the case's inverter family (as loaded)
-
-    def check_losses(self, objective: str, needs: str = "") -> None:
-        """CatalogError (the missing column, as at load) when ``objective`` (e.g. a command
-        line's ``--objective``) needs loss data that a torque-only case let through;
-        ``needs`` (a command that always uses energy) says why, and always checks."""
-        if not needs and not uses_losses(objective, self.settings.thermal):
-            return
-        for fam in self.candidates.families.values():
-            try:
-                check_complete(fam.copy())
-            except CatalogError as exc:
-                if not needs:
-                    raise
-                msg = str(exc)[len(exc.where) + 2 :] if exc.where else str(exc)
-                raise CatalogError(f"{msg}; {needs}", exc.where) from None
 
     def axis(self, name: str | None) -> Axis:
         if name is None:
@@ -116,6 +69,29 @@ class Case:
                 return a
         raise CaseError(
             f"no axis named {name!r}{closest(name, [a.name for a in self.axes])}", str(self.path)
+        )
+
+    def machine_problem(self) -> MachineProblem:
+        """The case as the library's input for a machine (:func:`mdsel.solve_machine`)."""
+        return MachineProblem(
+            name=self.name,
+            axes=tuple(self.axes),
+            candidates=self.candidates,
+            settings=self.settings,
+            objective=self.objective,
+            optimizer=self.optimizer,
+            motor_families=tuple(self.motor_families),
+            reducer_families=tuple(self.reducer_families),
+            inverters=self.inverters,
+        )
+
+    def axis_problem(self, name: str | None = None) -> AxisProblem:
+        """One axis of the case as the library's input (:func:`mdsel.solve_axis`,
+        :func:`mdsel.evaluate_pair`); ``name`` is needed when the case has several axes
+        (CaseError naming the closest axis otherwise)."""
+        ax = self.axis(name)
+        return AxisProblem(
+            self.name, ax, self.candidates, self.settings, self.objective, self.optimizer
         )
 
 
@@ -402,4 +378,4 @@ def load_case(path: str | Path) -> Case:
     )
 
 
-__all__ = ["OBJECTIVES", "Axis", "Case", "OptimizerCfg", "load_case"]
+__all__ = ["OBJECTIVES", "Axis", "Case", "OptimizerCfg", "load_case", "uses_losses"]

@@ -33,7 +33,7 @@ def cmd_evaluate(args) -> int:
 
     case = load_case(args.case)
     try:
-        res = evaluate_pair(case, args.motor, args.reducer, args.axis)
+        res = evaluate_pair(case.axis_problem(args.axis), args.motor, args.reducer)
     except MdselError as exc:
         if getattr(exc, "where", True) is None:  # name the case the motor/reducer is not in
             raise type(exc)(str(exc), str(args.case)) from None

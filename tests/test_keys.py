@@ -106,9 +106,9 @@ def test_unknown_objective_through_the_api_is_an_input_error():
 
     case = load_case(BAD / "case_good.yaml")
     with pytest.raises(InputError, match="objective 'bogus' is not one of"):
-        solve_axis(case, objective="bogus")
+        solve_axis(case.axis_problem(), objective="bogus")
     with pytest.raises(InputError, match="did you mean 'energy'"):
-        solve_machine(case, objective="enrgy")
+        solve_machine(case.machine_problem(), objective="enrgy")
 
 
 def test_csv_profile_sample_count_is_bounded_before_parsing(tmp_path, monkeypatch):

@@ -30,7 +30,7 @@ def python_only(x, path="res"):
 @pytest.fixture(scope="module")
 def infeasible():
     case = load_case(CASES / "winch_phase_2000.yaml")
-    return evaluate_pair(case, "M1", "R1")
+    return evaluate_pair(case.axis_problem(), "M1", "R1")
 
 
 def test_pair_result_is_typed_and_frozen(infeasible):

@@ -29,7 +29,7 @@ LAWS = ("pstar_M0", "km_Mn", "kf1_J", "peak_ratio", "nmax_voltage", "kt_voltage"
 
 def common_unit(path: Path) -> dict:
     """Continuous (free β, β = 1) and commercial common unit of one machine case."""
-    case = load_case(path)
+    case = load_case(path).machine_problem()
     profiles = [a.profile for a in case.axes]
     optima = continuous_optima(case, profiles, "energy")
     free = best_optimum([o for o in optima if o.get("reducer_family") != "direct drive"])

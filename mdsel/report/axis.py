@@ -130,7 +130,7 @@ def run_axis(args) -> str:
     from mdsel.report.progress import make_progress
 
     bar = make_progress(not args.json, "scoring pairs")
-    res = solve_axis(case, args.axis, args.objective, args.top, bar)
+    res = solve_axis(case.axis_problem(args.axis), args.objective, args.top, bar)
     if args.plot or args.html:
         best_map = map_inputs(res)
         if args.plot and best_map is not None:

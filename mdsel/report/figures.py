@@ -36,7 +36,7 @@ def pair_figures(case, motor: str, reducer: str, axis: str | None = None) -> lis
     from mdsel.report.charts import cycle_chart, torque_speed_chart
     from mdsel.select.curves import pair_curves
 
-    c = pair_curves(case, motor, reducer, axis)
+    c = pair_curves(case.axis_problem(axis), motor, reducer)
     s = c.summary
     tag = f"{s['axis']}-{s['motor']}-{s['reducer']}"
     what = f"{s['motor']} + {s['reducer']} on axis {s['axis']}"

@@ -246,8 +246,9 @@ def run_machine(args) -> str:
     from mdsel.report.progress import make_progress
 
     bar = make_progress(not args.json, "trade-off")
+    problem = case.machine_problem()
     res = solve_machine(
-        case, args.objective, args.max_units, args.count, args.direct_drive, args.top, bar
+        problem, args.objective, args.max_units, args.count, args.direct_drive, args.top, bar
     )
 
     text = "" if args.json else machine_text(res)
@@ -256,7 +257,7 @@ def run_machine(args) -> str:
         from mdsel.study.uncertainty import uncertainty_study
 
         res = replace(res, uncertainty=uncertainty_study(
-            case, args.uncertainty, args.seed, args.scheduler, args.workers,
+            problem, args.uncertainty, args.seed, args.scheduler, args.workers,
             make_progress(not args.json, "uncertainty"), objective=args.objective,
             top=args.top, count=args.count, max_units=args.max_units,
             direct_only=args.direct_drive,

@@ -5,27 +5,27 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from mdsel.case import Case
 from mdsel.continuous.problem import build_problem
 from mdsel.continuous.segments import Segment, gap_note, segments
 from mdsel.exceptions import InputError
 from mdsel.results import AxisResult, Optimum, PairRecord, Sensitivity, StageOneFailure
 from mdsel.select.pair import axis_summary
+from mdsel.select.problem import AxisProblem, MachineProblem
 from mdsel.select.stage2 import binding, evaluate_all, nearest, objective_column, pareto, shortlist
 
 
-def combinations(case: Case, direct_only: bool = False) -> list[tuple]:
-    """(motor family, reducer family or None = direct drive, segment or None) of a case.
+def combinations(problem: AxisProblem | MachineProblem, direct_only: bool = False) -> list[tuple]:
+    """(motor family, reducer family or None = direct drive, segment or None) of a problem.
 
     With ``optimizer.reducer_gaps: split`` each reducer family gives one entry per segment
     (speed-ups, reductions, parts separated by a wide gap: continuous/segments.py), so that
     stage 1 never interpolates across a gap; with ``interpolate`` (default, the paper's)
     one per family, and an optimum inside a gap is flagged (``no_component``)."""
-    fams = list(dict.fromkeys(case.candidates.motors["family"]))
-    red = case.candidates.reducers
+    fams = list(dict.fromkeys(problem.candidates.motors["family"]))
+    red = problem.candidates.reducers
     reds = [f for f in dict.fromkeys(red["family"]) if f != "direct drive"]
     direct = "direct" in red.index
-    split = case.optimizer.reducer_gaps == "split"
+    split = problem.optimizer.reducer_gaps == "split"
     segs = {r: segments(red.loc[red["family"] == r, "beta"]) if split else [None] for r in reds}
     out: list[tuple] = []
     for f in fams:
@@ -36,7 +36,9 @@ def combinations(case: Case, direct_only: bool = False) -> list[tuple]:
     return out
 
 
-def segment_keys(case: Case, red: str | None, seg: Segment | None, beta_star=None) -> dict:
+def segment_keys(
+    problem: AxisProblem | MachineProblem, red: str | None, seg: Segment | None, beta_star=None
+) -> dict:
     """Result keys of a stage-1 optimum about its reducer segment and, with
     ``reducer_gaps: interpolate``, whether β* lies where no gearbox exists (in words)."""
     out = {
@@ -45,13 +47,13 @@ def segment_keys(case: Case, red: str | None, seg: Segment | None, beta_star=Non
         "no_component": None,
     }
     if red is not None and seg is None and beta_star is not None:
-        r = case.candidates.reducers
+        r = problem.candidates.reducers
         out["no_component"] = gap_note(red, r.loc[r["family"] == red, "beta"], beta_star)
     return out
 
 
 def continuous_optima(
-    case: Case,
+    problem: AxisProblem | MachineProblem,
     profiles,
     objective: str,
     direct_only=False,
@@ -59,14 +61,15 @@ def continuous_optima(
     grid_seed: int | None = None,
     local_runs: int | None = None,
 ) -> list[Optimum | StageOneFailure]:
-    """Stage 1 for every catalog combination of ``case`` on ``profiles`` (Eq. 32 over them).
+    """Stage 1 for every catalog combination of ``problem`` on ``profiles`` (Eq. 32 over
+    them), with the problem's candidates, settings and optimizer.
 
     Parameters
     ----------
     objective : ``energy`` [J], ``mass`` [kg], ``rms_torque`` or ``rated_torque`` [N·m]
     direct_only : only the direct-drive combinations
-    n_starts : multistart starts (default: the case's ``optimizer.n_starts``)
-    grid_seed : seed stage 1 from a ``grid_seed``² grid (default: the case's
+    n_starts : multistart starts (default: the problem's ``optimizer.n_starts``)
+    grid_seed : seed stage 1 from a ``grid_seed``² grid (default: the problem's
         ``optimizer.seed_grid``; 0: the paper's multistart)
     local_runs : SLSQP runs from the best seeds of distinct valleys (default 3)
 
@@ -76,8 +79,9 @@ def continuous_optima(
     :class:`~mdsel.results.StageOneFailure` saying why there is none.
     """
     out: list[Optimum | StageOneFailure] = []
-    unsorted = {c.family for c in case.motor_families if c.meta.get("sorted", True) is False}
-    for fam, red, seg in combinations(case, direct_only):
+    cand, opt = problem.candidates, problem.optimizer
+    unsorted = {f for f, c in cand.families.items() if c.meta.get("sorted", True) is False}
+    for fam, red, seg in combinations(problem, direct_only):
         if fam in unsorted:
             out.append(
                 StageOneFailure(
@@ -85,22 +89,22 @@ def continuous_optima(
                     red or "direct drive",
                     "not a size-ordered family (sorted: false): a continuous catalog "
                     "needs one series of one cooling and winding (Sec. 3.1); stage 2 only",
-                    **segment_keys(case, red, seg),
+                    **segment_keys(problem, red, seg),
                 )
             )
             continue
         try:
             prob = build_problem(
-                case.candidates, fam, red, profiles, case.settings, objective,
-                case.optimizer.fit, beta_range=(seg.lo, seg.hi) if seg else None,
+                cand, fam, red, profiles, problem.settings, objective,
+                opt.fit, beta_range=(seg.lo, seg.hi) if seg else None,
             )  # fmt: skip
         except InputError as exc:
-            out.append(StageOneFailure(fam, red, str(exc), **segment_keys(case, red, seg)))
+            out.append(StageOneFailure(fam, red, str(exc), **segment_keys(problem, red, seg)))
             continue
-        n = case.optimizer.n_starts if n_starts is None else n_starts
-        g = case.optimizer.seed_grid if grid_seed is None else grid_seed
-        o = prob.solve(n, case.optimizer.seed, g, local_runs)
-        keys = segment_keys(case, red, seg, o.beta)
+        n = opt.n_starts if n_starts is None else n_starts
+        g = opt.seed_grid if grid_seed is None else grid_seed
+        o = prob.solve(n, opt.seed, g, local_runs)
+        keys = segment_keys(problem, red, seg, o.beta)
         out.append(replace(o, motor_family=fam, reducer_family=red or "direct drive", **keys))
     return out
 
@@ -111,17 +115,20 @@ def best_optimum(optima) -> Optimum | None:
     return min(ok, key=lambda o: o.value) if ok else None
 
 
-def sensitivity(case: Case, opt: Optimum, profiles, objective: str) -> Sensitivity:
+def sensitivity(
+    problem: AxisProblem | MachineProblem, opt: Optimum, profiles, objective: str
+) -> Sensitivity:
     """The same problem with approximated (fitted) catalogs: how far the optimum moves."""
-    other = "approximation" if case.optimizer.fit == "interpolation" else "interpolation"
+    cfg = problem.optimizer
+    other = "approximation" if cfg.fit == "interpolation" else "interpolation"
     red = None if opt.reducer_family == "direct drive" else opt.reducer_family
     try:
         br = opt.get("beta_range")
         prob = build_problem(
-            case.candidates, opt.motor_family, red, profiles, case.settings, objective,
+            problem.candidates, opt.motor_family, red, profiles, problem.settings, objective,
             other, beta_range=tuple(br) if br else None,
         )  # fmt: skip
-        r = prob.solve(case.optimizer.n_starts, case.optimizer.seed, case.optimizer.seed_grid)
+        r = prob.solve(cfg.n_starts, cfg.seed, cfg.seed_grid)
     except InputError as exc:
         return Sensitivity(fit=other, error=str(exc))
     return Sensitivity(
@@ -156,19 +163,19 @@ def pair_records(df, extra=()) -> tuple[PairRecord, ...]:
 
 
 def solve_axis(
-    case: Case,
-    axis: str | None = None,
+    problem: AxisProblem,
     objective: str | None = None,
     top: int = 10,
     progress=None,
 ) -> AxisResult:
-    """Stage 1 + stage 2 for one axis of ``case``.
+    """Stage 1 + stage 2 for one axis.
 
     Parameters
     ----------
-    axis : axis name (needed when the case has several)
+    problem : the axis, its candidates and settings (e.g.
+        ``load_case(path).axis_problem(name)``)
     objective : ``energy`` [J], ``mass`` [kg], ``rms_torque``, ``rated_torque`` [N·m];
-        default the case's
+        default the problem's
     top : shortlist length
     progress : ``progress(done, total)`` called as stage 2 settles pairs
 
@@ -176,16 +183,16 @@ def solve_axis(
     -------
     :class:`~mdsel.results.AxisResult`
     """
-    ax = case.axis(axis)
-    objective = objective or case.objective
-    case.check_losses(objective)
+    ax = problem.axis
+    objective = objective or problem.objective
+    settings = problem.settings
+    cand = problem.candidates
+    cand.check_losses(objective, settings.thermal)
     col = objective_column(objective)
-    settings = case.settings
-    optima = continuous_optima(case, [ax.profile], objective)
+    optima = continuous_optima(problem, [ax.profile], objective)
     best = best_optimum(optima)
-    res = evaluate_all(ax.profile, case.candidates, settings, progress)
+    res = evaluate_all(ax.profile, cand, settings, progress)
     sl = shortlist(res, objective, top, best.value if best else None)
-    cand = case.candidates
 
     def with_estimates(records):
         return tuple(
@@ -201,14 +208,14 @@ def solve_axis(
         nr = nr.assign(gap_pct=(nr[col] - best.value) / abs(best.value) * 100)
         near = with_estimates(pair_records(nr, ("gap_pct", "distance")))
     return AxisResult(
-        case=case.name,
+        case=problem.name,
         axis=ax.name,
-        load=axis_summary(ax.profile, case.candidates.motors),
+        load=axis_summary(ax.profile, cand.motors),
         objective=objective,
         regeneration=settings.regeneration,
         continuous_optimum=best,
         continuous_optima=tuple(optima),
-        sensitivity=sensitivity(case, best, [ax.profile], objective) if best else None,
+        sensitivity=sensitivity(problem, best, [ax.profile], objective) if best else None,
         nearest=near,
         shortlist=with_estimates(pair_records(sl, ("gap_pct",))),
         pareto_energy_mass=pair_records(pareto(res, "energy_J", "mass_kg")),

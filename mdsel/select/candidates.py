@@ -14,7 +14,12 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from mdsel.catalog.completion import complete_inverters, complete_motors, complete_reducers
+from mdsel.catalog.completion import (
+    check_complete,
+    complete_inverters,
+    complete_motors,
+    complete_reducers,
+)
 from mdsel.catalog.io import Catalog
 from mdsel.exceptions import CatalogError
 from mdsel.model.inverter import assign_inverter
@@ -22,6 +27,13 @@ from mdsel.model.motor import torque_from_current
 from mdsel.model.reducer import DIRECT_DRIVE
 
 DIRECT = "direct"
+TORQUE_ONLY = ("rms_torque", "rated_torque")
+
+
+def uses_losses(objective: str, thermal: str) -> bool:
+    """Whether a sizing needs the motors' loss data: every objective but a torque-only one
+    (rms_torque, rated_torque), and the loss-based thermal check (``thermal: losses``)."""
+    return objective not in TORQUE_ONLY or thermal == "losses"
 
 
 @dataclass
@@ -53,6 +65,21 @@ class Candidates:
             return im.ravel(), ir.ravel()
         im, ir = np.nonzero(self.compat)
         return im, ir
+
+    def check_losses(self, objective: str, thermal: str, needs: str = "") -> None:
+        """CatalogError (the missing column, as at load) when ``objective`` (e.g. a command
+        line's ``--objective``) needs loss data that a torque-only case let through;
+        ``needs`` (a command that always uses energy) says why, and always checks."""
+        if not needs and not uses_losses(objective, thermal):
+            return
+        for fam in self.families.values():
+            try:
+                check_complete(fam.copy())
+            except CatalogError as exc:
+                if not needs:
+                    raise
+                msg = str(exc)[len(exc.where) + 2 :] if exc.where else str(exc)
+                raise CatalogError(f"{msg}; {needs}", exc.where) from None
 
     def motor_index(self, name: str) -> int:
         return _lookup(name, list(self.motors.index), self.motor_labels, "motor")
@@ -200,4 +227,12 @@ def build_candidates(
     )
 
 
-__all__ = ["DIRECT", "RATING_SYMBOLS", "Candidates", "attach_inverters", "build_candidates"]
+__all__ = [
+    "DIRECT",
+    "RATING_SYMBOLS",
+    "TORQUE_ONLY",
+    "Candidates",
+    "attach_inverters",
+    "build_candidates",
+    "uses_losses",
+]

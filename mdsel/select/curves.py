@@ -1,6 +1,6 @@
 """The arrays the charts of one pair draw: its torque–speed envelope and its cycle.
 
-Gathers the catalog rows and the axis profile of a case and calls the model
+Gathers the catalog rows and the axis profile of a problem and calls the model
 (:mod:`mdsel.model.envelope`); the scalars (RMS point, peak, margins, braking energy) are
 those of :func:`mdsel.select.pair.evaluate_pair`, so a chart shows the checked numbers.
 """
@@ -11,10 +11,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mdsel.case import Case
 from mdsel.model.envelope import continuous_envelope, pair_cycle, peak_envelope
 from mdsel.model.limits import scaled_margins
 from mdsel.select.pair import evaluate_pair
+from mdsel.select.problem import AxisProblem
 
 
 @dataclass(frozen=True)
@@ -36,15 +36,14 @@ class PairCurves:
         return float(self.cycle["omega_m"][i]), float(self.cycle["M"][i])
 
 
-def pair_curves(
-    case: Case, motor: str, reducer: str, axis: str | None = None, n: int = 200
-) -> PairCurves:
-    """Curves of ``motor`` + ``reducer`` on ``axis`` of ``case`` (names or paper labels)."""
-    summary = evaluate_pair(case, motor, reducer, axis)
-    cand = case.candidates
+def pair_curves(problem: AxisProblem, motor: str, reducer: str, n: int = 200) -> PairCurves:
+    """Curves of ``motor`` + ``reducer`` (names or paper labels) on the axis of ``problem``,
+    over ``n`` speeds."""
+    summary = evaluate_pair(problem, motor, reducer)
+    cand = problem.candidates
     m = cand.motors.iloc[cand.motor_index(motor)]
     r = cand.reducers.iloc[cand.reducer_index(reducer)]
-    prof = case.axis(axis).profile
+    prof = problem.axis.profile
     keys = ("J_m_kgm2", "d_m", "k_t1", "k_t2", "R_ohm", "d_r", "k_f1", "k_f2", "k_i0", "k_i1",
             "k_i2")  # fmt: skip
     params = {k: float(m[k]) if k in m else np.nan for k in keys}

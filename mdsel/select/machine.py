@@ -8,7 +8,6 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
-from mdsel.case import Case
 from mdsel.exceptions import InfeasibleError
 from mdsel.results import (
     CommercialUnit,
@@ -26,19 +25,23 @@ from mdsel.results import (
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
 from mdsel.select.evaluate import EvalSettings, evaluate_pairs
 from mdsel.select.milp import fewest_units, tradeoff
+from mdsel.select.problem import MachineProblem
 from mdsel.select.stage2 import binding, objective_column
 
 
-def axes_matrix(case: Case, settings: EvalSettings | None = None, direct_only: bool = False):
+def axes_matrix(
+    problem: MachineProblem, settings: EvalSettings | None = None, direct_only: bool = False
+):
     """Every axis × every allowed unit scored: (list of per-axis frames, unit table)."""
-    settings = settings or case.settings
-    cand = case.candidates
+    settings = settings or problem.settings
+    cand = problem.candidates
     im, ir = cand.pairs()
     if direct_only:
         keep = cand.reducers.index.to_numpy()[ir] == "direct"
         im, ir = im[keep], ir[keep]
     frames = [
-        evaluate_pairs(a.profile, cand.motors, cand.reducers, im, ir, settings) for a in case.axes
+        evaluate_pairs(a.profile, cand.motors, cand.reducers, im, ir, settings)
+        for a in problem.axes
     ]
     units = pd.DataFrame(
         {
@@ -55,44 +58,45 @@ def axes_matrix(case: Case, settings: EvalSettings | None = None, direct_only: b
     return frames, units
 
 
-def machine_demand(case: Case, weight: float = 1.0, direct_only: bool = False):
-    """A case as a :class:`mdsel.select.pool.MachineDemand` (every axis × every allowed
+def machine_demand(problem: MachineProblem, weight: float = 1.0, direct_only: bool = False):
+    """A machine as a :class:`mdsel.select.pool.MachineDemand` (every axis × every allowed
     unit scored exactly), for :func:`mdsel.select.pool.design_pool`.
 
     >>> from mdsel.case import load_case                      # doctest: +SKIP
     >>> from mdsel.select.pool import design_pool              # doctest: +SKIP
-    >>> pool = design_pool([machine_demand(load_case("cases/ima.yaml"), 1000),
-    ...                     machine_demand(load_case("cases/ima_br.yaml"), 200)],
+    >>> ima = load_case("cases/ima.yaml").machine_problem()    # doctest: +SKIP
+    >>> br = load_case("cases/ima_br.yaml").machine_problem()  # doctest: +SKIP
+    >>> pool = design_pool([machine_demand(ima, 1000), machine_demand(br, 200)],
     ...                    max_parts=3)                         # doctest: +SKIP
     """
     from mdsel.select.pool import MachineDemand
 
-    frames, units = axes_matrix(case, direct_only=direct_only)
+    frames, units = axes_matrix(problem, direct_only=direct_only)
     return MachineDemand(
-        name=case.name,
+        name=problem.name,
         weight=weight,
         feasible=np.stack([f["feasible"].to_numpy() for f in frames]),
         energy=np.stack([f["energy_J"].to_numpy() for f in frames]),
         unit_motor=units["motor"].tolist(),
         unit_reducer=[None if r == "direct" else r for r in units["reducer"]],
-        axis_names=[a.name for a in case.axes],
+        axis_names=[a.name for a in problem.axes],
     )
 
 
 def shared_bus(
-    case: Case, assignment: list[int], units: pd.DataFrame, n: int = 20000
+    problem: MachineProblem, assignment: list[int], units: pd.DataFrame, n: int = 20000
 ) -> SharedBus | Failure:
     """Machine energy with one DC bus: axes' electric powers summed instant by instant
     before regeneration is clipped; the braking energy the bus must dump."""
-    cand = case.candidates
-    t_c = case.axes[0].profile.t_c
-    if any(abs(a.profile.t_c - t_c) > 1e-9 * t_c for a in case.axes):
+    cand = problem.candidates
+    t_c = problem.axes[0].profile.t_c
+    if any(abs(a.profile.t_c - t_c) > 1e-9 * t_c for a in problem.axes):
         return Failure("axes have different cycle times; a shared bus needs one period")
     t = np.linspace(0.0, t_c, n)
     total = np.zeros(n)
-    settings = replace(case.settings, regeneration="net")
+    settings = replace(problem.settings, regeneration="net")
     per_axis_net, per_axis_none = [], []
-    for a, u in zip(case.axes, assignment, strict=True):
+    for a, u in zip(problem.axes, assignment, strict=True):
         row = units.iloc[u]
         r = evaluate_pairs(
             a.profile, cand.motors, cand.reducers, [row["im"]], [row["ir"]], settings, True
@@ -113,15 +117,17 @@ def shared_bus(
     )
 
 
-def _axis_records(case: Case, frames, objective: str, direct_only: bool) -> list[MachineAxis]:
+def _axis_records(
+    problem: MachineProblem, frames, objective: str, direct_only: bool
+) -> list[MachineAxis]:
     """Per axis: load figures, theoretical optimum, best commercial pair."""
     col = objective_column(objective)
     axes = []
-    for a, f in zip(case.axes, frames, strict=True):
+    for a, f in zip(problem.axes, frames, strict=True):
         p = a.profile
         # per-axis optima are context (the machine's answer is the common unit): SLSQP
         # runs from the best seeds of distinct valleys of a vectorised 24 x 24 grid
-        opt = best_optimum(continuous_optima(case, [p], objective, direct_only, 0, 24))
+        opt = best_optimum(continuous_optima(problem, [p], objective, direct_only, 0, 24))
         ok = f[f["feasible"]]
         best = None
         if len(ok):
@@ -144,7 +150,7 @@ def _axis_records(case: Case, frames, objective: str, direct_only: bool) -> list
     return axes
 
 
-def _common_unit(case, optima, units, feas, energy, value, objective, top):
+def _common_unit(problem: MachineProblem, optima, units, feas, energy, value, objective, top):
     """The common unit (Eq. 32): continuous over the intersection of the feasible regions,
     and the best commercial unit with the shortlist of units that drive every axis."""
     cont = {}
@@ -167,8 +173,8 @@ def _common_unit(case, optima, units, feas, energy, value, objective, top):
         beta=py(row["beta"]),
         energy_J=float(total[u]),
         energy_axes_J=tuple(float(e) for e in energy[:, u]),
-        estimated=tuple(case.candidates.estimated(int(row["im"]), int(row["ir"]))),
-        unchecked=tuple(case.candidates.unchecked(int(row["ir"]))),
+        estimated=tuple(problem.candidates.estimated(int(row["im"]), int(row["ir"]))),
+        unchecked=tuple(problem.candidates.unchecked(int(row["ir"]))),
     )
     order = np.argsort(tot_val)[: min(top, int(all_ok.sum()))]
     sl = units.iloc[order][["motor", "reducer", "M_n_Nm", "beta"]].copy()
@@ -180,7 +186,7 @@ def _common_unit(case, optima, units, feas, energy, value, objective, top):
 
 
 def solve_machine(
-    case: Case,
+    problem: MachineProblem,
     objective: str | None = None,
     max_units: int | None = None,
     count: str = "units",
@@ -192,8 +198,10 @@ def solve_machine(
 
     Parameters
     ----------
+    problem : the axes, the candidates and the settings (e.g.
+        ``load_case(path).machine_problem()``)
     objective : ``energy`` [J] (Eq. 32), ``mass`` [kg], ``rms_torque``, ``rated_torque``
-        [N·m]; default the case's
+        [N·m]; default the problem's
     max_units : at most this many distinct units (None: no cap)
     count : what the MILP counts: ``units``, ``motors``, ``reducers`` or ``parts``
     direct_only : only direct-drive units
@@ -204,31 +212,32 @@ def solve_machine(
     -------
     :class:`~mdsel.results.MachineResult` (SI)
     """
-    objective = objective or case.objective
-    case.check_losses(
+    objective = objective or problem.objective
+    problem.candidates.check_losses(
         objective,
+        problem.settings.thermal,
         "mdsel machine ranks common units by their energy, which needs loss data "
         "(size the axes one by one with mdsel axis)",
     )
     col = objective_column(objective)
-    frames, units = axes_matrix(case, direct_only=direct_only)
+    frames, units = axes_matrix(problem, direct_only=direct_only)
     feas = np.stack([f["feasible"].to_numpy() for f in frames])
     energy = np.stack([f["energy_J"].to_numpy() for f in frames])
     value = np.stack([f[col].to_numpy() for f in frames])
-    axes = _axis_records(case, frames, objective, direct_only)
-    profiles = [a.profile for a in case.axes]
-    optima = continuous_optima(case, profiles, objective, direct_only)
+    axes = _axis_records(problem, frames, objective, direct_only)
+    profiles = [a.profile for a in problem.axes]
+    optima = continuous_optima(problem, profiles, objective, direct_only)
     ok_optima = [o for o in optima if isinstance(o, Optimum)]
-    common, sl = _common_unit(case, ok_optima, units, feas, energy, value, objective, top)
+    common, sl = _common_unit(problem, ok_optima, units, feas, energy, value, objective, top)
     uncovered = tuple(
         {"axis": a.name, "binding_constraints": a.binding_constraints}
         for a, f in zip(axes, feas, strict=True)
         if not f.any()
     )
     base = dict(
-        case=case.name,
+        case=problem.name,
         objective=objective,
-        regeneration=case.settings.regeneration,
+        regeneration=problem.settings.regeneration,
         axes=tuple(axes),
         common_unit=common,
         shortlist=sl,
@@ -243,26 +252,26 @@ def solve_machine(
     except InfeasibleError as exc:
         return MachineResult(**base, fewest_units=Failure(str(exc), "infeasible"), tradeoff=())
     label = [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
-    est = case.candidates.estimated
+    cand = problem.candidates
     fewest = FewestUnits(
         count=fu.count,
         count_kind=fu.count_kind,
         max_units=max_units,
         units=tuple(label[u] for u in fu.units),
-        assignment={case.axes[a].name: label[u] for a, u in enumerate(fu.assignment)},
+        assignment={problem.axes[a].name: label[u] for a, u in enumerate(fu.assignment)},
         energy_J=fu.energy_J,
         energy_axes_J=tuple(fu.axis_energy_J),
         solver_status=tuple(fu.solver_status),
         optimal=fu.optimal,
         mip_gap=fu.mip_gap,
         estimated={
-            label[u]: tuple(est(int(units.iloc[u]["im"]), int(units.iloc[u]["ir"])))
+            label[u]: tuple(cand.estimated(int(units.iloc[u]["im"]), int(units.iloc[u]["ir"])))
             for u in fu.units
         },
         unchecked={
-            label[u]: tuple(case.candidates.unchecked(int(units.iloc[u]["ir"])))
+            label[u]: tuple(cand.unchecked(int(units.iloc[u]["ir"])))
             for u in fu.units
-            if case.candidates.unchecked(int(units.iloc[u]["ir"]))
+            if cand.unchecked(int(units.iloc[u]["ir"]))
         },
     )
     tr = tradeoff(feas, energy, um, ur, count=count, progress=progress)
@@ -274,7 +283,7 @@ def solve_machine(
         **base,
         fewest_units=fewest,
         tradeoff=points,
-        shared_bus=shared_bus(case, fu.assignment, units),
+        shared_bus=shared_bus(problem, fu.assignment, units),
         frames=tuple(frames),
         units=units,
         optima=tuple(optima),

@@ -6,9 +6,9 @@ from dataclasses import replace
 
 import numpy as np
 
-from mdsel.case import Case
 from mdsel.results import AxisLoad, EnergyTerms, PairResult, Violation, py
 from mdsel.select.evaluate import evaluate_pairs, violations
+from mdsel.select.problem import AxisProblem
 
 
 def axis_summary(profile, motors=None) -> AxisLoad:
@@ -32,29 +32,29 @@ def axis_summary(profile, motors=None) -> AxisLoad:
     )
 
 
-def evaluate_pair(case: Case, motor: str, reducer: str, axis: str | None = None) -> PairResult:
-    """Exact evaluation of one pair on one axis of ``case``.
+def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
+    """Exact evaluation of one pair on one axis.
 
     Parameters
     ----------
+    problem : the axis, its candidates and settings (e.g.
+        ``load_case(path).axis_problem(name)``)
     motor, reducer : catalog names (``direct`` for direct drive); close misspellings are
         suggested in the error
-    axis : axis name (needed when the case has several)
 
     Returns
     -------
     :class:`~mdsel.results.PairResult` (SI, names as the paper's)
     """
-    ax = case.axis(axis)
-    cand = case.candidates
+    ax, cand, settings = problem.axis, problem.candidates, problem.settings
     im, ir = cand.motor_index(motor), cand.reducer_index(reducer)
-    res = evaluate_pairs(ax.profile, cand.motors, cand.reducers, [im], [ir], case.settings)
+    res = evaluate_pairs(ax.profile, cand.motors, cand.reducers, [im], [ir], settings)
     r = {k: py(v) for k, v in res.iloc[0].items()}
     mrow = cand.motors.iloc[im]
     with np.errstate(divide="ignore"):  # ω_l ≡ 0: no speed limit on β (inf, null in JSON)
         lim = float(mrow["omega_n_rad_s"] / ax.profile.omega_l_rms)
     return PairResult(
-        case=case.name,
+        case=problem.name,
         axis=ax.name,
         load=replace(axis_summary(ax.profile), beta_speed_limit=lim),
         motor=str(cand.motors.index[im]),
@@ -63,9 +63,9 @@ def evaluate_pair(case: Case, motor: str, reducer: str, axis: str | None = None)
         reducer=str(cand.reducers.index[ir]),
         M_n_Nm=float(mrow["M_n_Nm"]),
         **{k: r[k] for k in PAIR_COLUMNS},
-        inertia_ratio_max=case.settings.inertia_ratio_max,
-        regeneration=case.settings.regeneration,
-        thermal=case.settings.thermal,
+        inertia_ratio_max=settings.inertia_ratio_max,
+        regeneration=settings.regeneration,
+        thermal=settings.thermal,
         energy_J=EnergyTerms(
             total=r["energy_J"],
             load=r["E_load"],

@@ -26,11 +26,11 @@ from typing import Literal
 
 import numpy as np
 
-from mdsel.case import Case
 from mdsel.exceptions import CatalogError, InfeasibleError
 from mdsel.select.candidates import build_candidates
 from mdsel.select.machine import axes_matrix
 from mdsel.select.milp import fewest_units
+from mdsel.select.problem import MachineProblem
 from mdsel.select.stage2 import OBJECTIVE_COLUMN
 from mdsel.study.draws import Draw, drawn_estimates
 
@@ -75,8 +75,8 @@ def _labels(units) -> list[str]:
     return [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
 
 
-def _matrices(case: Case, direct_only: bool, objective: str):
-    frames, units = axes_matrix(case, direct_only=direct_only)
+def _matrices(problem: MachineProblem, direct_only: bool, objective: str):
+    frames, units = axes_matrix(problem, direct_only=direct_only)
     col = OBJECTIVE_COLUMN[objective]
     feas = np.stack([f["feasible"].to_numpy() for f in frames])
     energy = np.stack([f["energy_J"].to_numpy() for f in frames])
@@ -96,7 +96,7 @@ def _fewest(feas, energy, units, spec: StudySpec):
 
 
 def nominal_spec(
-    case: Case,
+    problem: MachineProblem,
     objective: str | None = None,
     top: int = 10,
     count: Literal["units", "motors", "reducers", "parts"] = "units",
@@ -104,8 +104,8 @@ def nominal_spec(
     direct_only: bool = False,
 ) -> StudySpec:
     """The nominal answer (no draw): common-unit shortlist and fewest-units assignment."""
-    objective = objective or case.objective
-    units, feas, energy, total, all_ok = _matrices(case, direct_only, objective)
+    objective = objective or problem.objective
+    units, feas, energy, total, all_ok = _matrices(problem, direct_only, objective)
     labels = _labels(units)
     order = np.argsort(total, kind="stable")[: min(top, int(all_ok.sum()))]
     spec = StudySpec((), (), (), objective, count, max_units, direct_only)
@@ -119,33 +119,39 @@ def nominal_spec(
     )
 
 
-def drawn_case(case: Case, draw: Draw | None) -> Case:
-    """The case with its catalogs re-completed under ``draw`` (the same pairs allowed)."""
-    if case.inverters is None:
-        raise CatalogError("the case keeps no inverter family: load it with load_case")
-    direct = "direct" in case.candidates.reducers.index
+def drawn_problem(problem: MachineProblem, draw: Draw | None) -> MachineProblem:
+    """The problem with its catalogs re-completed under ``draw`` (the same pairs allowed)."""
+    if problem.inverters is None:
+        raise CatalogError(
+            "the problem keeps no inverter family: build it with load_case(...).machine_problem()"
+        )
+    direct = "direct" in problem.candidates.reducers.index
     with drawn_estimates(draw):
-        cand = build_candidates(case.motor_families, case.reducer_families, case.inverters, direct)
-    cand.compat = case.candidates.compat
-    return dataclasses.replace(case, candidates=cand)
+        cand = build_candidates(
+            list(problem.motor_families), list(problem.reducer_families), problem.inverters, direct
+        )
+    cand.compat = problem.candidates.compat
+    return dataclasses.replace(problem, candidates=cand)
 
 
-def valid_draw(case: Case, seed: int, sample: int) -> tuple[Case | None, Draw, list[str]]:
+def valid_draw(
+    problem: MachineProblem, seed: int, sample: int
+) -> tuple[MachineProblem | None, Draw, list[str]]:
     """The first draw of sample ``sample`` whose catalogs pass their checks (None if none
     of :data:`MAX_ATTEMPTS` does), its :class:`Draw` and the rejected draws' errors."""
     errors: list[str] = []
     for attempt in range(MAX_ATTEMPTS):
         draw = Draw(seed, sample, attempt)
         try:
-            return drawn_case(case, draw), draw, errors
+            return drawn_problem(problem, draw), draw, errors
         except CatalogError as exc:
             errors.append(str(exc))
     return None, draw, errors
 
 
-def score_sample(case: Case, spec: StudySpec, seed: int, sample: int) -> SampleResult:
+def score_sample(problem: MachineProblem, spec: StudySpec, seed: int, sample: int) -> SampleResult:
     """Draw sample ``sample`` of the estimated values and re-score the machine."""
-    drawn, draw, errors = valid_draw(case, seed, sample)
+    drawn, draw, errors = valid_draw(problem, seed, sample)
     if drawn is None:
         return SampleResult(sample, error=errors[0], drawn=draw.drawn, held=tuple(draw.held))
     units, feas, energy, total, all_ok = _matrices(drawn, spec.direct_only, spec.objective)
@@ -241,7 +247,7 @@ def summarise(spec: StudySpec, samples: list[SampleResult], seed: int) -> dict:
 
 
 def uncertainty_study(
-    case: Case,
+    problem: MachineProblem,
     n: int,
     seed: int = 0,
     scheduler: str | None = None,
@@ -253,15 +259,15 @@ def uncertainty_study(
     summarise them; ``spec_kw`` go to :func:`nominal_spec` (objective, top, count, …)."""
     from mdsel.study.cluster import run_samples
 
-    spec = nominal_spec(case, **spec_kw)
-    samples = run_samples(case, spec, n, seed, scheduler, workers, progress)
+    spec = nominal_spec(problem, **spec_kw)
+    samples = run_samples(problem, spec, n, seed, scheduler, workers, progress)
     return summarise(spec, samples, seed)
 
 
 __all__ = [
     "SampleResult",
     "StudySpec",
-    "drawn_case",
+    "drawn_problem",
     "nominal_spec",
     "score_sample",
     "summarise",

@@ -21,7 +21,7 @@ def _case(path):
         if "MDSEL_MGDB_DIR" not in os.environ and mgdb.is_dir():
             os.environ["MDSEL_MGDB_DIR"] = str(mgdb)
     try:
-        return load_case(path)
+        return load_case(path).machine_problem()
     except Exception as exc:  # e.g. the MGDB folder is not on this machine
         pytest.skip(f"{path.name}: {exc}")
 

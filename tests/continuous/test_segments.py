@@ -52,7 +52,7 @@ def test_stage1_runs_each_segment_and_flags_an_optimum_in_a_gap():
     from mdsel.report.text import no_component_lines
     from mdsel.select.axis import combinations, continuous_optima, segment_keys
 
-    paper = load_case(CATALOGS.parent / "cases" / "ima_br.yaml")
+    paper = load_case(CATALOGS.parent / "cases" / "ima_br.yaml").machine_problem()
     case = replace(paper, optimizer=replace(paper.optimizer, reducer_gaps="split"))
     segs = [s for _, r, s in combinations(case) if r == "br_8gp40"]
     assert [s.kind for s in segs] == ["multiplication", "reduction"]

@@ -14,7 +14,7 @@ CASES = Path(__file__).resolve().parents[2] / "cases"
 
 @pytest.fixture(scope="module")
 def curves():
-    return pair_curves(load_case(CASES / "winch_phase_2000.yaml"), "M2", "R6")
+    return pair_curves(load_case(CASES / "winch_phase_2000.yaml").axis_problem(), "M2", "R6")
 
 
 def _legend(fig):

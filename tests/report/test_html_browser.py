@@ -57,7 +57,7 @@ def browser():
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     case = load_case(CASES / "winch_phase_2000.yaml")
-    res = solve_axis(case, None, None, 5)
+    res = solve_axis(case.axis_problem(), None, 5)
     path = tmp_path_factory.mktemp("html") / "report.html"
     write_axis_html(res, case, path, map_inputs(res), ["M7+R6"])
     return path, res

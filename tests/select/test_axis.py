@@ -15,7 +15,7 @@ FIG9_OPTIMUM = {"beta": 12.87, "M_n_Nm": 45.14, "energy_J": 648.19e3}
 
 @pytest.fixture(scope="module")
 def winch3000():
-    return solve_axis(load_case(CASES / "winch_phase_3000.yaml"))
+    return solve_axis(load_case(CASES / "winch_phase_3000.yaml").axis_problem())
 
 
 def test_fig9_optimum_lies_on_the_speed_limit(winch3000):

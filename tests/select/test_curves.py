@@ -15,7 +15,7 @@ CASES = Path(__file__).resolve().parents[2] / "cases"
 
 @pytest.fixture(scope="module")
 def winch():
-    return load_case(CASES / "winch_phase_2000.yaml")
+    return load_case(CASES / "winch_phase_2000.yaml").axis_problem()
 
 
 def test_cycle_reproduces_the_checked_figures(winch):
@@ -52,7 +52,7 @@ def test_envelope_hand_values(winch):
 
 
 def test_map_grid_per_axis_margins_bound_the_machine():
-    case = load_case(CASES / "ima.yaml")
+    case = load_case(CASES / "ima.yaml").machine_problem()
     opt = next(o for o in continuous_optima(case, [a.profile for a in case.axes], "energy")
                if "error" not in o and o["reducer_family"] != "direct drive")  # fmt: skip
     g = map_grid(opt["_problem"], 12)

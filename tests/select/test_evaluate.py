@@ -39,18 +39,19 @@ WINCH_SEC41_LOAD = {"t_c": 141.32, "beta_lim_2000": 8.57, "beta_lim_3000": 12.86
 @pytest.fixture(scope="module")
 def cases():
     return {
-        stem: load_case(CASES / f"{stem}.yaml") for stem in ("winch_phase_2000", "winch_phase_3000")
+        stem: load_case(CASES / f"{stem}.yaml").axis_problem()
+        for stem in ("winch_phase_2000", "winch_phase_3000")
     }
 
 
 @pytest.fixture(scope="module")
 def profile(cases):
-    return cases["winch_phase_2000"].axes[0].profile
+    return cases["winch_phase_2000"].axis.profile
 
 
 def energy_kJ(case, motor, reducer, regeneration, profile=None):
     c = case.candidates
-    prof = profile if profile is not None else case.axes[0].profile
+    prof = profile if profile is not None else case.axis.profile
     res = evaluate_pairs(
         prof,
         c.motors,
@@ -286,5 +287,7 @@ def test_winch_peak_torque_is_the_exact_one_sided_value():
     from mdsel.select.pair import evaluate_pair
 
     root = Path(__file__).resolve().parents[2]
-    res = evaluate_pair(load_case(root / "cases" / "winch_phase_2000.yaml"), "M2", "R6", None)
+    res = evaluate_pair(
+        load_case(root / "cases" / "winch_phase_2000.yaml").axis_problem(), "M2", "R6"
+    )
     assert res["M_peak_Nm"] == pytest.approx(53.92, abs=0.005)

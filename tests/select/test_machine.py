@@ -17,7 +17,7 @@ SEC42_DIRECT = {"M_n_Nm": 7.50, "energy_J": 113.03}
 
 @pytest.fixture(scope="module")
 def ima():
-    return load_case(CASES / "ima.yaml")
+    return load_case(CASES / "ima.yaml").machine_problem()
 
 
 @pytest.fixture(scope="module")
@@ -78,7 +78,7 @@ def test_an_axis_no_unit_can_drive_is_reported_not_a_crash(ima):
 
     p = ima.axes[2].profile
     heavy = Profile(p.t, p.omega_l, p.omega_l_dot, 1e4 * p.L, name="heavy")
-    axes = [*ima.axes[:2], replace(ima.axes[2], name="heavy", profile=heavy)]
+    axes = (*ima.axes[:2], replace(ima.axes[2], name="heavy", profile=heavy))
     res = solve_machine(replace(ima, axes=axes), direct_only=True)
     assert res["fewest_units"] is None
     (u,) = res["uncovered_axes"]
@@ -92,7 +92,7 @@ def test_pool_for_two_machines_from_their_cases(ima):
     from mdsel.select.machine import machine_demand
     from mdsel.select.pool import design_pool
 
-    br = load_case(CASES / "ima_br.yaml")
+    br = load_case(CASES / "ima_br.yaml").machine_problem()
     demands = [machine_demand(ima, 1000.0), machine_demand(br, 200.0)]
     pool = design_pool(demands, max_parts=3)
     assert pool.optimal and pool.n_parts <= 3

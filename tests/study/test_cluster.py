@@ -22,7 +22,7 @@ N = 3
 
 @pytest.fixture(scope="module")
 def ima():
-    return load_case(ROOT / "cases" / "ima.yaml")
+    return load_case(ROOT / "cases" / "ima.yaml").machine_problem()
 
 
 @pytest.fixture(scope="module")

@@ -7,18 +7,18 @@ import pytest
 
 from mdsel.case import load_case
 from mdsel.study.draws import Draw, interim_band
-from mdsel.study.uncertainty import drawn_case, valid_draw
+from mdsel.study.uncertainty import drawn_problem, valid_draw
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")
 def ima():
-    return load_case(ROOT / "cases" / "ima.yaml")
+    return load_case(ROOT / "cases" / "ima.yaml").machine_problem()
 
 
 def test_no_draw_gives_the_nominal_catalog(ima):
-    c = drawn_case(ima, None).candidates
+    c = drawn_problem(ima, None).candidates
     np.testing.assert_array_equal(c.motors["R_ohm"], ima.candidates.motors["R_ohm"])
     np.testing.assert_array_equal(c.motors["P_star_W"], ima.candidates.motors["P_star_W"])
 

@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.fixture(scope="module")
 def ima():
-    return load_case(ROOT / "cases" / "ima.yaml")
+    return load_case(ROOT / "cases" / "ima.yaml").machine_problem()
 
 
 @pytest.fixture(scope="module")

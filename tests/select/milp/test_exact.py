@@ -46,7 +46,7 @@ def test_solve_machine_prints_nothing():
     code = (
         "from mdsel.case import load_case\n"
         "from mdsel.select.machine import solve_machine\n"
-        f"solve_machine(load_case({str(ROOT / 'cases' / 'ima.yaml')!r}))\n"
+        f"solve_machine(load_case({str(ROOT / 'cases' / 'ima.yaml')!r}).machine_problem())\n"
     )
     p = run(code)
     assert p.returncode == 0, p.stderr

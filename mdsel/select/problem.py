@@ -1,0 +1,112 @@
+"""What the library solves: axes' load profiles, the candidate components, the pair
+model's settings, the objective and the stage-1 optimizer settings.
+
+A case file (:func:`mdsel.case.load_case`) builds these with
+:meth:`~mdsel.case.Case.axis_problem` and :meth:`~mdsel.case.Case.machine_problem`; the
+functions of :mod:`mdsel.select` take them and know nothing of YAML or paths, so that a
+script can build a problem from its own profiles and catalogs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from mdsel.catalog.io import Catalog
+from mdsel.exceptions import InputError
+from mdsel.load.profile import Profile
+from mdsel.model.pair import EvalSettings
+from mdsel.select.candidates import Candidates
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One axis of a machine: its name, its load profile and the mechanism it drives."""
+
+    name: str
+    profile: Profile
+    mechanism: str = ""
+
+
+@dataclass(frozen=True)
+class OptimizerCfg:
+    """Stage-1 settings: multistart size, seed, catalog fitting (interpolation | approximation)."""
+
+    n_starts: int = 24
+    seed: int = 0
+    fit: str = "interpolation"
+    grid: int = 60
+    # stage 1 seeds: a seed_grid² grid plus n_starts Sobol points scored in one call, one
+    # SLSQP from the best; 0: the paper's multistart from every Sobol start
+    seed_grid: int = 16
+    # reducer families with gaps (continuous/segments.py): interpolate (the paper's single
+    # family, default; an optimum in a gap is flagged in words) | split (one continuous
+    # family per segment: no invented gearbox)
+    reducer_gaps: str = "interpolate"
+
+
+@dataclass(frozen=True)
+class AxisProblem:
+    """One axis to size (``mdsel axis``, :func:`mdsel.select.axis.solve_axis`).
+
+    Parameters
+    ----------
+    name : name of the study (the case's), carried into the results
+    axis : the axis and its load profile (SI)
+    candidates : motors with their inverters and reducers, completed, in SI
+    settings : pair-model settings (regeneration, thermal check, inertia-ratio cap)
+    objective : ``energy`` [J], ``mass`` [kg], ``rms_torque`` or ``rated_torque`` [N·m]
+    optimizer : stage-1 settings
+    """
+
+    name: str
+    axis: Axis
+    candidates: Candidates
+    settings: EvalSettings = field(default_factory=EvalSettings)
+    objective: str = "energy"
+    optimizer: OptimizerCfg = field(default_factory=OptimizerCfg)
+
+
+@dataclass(frozen=True)
+class MachineProblem:
+    """A multi-axis machine to equip (``mdsel machine``,
+    :func:`mdsel.select.machine.solve_machine`).
+
+    Parameters
+    ----------
+    name : name of the machine (the case's), carried into the results
+    axes : the axes and their load profiles (SI)
+    candidates : motors with their inverters and reducers, completed, in SI
+    settings : pair-model settings (regeneration, thermal check, inertia-ratio cap)
+    objective : ``energy`` [J] (Eq. 32), ``mass`` [kg], ``rms_torque`` or
+        ``rated_torque`` [N·m]
+    optimizer : stage-1 settings
+    motor_families, reducer_families, inverters : the catalogs as loaded, before
+        completion; only the uncertainty study (:mod:`mdsel.study`) needs them, to
+        re-complete the candidates under drawn estimates
+    """
+
+    name: str
+    axes: tuple[Axis, ...]
+    candidates: Candidates
+    settings: EvalSettings = field(default_factory=EvalSettings)
+    objective: str = "energy"
+    optimizer: OptimizerCfg = field(default_factory=OptimizerCfg)
+    motor_families: tuple[Catalog, ...] = ()
+    reducer_families: tuple[Catalog, ...] = ()
+    inverters: Catalog | None = None
+
+    def axis_problem(self, axis: str | None = None) -> AxisProblem:
+        """The problem of one axis (``axis``: its name; None when there is only one)."""
+        names = [a.name for a in self.axes]
+        if axis is None and len(self.axes) == 1:
+            ax = self.axes[0]
+        elif axis in names:
+            ax = self.axes[names.index(axis)]
+        else:
+            raise InputError(f"no axis {axis!r} in {self.name} (axes: {', '.join(names)})")
+        return AxisProblem(
+            self.name, ax, self.candidates, self.settings, self.objective, self.optimizer
+        )
+
+
+__all__ = ["Axis", "AxisProblem", "MachineProblem", "OptimizerCfg"]
