@@ -10,8 +10,10 @@ line (row) and the column, so that a wrong value never turns into a flattering r
   the rated speed (``n_max < n_n``: the rated point would lie outside the motor's own
   limit curve, where M_lim = 0) or an infinite maximum speed (stage 1 would skip the
   speed constraint silently);
-* a peak current below the rated current (a stall point below the rated one is refused
-  by completion, ``mdsel/catalog/completion.py``).
+* a peak current below the rated current, a stall torque or current below the rated one
+  (the rated point would lie outside the continuous-service limit). What needs the
+  completed model (a derived stall point, the limit curve M_lim(ω_n) ≥ M_n of Eq. 19-20)
+  is checked by completion, ``mdsel/catalog/completion.py``.
 
 Called by :func:`mdsel.catalog.io.load_catalog` on the values as read (before completion);
 every shipped catalog passes (``tests/catalog/test_checks.py``).
@@ -33,6 +35,10 @@ ORDER = {
         ("omega_n_rad_s", "omega_max_rad_s", "the rated speed would lie beyond the motor's "
          "maximum speed, outside its own limit curve (M_lim = 0 there)"),
         ("I_n_A", "I_max_A", "the peak current cannot be below the rated current"),
+        ("M_n_Nm", "M_0_Nm", "the rated point would lie outside the continuous-service limit, "
+         "which falls with speed from the stall point (Eq. 16-17, 19-20)"),
+        ("I_n_A", "I_0_A", "the rated point would lie outside the continuous-service limit, "
+         "which falls with speed from the stall point (Eq. 16-17, 19)"),
     ),
     "reducer": (),
     "inverter": (),
@@ -83,7 +89,8 @@ def check_physics(
             close = difflib.get_close_matches(col, sorted(known), n=1, cutoff=0.8)
             if close:
                 raise CatalogError(
-                    f"column {file_col.get(col, col)!r} is not a known quantity; did you mean "
+                    f"line 1, column {file_col.get(col, col)!r} is not a known quantity; did "
+                    "you mean "
                     f"{close[0]!r}? (a misspelled column would leave {close[0]} empty)",
                     where,
                 )

@@ -52,10 +52,12 @@ from mdsel.catalog.laws import fitted
 from mdsel.catalog.shipped import shipped_path
 from mdsel.exceptions import CatalogError
 from mdsel.model.motor import (
+    VERTEX_RTOL,
     current_from_torque,
     fit_iron_loss,
     fit_torque_current,
     iron_loss,
+    limit_torque,
     p_star,
     torque_from_current,
     torque_vertex,
@@ -128,16 +130,20 @@ def _v_dc(cat: Catalog) -> float:
 
 
 def _torque_law(cat: Catalog) -> None:
-    """Eq. 7 where currents are known at two or more points (k_t2 <= 0, Eq. 6 is concave)."""
+    """Eq. 7 where currents are known at two or more points (k_t2 <= 0, Eq. 6 is concave:
+    a convex fit becomes the straight line refitted over the same points,
+    :func:`mdsel.model.motor.fit_torque_current`). Everything derived afterwards from
+    k_t1, k_t2 (the model's I_n, the stall point by Eq. 16-17, the cap of M_max at the
+    vertex) follows this law."""
     d = cat.data
     if cat.has("k_t1").all():
         return
     nan = np.nan * d["M_n_Nm"]
     I = np.stack([d.get(c, nan) for c in ("I_0_A", "I_n_A", "I_max_A")], -1)
     M = np.stack([d.get(c, nan) for c in ("M_0_Nm", "M_n_Nm", "M_max_Nm")], -1)
-    k1, k2 = fit_torque_current(I, M)
+    k1, k2 = fit_torque_current(I, M)  # Eq. 7 under k_t2 <= 0
     cat.set("k_t1", k1, "derived:Eq.7")
-    cat.set("k_t2", np.minimum(k2, 0.0), "derived:Eq.7")
+    cat.set("k_t2", k2, "derived:Eq.7")
 
 
 def _speed_and_peak(cat: Catalog) -> None:
@@ -381,36 +387,91 @@ def allow_no_losses(cat: Catalog) -> None:
     no_loss = ~np.isfinite(d[list(LOSS_DATA)].to_numpy(float)).all(axis=1)
     stall = ~cat.has("M_0_Nm").to_numpy() & ~cat.has("I_0_A").to_numpy() & no_loss
     cat.set("M_0_Nm", d["M_n_Nm"], "estimated:M_0=M_n (no loss data, conservative)", rows=stall)
-    cat.set("I_0_A", d["I_n_A"], "estimated:I_0=I_n (no loss data, conservative)", rows=stall)
+    I_0 = current_from_torque(d["M_0_Nm"], d["k_t1"], d["k_t2"])  # Eq. 8 at M_0 = M_n
+    cat.set("I_0_A", I_0, "estimated:I_0=I_n (no loss data, conservative)", rows=stall)
+
+
+def _row(cat: Catalog, i: int) -> str:
+    """``line N (name)`` of row ``i`` (the file's line, as in mdsel.catalog.io), else the name."""
+    lines = cat.lines
+    return f"line {lines[i]} ({cat.names[i]})" if lines is not None else cat.names[i]
+
+
+def _check_vertex(cat: Catalog, where: str) -> None:
+    """No given torque beyond the vertex of the quadratic law (Eq. 6-8): its current is NaN
+    (no current gives that torque), which would otherwise read as "not given"."""
+    d = cat.data
+    if "k_t1" not in d or "k_t2" not in d:
+        return
+    with np.errstate(invalid="ignore", divide="ignore"):
+        vertex = torque_vertex(d["k_t1"].to_numpy(float), d["k_t2"].to_numpy(float))
+    for col in ("M_max_Nm", "M_0_Nm", "M_n_Nm"):
+        if col not in d:
+            continue
+        v = d[col].to_numpy(float)
+        bad = np.flatnonzero(v > vertex * (1 + VERTEX_RTOL))
+        if bad.size:
+            i = int(bad[0])
+            raise CatalogError(
+                f"{_row(cat, i)}: {col} {v[i]:g} N m lies beyond the vertex of the quadratic "
+                f"torque-current law, {vertex[i]:.4g} N m for k_t1 = {d['k_t1'].iloc[i]:g}, "
+                f"k_t2 = {d['k_t2'].iloc[i]:g} (Eq. 6-8): no current gives it",
+                where,
+            )
+
+
+def _check_stall(cat: Catalog, where: str) -> None:
+    """The stall current I_0 is not below the current the torque law gives at the rated
+    torque, g⁻¹(M_n) (Eq. 8): both in the model's terms, not against the sheet's I_n, which
+    a fitted law need not pass through (SGMAH-A3A: g⁻¹(M_n) = 0.4348 A by the refitted
+    line of Eq. 7, I_n = 0.44 A on the sheet)."""
+    d = cat.data
+    rel = 1e-9
+    I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])  # Eq. 8
+    low = np.flatnonzero(d["I_0_A"].to_numpy(float) < I_n * (1 - rel))
+    if low.size:
+        i = int(low[0])
+        r = d.iloc[i]
+        raise CatalogError(
+            f"{_row(cat, i)}: stall current I_0_A = {r['I_0_A']:.4g} A (M_0 = {r['M_0_Nm']:g} "
+            f"N m) is below the rated I_n = {I_n[i]:.4g} A (M_n_Nm = {r['M_n_Nm']:g} N m by "
+            "Eq. 8): the rated point lies outside the continuous-service limit (Eq. 16-17)",
+            where,
+        )
+
+
+def _check_limit_curve(cat: Catalog, where: str) -> None:
+    """The rated point lies on or inside the motor's own continuous-service limit: the
+    model's limit curve at the rated speed, M_lim(ω_n) (Eq. 19-20), is not below M_n."""
+    d = cat.data
+    rel = 1e-9
+    lim = (d["P_star_W"], d["R_ohm"], d["d_r"], d["k_f1"], d["k_f2"], d["k_t1"], d["k_t2"])
+    M_lim = limit_torque(d["omega_n_rad_s"], *lim)  # Eq. 19-20 at the rated speed
+    out = np.flatnonzero(M_lim.to_numpy(float) < d["M_n_Nm"].to_numpy(float) * (1 - rel))
+    if out.size:  # NaN (no loss data: a torque-only sizing) is not compared
+        i = int(out[0])
+        r = d.iloc[i]
+        raise CatalogError(
+            f"{_row(cat, i)}: M_n_Nm = {r['M_n_Nm']:g} N m lies outside the motor's own "
+            f"continuous-service limit, M_lim(omega_n) = {M_lim.iloc[i]:.4g} N m (Eq. 19-20 "
+            f"with P* = {r['P_star_W']:.4g} W, R = {r['R_ohm']:.4g} ohm, k_f1 = "
+            f"{r['k_f1']:.4g} W s/rad, k_f2 = {r['k_f2']:.4g} W s2/rad2): the iron loss at the "
+            "rated speed leaves too little for the rated current",
+            where,
+        )
 
 
 def check_complete(cat: Catalog, losses: bool = True) -> None:
     """Every needed quantity present and physically consistent, else CatalogError.
 
     ``losses=False`` (a torque-only sizing) accepts missing loss data (:data:`LOSS_DATA`).
-
-    A torque beyond the vertex of the quadratic law (Eq. 6-8) is reported as such before the
-    check for missing values: its current is NaN (no current gives that torque), which would
-    otherwise read as "not given".
+    A torque beyond the vertex of the quadratic law is reported as such before the check for
+    missing values (:func:`_check_vertex`); the stall point against the rated one
+    (:func:`_check_stall`) and the rated point against the limit curve
+    (:func:`_check_limit_curve`) after it.
     """
     where = str(cat.path) if cat.path else cat.family
-    d = cat.data
-    if "k_t1" in d and "k_t2" in d:
-        with np.errstate(invalid="ignore", divide="ignore"):
-            vertex = torque_vertex(d["k_t1"].to_numpy(float), d["k_t2"].to_numpy(float))
-        for col in ("M_max_Nm", "M_0_Nm", "M_n_Nm"):
-            if col not in d:
-                continue
-            v = d[col].to_numpy(float)
-            bad = np.flatnonzero(v > vertex * (1 + 1e-9))
-            if bad.size:
-                i = int(bad[0])
-                raise CatalogError(
-                    f"{cat.names[i]}: {col} {v[i]:g} N m lies beyond the vertex of the quadratic "
-                    f"torque-current law, {vertex[i]:.4g} N m for k_t1 = {d['k_t1'].iloc[i]:g}, "
-                    f"k_t2 = {d['k_t2'].iloc[i]:g} (Eq. 6-8): no current gives it",
-                    where,
-                )
+    _check_vertex(cat, where)
     needed = NEEDED if losses else tuple(c for c in NEEDED if c not in LOSS_DATA)
     for col in needed:
         if col == "mass_kg":
@@ -420,6 +481,7 @@ def check_complete(cat: Catalog, losses: bool = True) -> None:
             raise CatalogError(
                 f"{rows[0]}: {col} is not given and no completion rule provides it", where
             )
+    _check_stall(cat, where)
     d = cat.data
     for i, name in enumerate(cat.names):
         r = d.iloc[i]
@@ -433,13 +495,6 @@ def check_complete(cat: Catalog, losses: bool = True) -> None:
             raise CatalogError(f"{name}: completed R = {r['R_ohm']:g} ohm is not positive", where)
         if lossy and not r["P_star_W"] > 0:
             raise CatalogError(f"{name}: P* = {r['P_star_W']:g} W (Eq. 17) is not positive", where)
-        if r["I_0_A"] < r["I_n_A"] * (1 - 1e-9):
-            raise CatalogError(
-                f"{name}: stall current I_0 = {r['I_0_A']:.4g} A (M_0 = {r['M_0_Nm']:g} N m) is "
-                f"below the rated I_n = {r['I_n_A']:.4g} A (M_n = {r['M_n_Nm']:g} N m): the rated "
-                "point lies outside the continuous-service limit (Eq. 16-17)",
-                where,
-            )
         w_top = r["omega_max_rad_s"] if np.isfinite(r["omega_max_rad_s"]) else r["omega_n_rad_s"]
         w = np.linspace(0.0, w_top, 9)
         if lossy and (r["k_f1"] < 0 or np.any(iron_loss(w, r["k_f1"], r["k_f2"]) < 0)):
@@ -448,6 +503,7 @@ def check_complete(cat: Catalog, losses: bool = True) -> None:
                 f"{r['k_f2']:.4g} W s2/rad2 give negative losses below omega_max (Eq. 10, 18)",
                 where,
             )
+    _check_limit_curve(cat, where)
 
 
 def complete_motors(cat: Catalog, losses: bool = True) -> Catalog:

@@ -117,6 +117,7 @@ class Catalog:
     prov: pd.DataFrame
     path: Path | None = None
     labels: pd.Series = field(default_factory=lambda: pd.Series(dtype=object))
+    lines: list[int] | None = None  # the file line of each row (None: not read from a file)
 
     @property
     def names(self) -> list[str]:
@@ -172,6 +173,7 @@ class Catalog:
             self.prov.copy(),
             self.path,
             self.labels.copy(),
+            None if self.lines is None else list(self.lines),
         )
 
 
@@ -458,7 +460,7 @@ def load_catalog(path: str | Path, *, partial: bool = False) -> Catalog:
         _mount(df, pv, meta, where, lines)
     labels = raw["index"].str.strip() if "index" in raw.columns else pd.Series("", index=raw.index)
     labels.index = df.index
-    cat = Catalog(kind, str(meta.get("family", path.stem)), meta, df, pv, path, labels)
+    cat = Catalog(kind, str(meta.get("family", path.stem)), meta, df, pv, path, labels, lines)
     if meta.get("sorted", True) and not partial:
         _check_order(cat, where, lines)
     return cat

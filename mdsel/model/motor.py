@@ -8,6 +8,11 @@ from __future__ import annotations
 
 import numpy as np
 
+# a torque within this fraction above the vertex of Eq. 6 is taken as the vertex (rounding:
+# −k_t1²/(4 k_t2) evaluated in floating point can land a few ulp beyond it); the catalog
+# check of torques beyond the vertex uses the same tolerance
+VERTEX_RTOL = 1e-9
+
 
 def torque_from_current(I, k_t1, k_t2):
     """Eq. 6: M = g_q(I) = k_t1 I + k_t2 I² [N·m] for a current magnitude I [A]."""
@@ -28,20 +33,32 @@ def current_from_torque(M, k_t1, k_t2):
     Eq. 8, (−k_t1 + √(k_t1² + 4 k_t2 |M|)) / (2 k_t2), is evaluated in its rationalised form
     2|M| / (k_t1 + √(k_t1² + 4 k_t2 |M|)), which is the same root, stays accurate for small
     k_t2 and reduces to |M|/k_t1 for the linear law (k_t2 = 0).
+
+    At the vertex the radicand k_t1² (1 − |M|/M_vertex) is 0 and rounding can make it
+    slightly negative: a radicand down to −VERTEX_RTOL·k_t1² (a torque up to VERTEX_RTOL
+    beyond the vertex) gives the vertex current −k_t1/(2 k_t2); below that, NaN.
     """
     a = np.abs(np.asarray(M, dtype=float))
     radicand = k_t1**2 + 4 * k_t2 * a
+    at_vertex = (radicand < 0) & (radicand >= -VERTEX_RTOL * k_t1**2)
     with np.errstate(invalid="ignore"):
-        root = np.sqrt(np.where(radicand >= 0, radicand, np.nan))
+        root = np.sqrt(np.where(at_vertex, 0.0, np.where(radicand >= 0, radicand, np.nan)))
     return 2 * a / (k_t1 + root)  # Eq. 8
 
 
-def fit_torque_current(I, M):
+def fit_torque_current(I, M, concave: bool = True):
     """Eq. 7: least-squares k_t1, k_t2 through (I_j, M_j) with M(0) = 0.
 
     ``I`` and ``M`` have shape (..., n_points); NaN points are ignored. Returns arrays
     (k_t1, k_t2) of shape (...). With fewer than two valid points k_t2 = 0 and k_t1 is the
     ratio of the single point.
+
+    ``concave`` (default): the model's law is concave, k_t2 ≤ 0 (Sec. 2.2.1, saturation).
+    Where the unconstrained fit comes out convex (k_t2 > 0, e.g. rounded sheet values), the
+    least squares under k_t2 ≤ 0 lies on k_t2 = 0: the straight line refitted over the same
+    points, k_t1 = Σ I M / Σ I² (departure: the paper does not meet a convex fit). Keeping
+    the quadratic fit's k_t1 with its k_t2 dropped would fit no point and under-predict the
+    torque at high current. ``concave=False``: the unconstrained Eq. 7 fit.
     """
     I = np.atleast_2d(np.asarray(I, dtype=float))
     M = np.atleast_2d(np.asarray(M, dtype=float))
@@ -56,6 +73,10 @@ def fit_torque_current(I, M):
     with np.errstate(divide="ignore", invalid="ignore"):
         k_t1 = np.where(n >= 2, (s4 * b1 - s3 * b2) / det, b1 / s2)
         k_t2 = np.where(n >= 2, (s2 * b2 - s3 * b1) / det, 0.0)
+        if concave:  # Eq. 7 with k_t2 = 0 where the quadratic term would be convex
+            line = (k_t2 > 0) & (n >= 2)
+            k_t1 = np.where(line, b1 / s2, k_t1)
+            k_t2 = np.where(line, 0.0, k_t2)
     return np.squeeze(k_t1), np.squeeze(k_t2)
 
 
@@ -125,6 +146,7 @@ def limit_torque(omega_m, P_star, R, d_r, k_f1, k_f2, k_t1, k_t2):
 
 
 __all__ = [
+    "VERTEX_RTOL",
     "copper_loss",
     "current_from_torque",
     "fit_iron_loss",

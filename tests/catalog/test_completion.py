@@ -80,11 +80,14 @@ def test_completed_family_is_physically_consistent(done, stem):
     assert (d["R_ohm"] > 0).all()
     assert (d["k_t1"] > 0).all() and (d["k_t2"] <= 0).all()  # concave Eq. 6
     assert (d["k_f1"] >= 0).all() and (d["k_f2"] >= 0).all()
+    # the model's rated current is the law's, g⁻¹(M_n) (Eq. 8): a fitted law need not pass
+    # through the sheet's I_n (SGMAH-A3A: 0.4348 A by the refitted line, 0.44 A on the sheet)
+    I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])
     # the rated point leaves room for iron losses: P* > d_r R I_n² (Eq. 16 at ω_n)
-    assert (d["P_star_W"] > d["d_r"] * d["R_ohm"] * d["I_n_A"] ** 2).all()
+    assert (d["P_star_W"] > d["d_r"] * d["R_ohm"] * I_n**2).all()
     # the peak lies on the rising branch of the parabola, below its vertex (Eq. 6-8)
     assert (d["M_max_Nm"] < torque_vertex(d["k_t1"].to_numpy(), d["k_t2"].to_numpy())).all()
-    assert (d["I_0_A"] > d["I_n_A"]).all() and (d["M_0_Nm"] > d["M_n_Nm"]).all()
+    assert (d["I_0_A"] > I_n).all() and (d["M_0_Nm"] > d["M_n_Nm"]).all()
     assert (d["M_max_Nm"] >= d["M_0_Nm"]).all() and (d["I_max_A"] >= d["I_0_A"]).all()
     assert (d["omega_max_rad_s"] > d["omega_n_rad_s"]).all()
     assert (d["mass_kg"] > 0).all()

@@ -170,3 +170,41 @@ def test_model_broadcasts_over_rows_and_samples():
     I = current_from_torque(M, k1, k2)
     assert I.shape == (2, 3)
     assert torque_from_current(I, k1, k2) == pytest.approx(np.broadcast_to(M, (2, 3)))
+
+
+def test_convex_fit_refits_the_straight_line():
+    """Issue 11: a convex Eq. 7 fit (k_t2 > 0) becomes the straight line refitted over the
+    same points, k_t1 = Σ I M / Σ I², the least squares under k_t2 ≤ 0. Constructed case:
+    (I_n, M_n) = (1 A, 1 N m), (I_max, M_max) = (3 A, 225/64 N m). By hand: the exact
+    parabola is k_t1 = 0.9140625, k_t2 = +0.0859375; its k_t1 with k_t2 clipped to 0 gives
+    3·0.9140625 = 2.7421875 N m at I_max, 22 % under M_max; the line is
+    k_t1 = (1·1 + 3·3.515625)/(1 + 9) = 1.1546875 N m/A, 3.4640625 N m at I_max (−1.5 %)."""
+    from scipy.optimize import lsq_linear
+
+    I, M = np.array([1.0, 3.0]), np.array([1.0, 225 / 64])
+    q1, q2 = fit_torque_current(I, M, concave=False)
+    assert (float(q1), float(q2)) == pytest.approx((0.9140625, 0.0859375), rel=1e-12)
+    assert 3 * float(q1) / M[1] == pytest.approx(0.78, rel=1e-12)  # the old clip: 22 % low
+    k1, k2 = fit_torque_current(I, M)
+    assert float(k2) == 0.0 and float(k1) == pytest.approx(1.1546875, rel=1e-12)
+    assert float(torque_from_current(3.0, k1, k2)) == pytest.approx(3.4640625, rel=1e-12)
+    # the constrained least squares, solved independently (bounded LSQ, k_t2 ≤ 0)
+    A = np.stack([I, I**2], -1)
+    ref = lsq_linear(A, M, bounds=([-np.inf, -np.inf], [np.inf, 0.0]), method="bvls").x
+    assert [float(k1), float(k2)] == pytest.approx(list(ref), rel=1e-9, abs=1e-12)
+    # concave fits are left alone
+    c1, c2 = fit_torque_current(I, I - 0.01 * I**2)
+    assert float(c1) == pytest.approx(1.0, rel=1e-12)
+    assert float(c2) == pytest.approx(-0.01, rel=1e-10)
+
+
+def test_current_at_the_vertex_is_the_vertex_current():
+    """Issue 11: at exactly the vertex torque −k_t1²/(4 k_t2) the radicand of Eq. 8 rounds
+    to −1.1e-16 for these coefficients; the current is the vertex current −k_t1/(2 k_t2)
+    = 1.22977662 A, not NaN. Beyond the vertex it stays NaN."""
+    k1, k2 = 0.8197988614472861, -0.3333121011991793
+    vertex = -(k1**2) / (4 * k2)
+    assert k1**2 + 4 * k2 * vertex < 0  # the rounding this test is about
+    I = current_from_torque(np.array([vertex, float(torque_vertex(k1, k2))]), k1, k2)
+    assert I == pytest.approx([1.2297766245, 1.2297766245], rel=1e-8)
+    assert np.isnan(current_from_torque(vertex * (1 + 1e-6), k1, k2))

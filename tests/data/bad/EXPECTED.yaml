@@ -226,11 +226,15 @@
 - id: cat_peak_beyond_vertex
   argv: [catalog, check, cat_peak_beyond_vertex.csv]
   code: 3
-  contains: [cat_peak_beyond_vertex.csv, 'BM2: M_max_Nm 50 N m lies beyond the vertex', Eq. 6-8]
+  contains: [cat_peak_beyond_vertex.csv, 'line 3 (BM2): M_max_Nm 50 N m lies beyond the vertex', Eq. 6-8]
 - id: cat_stall_below_rated
   argv: [catalog, check, cat_stall_below_rated.csv]
   code: 3
-  contains: [cat_stall_below_rated.csv, 'BM1: stall current I_0', below the rated I_n]
+  contains: [cat_stall_below_rated.csv, line 2 (BM1), M_0_Nm = 0.9 is below M_n_Nm = 1, outside the continuous-service limit]
+- id: catalog_rated_outside_limit
+  argv: [catalog, check, catalog_rated_outside_limit.csv]
+  code: 3
+  contains: [catalog_rated_outside_limit.csv, line 3 (BM2), M_n_Nm = 2 N m, "outside the motor's own continuous-service limit", M_lim(omega_n) = 0 N m]
 - id: cat_good_motors
   argv: [catalog, check, cat_good_motors.csv]
   code: 0
@@ -628,4 +632,4 @@
 - id: cat_misspelled_mass
   argv: [catalog, check, cat_misspelled_mass.csv]
   code: 3
-  contains: [cat_misspelled_mass.csv, "column 'mas_kg' is not a known quantity", "did you mean 'mass_kg'?"]
+  contains: [cat_misspelled_mass.csv, "line 1, column 'mas_kg' is not a known quantity", "did you mean 'mass_kg'?"]
