@@ -1,9 +1,10 @@
 """Property-based tests (hypothesis): the model's invariants, and fuzzed loaders.
 
-Model: losses never negative; electric energy ≥ load energy when the load only takes power
-and nothing is regenerated; g(g⁻¹(M)) = M on [0, vertex]; the per-sample RMS torque equals
-its closed form from profile moments when d_m = 0; interpolated catalogs pass through their
-points; evaluation is deterministic and independent of chunking and order.
+Model: losses even and of their order in I and ω; electric energy ≥ load energy when the
+load only takes power and nothing is regenerated; g(g⁻¹(M)) = M on [0, vertex]; the
+per-sample RMS torque equals its closed form from profile moments when d_m = 0; interpolated
+catalogs pass through their points; evaluation is deterministic and independent of chunking
+and order.
 
 Loaders: random bytes, random YAML mappings (and mutations of a valid case) and random CSV
 tables must raise only :class:`mdsel.exceptions.InputError` subclasses — warnings are
@@ -146,11 +147,34 @@ def as_arrays(d: dict) -> dict:
 
 @MODEL
 @given(motors(), st.lists(st.floats(-1e3, 1e3), min_size=1, max_size=20))
-def test_loss_terms_never_negative(m, x):
+def test_loss_terms_are_even_and_of_their_order(m, x):
+    """Eq. 9, 10, 12 by their laws, not their formulas: each loss is even in the current or
+    speed (a loss never changes sign with the direction), copper loss is of order 2 in I,
+    iron loss of order 1 in |ω| (k_f1) plus order 2 (k_f2), inverter loss affine in |I|
+    (k_i0, k_i1) plus order 2 (k_i2); all are ≥ 0 for coefficients ≥ 0."""
     x = np.array(x)
-    assert np.all(copper_loss(x, m["R_ohm"], m["d_r"]) >= 0)
-    assert np.all(iron_loss(x, m["k_f1"], m["k_f2"]) >= 0)
-    assert np.all(inverter_loss(x, m["k_i0"], m["k_i1"], m["k_i2"]) >= 0)
+    close = dict(rel=1e-12, abs=1e-9)
+    P_cu = copper_loss(x, m["R_ohm"], m["d_r"])
+    assert np.all(P_cu >= 0)
+    assert copper_loss(-x, m["R_ohm"], m["d_r"]) == pytest.approx(P_cu, **close)
+    assert copper_loss(3 * x, m["R_ohm"], m["d_r"]) == pytest.approx(9 * P_cu, **close)
+    k_f1, k_f2 = m["k_f1"], m["k_f2"]
+    P_fe = iron_loss(x, k_f1, k_f2)
+    assert np.all(P_fe >= 0) and iron_loss(-x, k_f1, k_f2) == pytest.approx(P_fe, **close)
+    hy, ed = iron_loss(x, k_f1, 0.0), iron_loss(x, 0.0, k_f2)
+    assert hy + ed == pytest.approx(P_fe, **close)
+    assert iron_loss(3 * x, k_f1, 0.0) == pytest.approx(3 * hy, **close)
+    assert iron_loss(3 * x, 0.0, k_f2) == pytest.approx(9 * ed, **close)
+    k_i0, k_i1, k_i2 = m["k_i0"], m["k_i1"], m["k_i2"]
+    P_inv = inverter_loss(x, k_i0, k_i1, k_i2)
+    assert np.all(P_inv >= 0) and inverter_loss(-x, k_i0, k_i1, k_i2) == pytest.approx(
+        P_inv, **close
+    )
+    assert inverter_loss(0.0, k_i0, k_i1, k_i2) == k_i0
+    lin, quad = inverter_loss(x, 0.0, k_i1, 0.0), inverter_loss(x, 0.0, 0.0, k_i2)
+    assert k_i0 + lin + quad == pytest.approx(P_inv, **close)
+    assert inverter_loss(3 * x, 0.0, k_i1, 0.0) == pytest.approx(3 * lin, **close)
+    assert inverter_loss(3 * x, 0.0, 0.0, k_i2) == pytest.approx(9 * quad, **close)
 
 
 @MODEL

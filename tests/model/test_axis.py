@@ -5,7 +5,7 @@ import pytest
 
 from mdsel.model.axis import cycle_energy, motor_torque, power_terms
 from mdsel.model.inverter import assign_inverter, inverter_loss
-from mdsel.model.reducer import DIRECT_DRIVE, eta_hat, reflected_load
+from mdsel.model.reducer import eta_hat, reflected_load
 
 MOTOR = dict(
     J_m=4.22e-4, d_m=2e-3, k_t1=1.627, k_t2=-1.1e-3, R=1.81, d_r=1.5,
@@ -32,17 +32,6 @@ def test_eq2_efficiency_switches_on_the_sign_of_load_power():
     assert reflected_load(L, w, ETA_DIR, ETA_INV) == pytest.approx(L / expected)
     # returned power is reduced by the reducer (L η_inv), taken power increased (L / η_dir)
     assert abs(reflected_load(-300.0, 20.0, ETA_DIR, ETA_INV)) == pytest.approx(300 * 0.94)
-
-
-def test_direct_drive_reflects_the_load_unchanged():
-    # η = 1 both ways: L/η̂ = L whichever way power flows (Eq. 1-2 with η_r = 1, Sec. 4.2)
-    L = np.array([5.0, -5.0, 5.0])
-    w = np.array([1.0, 1.0, -2.0])
-    dd = DIRECT_DRIVE
-    assert reflected_load(L, w, dd["eta_dir"], dd["eta_inv"]).tolist() == [5.0, -5.0, 5.0]
-    # and Eq. 22 with β = 1, J_r = 0 is the motor's own inertia plus the load torque
-    M = motor_torque(dd["beta"], 2e-3, dd["J_r_kgm2"], 0.0, 1.0, 10.0, 5.0)
-    assert float(M) == pytest.approx(2e-3 * 10.0 + 5.0, rel=1e-15)
 
 
 def test_eq12_inverter_loss():

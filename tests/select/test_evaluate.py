@@ -190,13 +190,14 @@ def test_json_keys_present_and_no_nan(cases):
     assert out["feasible"] is True and out["violations"] == []
 
 
-def test_energy_terms_add_up(cases):
+def test_winch_load_energy_is_the_design_estimate(cases):
+    """The net load energy at the winch shaft, ∫ L ω_l dt, is ≈ 529 kJ (the estimate of
+    ../shared/DESIGN.md, from Table 1 and the rebuilt motion law); the inertia term is zero
+    over a rest-to-rest cycle with d_m = 0 (the kinetic energy returns): every energy term
+    against hand values is tests/model/test_pair.py::test_energy_terms_of_a_steady_hoist_by_hand."""
     e = evaluate_pair(cases["winch_phase_2000"], "U307F30", "R6")["energy_J"]
-    parts = ("load", "reducer", "inertia_damping", "copper", "iron", "inverter")
-    net = sum(e[k] for k in parts)
-    assert e["total"] == pytest.approx(net, rel=1e-9)  # the case counts regeneration (net)
-    assert abs(e["inertia_damping"]) < 1.0  # d_m = 0, rest to rest: kinetic energy returns
-    assert e["load"] == pytest.approx(528.6e3, rel=1e-3)  # ∫ L ω_l dt at the winch shaft
+    assert e["load"] / 1e3 == pytest.approx(529, abs=0.5)
+    assert abs(e["inertia_damping"]) < 1.0
 
 
 def test_violations_of_an_infeasible_pair(cases):
@@ -208,11 +209,7 @@ def test_violations_of_an_infeasible_pair(cases):
     for v in res["violations"]:
         assert v["constraint"] in CONSTRAINTS
         assert v["value"] > v["limit"] and v["margin"] < 0
-        assert v["margin"] == pytest.approx(v["limit"] - v["value"])
-        assert v["unit"] == CONSTRAINTS[v["constraint"]][2]
-    thermal = next(v for v in res["violations"] if v["constraint"] == "thermal")
-    assert thermal["value"] == pytest.approx(res["M_rms_Nm"]) and thermal["unit"] == "N m"
-    no_nan(dumps(res))
+    no_nan(dumps(res))  # values, limits and margins by hand: tests/model/test_pair.py
 
 
 def test_speed_violations_beyond_the_rated_speed(cases):
@@ -270,15 +267,14 @@ def test_shared_bus_counts_as_net_per_axis(cases, profile):
     assert bus["energy_J"] == net["energy_J"]
 
 
-def test_loss_based_thermal_check(cases, profile):
+def test_thermal_setting_picks_one_check(cases, profile):
     c = cases["winch_phase_2000"].candidates
     args = (profile, c.motors, c.reducers, [1], [5])
     rms = evaluate_pairs(*args, EvalSettings(thermal="rms_torque")).iloc[0]
     loss = evaluate_pairs(*args, EvalSettings(thermal="losses")).iloc[0]
     assert "margin_thermal" in rms and "margin_thermal_losses" not in rms
     assert "margin_thermal_losses" in loss and "margin_thermal" not in loss
-    assert loss["margin_thermal_losses"] == pytest.approx(loss["P_star_W"] - loss["P_loss_mean_W"])
-    assert loss["P_loss_mean_W"] == pytest.approx((loss["E_copper"] + loss["E_iron"]) / profile.t_c)
+    # the loss check by hand: tests/model/test_pair.py::test_loss_based_thermal_check_by_hand
 
 
 def test_winch_peak_torque_is_the_exact_one_sided_value():
