@@ -9,8 +9,6 @@ import pandas as pd
 import pytest
 
 from mdsel.continuous.fit import (
-    MOTOR_METHODS,
-    REDUCER_METHODS,
     OutOfDomainError,
     export_continuous,
     fit_family,
@@ -75,21 +73,91 @@ def test_interpolation_passes_through_catalog_points():
     np.testing.assert_allclose(fam(z)["M_n_Nm"], 50.7 * z, rtol=1e-12)
 
 
-def test_defaults_are_table_2():
-    fam = fit_motor_family(ELAU)
-    assert fam.methods == {
-        "M_n_Nm": "linear",
-        "omega_n_rad_s": "linear",
-        "J_m_kgm2": "pchip",
-        "k_t1": "pchip",
-        "k_t2": "pchip",
-        "k_f1": "pchip",
-        "d_r": "constant",
-    }
+# Table 2 of the paper as printed: ξ_i -> fitting method; motor columns over α, the reducer's
+# m_reducer, J_r and η_r over β (k_i, the inverter's, rides on the motor, Sec. 3.1). We read
+# "cspline" as PCHIP, the shape-preserving cubic (docs and mdsel/continuous/fit.py: a C²
+# spline overshoots between catalog points, e.g. k_t2 > 0).
+TABLE_2_MOTOR = {
+    "M_n_Nm": "linear", "J_m_kgm2": "cspline", "k_t1": "cspline", "k_f1": "cspline",
+    "I_max_A": "cspline", "mass_kg": "linear", "R_ohm": "cspline", "M_max_Nm": "cspline",
+    "k_t2": "cspline", "k_f2": "cspline", "omega_max_rad_s": "linear",
+    "omega_n_rad_s": "linear", "k_i0": "linear", "k_i1": "linear", "k_i2": "linear",
+}  # fmt: skip
+TABLE_2_REDUCER = {"mass_kg": "linear", "J_r_kgm2": "linear", "eta_r": "linear"}
+
+
+def chord_midpoint(x, y, k):
+    """Linear interpolation halfway between catalog points k and k+1."""
+    return (y[k] + y[k + 1]) / 2
+
+
+def pchip_midpoint(x, y, k):
+    """PCHIP halfway between interior points k and k+1, by hand: the cubic Hermite gives
+    (y_k + y_k+1)/2 + h (d_k − d_k+1)/8, with Fritsch-Butland slopes d_j = 0 where the
+    secants δ change sign, else (w1 + w2)/(w1/δ_j−1 + w2/δ_j), w1 = 2h_j + h_j−1,
+    w2 = h_j + 2h_j−1."""
+
+    def slope(j):
+        h0, h1 = x[j] - x[j - 1], x[j + 1] - x[j]
+        d0, d1 = (y[j] - y[j - 1]) / h0, (y[j + 1] - y[j]) / h1
+        if d0 * d1 <= 0:
+            return 0.0
+        w1, w2 = 2 * h1 + h0, h1 + 2 * h0
+        return (w1 + w2) / (w1 / d0 + w2 / d1)
+
+    return (y[k] + y[k + 1]) / 2 + (x[k + 1] - x[k]) * (slope(k) - slope(k + 1)) / 8
+
+
+def _table_2_motors():
+    """Table 6 (ELAU) plus the Table 2 columns it lacks, made up as smooth laws of M_n that
+    are not linear (so that a chord and a cubic differ between points)."""
+    df = ELAU.copy()
+    M = df["M_n_Nm"].to_numpy()
+    df["R_ohm"] = 30.0 * M**-1.2
+    df["M_max_Nm"] = 3.2 * M**1.05
+    df["I_max_A"] = 6.0 * M**0.7
+    df["k_f2"] = 1e-6 * M**1.5
+    df["mass_kg"] = 1.1 * M**0.8
+    df["omega_max_rad_s"] = 900.0 * M**-0.3
+    df["k_i0"], df["k_i1"], df["k_i2"] = 5 * M**0.5, 0.5 * M**0.6, 0.05 * M**0.4
+    return df
+
+
+def test_defaults_follow_table_2_between_catalog_points():
+    """Halfway between every two interior catalog points, each column Table 2 fits linearly
+    lies on the chord and each cspline one on the PCHIP cubic worked by hand; for every
+    column some of these midpoints tell the two apart (by more than 1e-4)."""
+    df = _table_2_motors()
+    fam = fit_motor_family(df)
+    x = df["M_n_Nm"].to_numpy() / df["M_n_Nm"].max()  # α, Eq. 21
+    ks = range(1, len(x) - 2)  # both ends of the interval interior points
+    got = fam((x[1:-2] + x[2:-1]) / 2)
+    for col, method in TABLE_2_MOTOR.items():
+        y = df[col].to_numpy()
+        chord = np.array([chord_midpoint(x, y, k) for k in ks])
+        cubic = np.array([pchip_midpoint(x, y, k) for k in ks])
+        if col != "M_n_Nm":  # M_n is α·M_ref: linear by definition
+            assert np.max(np.abs(cubic / chord - 1)) > 1e-4, col
+        expected = chord if method == "linear" else cubic
+        np.testing.assert_allclose(got[col], expected, rtol=1e-12, err_msg=f"{col} {method}")
     assert "index" not in fam.columns  # label column, not fitted
-    assert MOTOR_METHODS["R_ohm"] == "pchip" and MOTOR_METHODS["mass_kg"] == "linear"
-    assert MOTOR_METHODS["k_i1"] == "linear" and REDUCER_METHODS["J_r_kgm2"] == "linear"
-    assert fit_motor_family(ELAU, methods={"J_m_kgm2": "cspline"}).methods["J_m_kgm2"] == "pchip"
+    # "cspline" named in a case is the same fit
+    alias = fit_motor_family(df, methods={"J_m_kgm2": "cspline"})
+    assert alias(0.3)["J_m_kgm2"] == fam(0.3)["J_m_kgm2"]
+
+    red = GP40.assign(
+        mass_kg=0.4 + 0.3 * GP40["beta"] ** 0.5, eta_r=0.99 - 0.02 * GP40["beta"] ** 0.5
+    )
+    fam = fit_reducer_family(red)
+    b = red["beta"].to_numpy()
+    ks = range(1, len(b) - 2)
+    got = fam((b[1:-2] + b[2:-1]) / 2)
+    for col in TABLE_2_REDUCER:
+        y = red[col].to_numpy()
+        chord = np.array([chord_midpoint(b, y, k) for k in ks])
+        cubic = np.array([pchip_midpoint(b, y, k) for k in ks])
+        assert np.max(np.abs(cubic / chord - 1)) > 1e-4, col
+        np.testing.assert_allclose(got[col], chord, rtol=1e-12, err_msg=col)
 
 
 def test_pchip_keeps_the_sign_between_points():
