@@ -36,7 +36,8 @@ VALUE_WORDS = {
     "M_idle_Nm": "idle torque T012",
     "omega_idle_rad_s": "idle-torque speed",
 }
-DOCS = "docs/datasheet_families.md"
+# the laws and their leave-one-out table (tools/law_validation.py writes it)
+DOCS = "docs/validation.md"
 _ERROR = re.compile(r"(LOO|leave-one-out|±)\s*[^;,)]*", re.IGNORECASE)
 
 # what would make a binding check pass, in words (most useful first)
@@ -82,9 +83,9 @@ def estimated_sentences(estimated: list[str]) -> list[str]:
         parts = [f"the {' and '.join(whats)}, estimated by {rule}" for rule, whats in rules.items()]
         out.append(f"For {name} the catalog does not give {'; '.join(parts)}.")
     if errors:
-        out.append(f"Expected errors: {'; '.join(errors)} (rules: {DOCS}).")
+        out.append(f"Expected errors: {'; '.join(errors)} (laws and their leave-one-out errors: {DOCS}).")
     elif out:
-        out.append(f"The catalog states no expected error for these values (rules: {DOCS}).")
+        out.append(f"The catalog states no expected error for these values (laws and their leave-one-out errors: {DOCS}).")
     return out
 
 

@@ -16,7 +16,7 @@ def test_estimated_values_in_words():
     assert "peak torque M_max" in s[0] and "usable peak" not in s[0]  # no doubled peak
     assert "For R6" in s[1] and "mass" in s[1]
     assert s[-1].startswith("Expected errors: iron-loss coefficient k_f1 of M9 LOO error 12 %")
-    assert "docs/datasheet_families.md" in s[-1]
+    assert s[-1].endswith("(laws and their leave-one-out errors: docs/validation.md).")
     assert "elau_selfcooled(" in s[0]  # the rule is named
 
 
