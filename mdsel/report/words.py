@@ -38,6 +38,7 @@ VALUE_WORDS = {
 }
 # the laws and their leave-one-out table (tools/law_validation.py writes it)
 DOCS = "docs/validation.md"
+WHERE = f"laws and their leave-one-out errors: {DOCS}"
 _ERROR = re.compile(r"(LOO|leave-one-out|±)\s*[^;,)]*", re.IGNORECASE)
 
 # what would make a binding check pass, in words (most useful first)
@@ -83,9 +84,9 @@ def estimated_sentences(estimated: list[str]) -> list[str]:
         parts = [f"the {' and '.join(whats)}, estimated by {rule}" for rule, whats in rules.items()]
         out.append(f"For {name} the catalog does not give {'; '.join(parts)}.")
     if errors:
-        out.append(f"Expected errors: {'; '.join(errors)} (laws and their leave-one-out errors: {DOCS}).")
+        out.append(f"Expected errors: {'; '.join(errors)} ({WHERE}).")
     elif out:
-        out.append(f"The catalog states no expected error for these values (laws and their leave-one-out errors: {DOCS}).")
+        out.append(f"The catalog states no expected error for these values ({WHERE}).")
     return out
 
 
