@@ -63,9 +63,9 @@ import numpy as np
 
 from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys, closest
-from mdsel.load.builders import register
 from mdsel.load.motion import LAWS
 from mdsel.load.profile import Profile
+from mdsel.load.specs import register
 from mdsel.model.reducer import eta_hat
 
 TWO_PI = 2.0 * np.pi

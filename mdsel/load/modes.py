@@ -38,8 +38,8 @@ import numpy as np
 
 from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys
-from mdsel.load.builders import _number, profile_from_spec, register
 from mdsel.load.profile import Profile
+from mdsel.load.specs import _number, build, register
 
 MODE_KEYS = ("name", "share", "load")
 GAP = 1e-9
@@ -99,7 +99,7 @@ def build_modes(spec: Mapping, *, base_dir: Path, where: str, name: str) -> Prof
         load = m["load"]
         if isinstance(load, Mapping) and load.get("type") == "modes":
             raise CaseError("a mode's load cannot itself be of type modes", f"{w}.load")
-        profiles.append(profile_from_spec(load, base_dir=base_dir, where=f"{w}.load", name=mode))
+        profiles.append(build(load, base_dir=base_dir, where=f"{w}.load", name=mode))
     total = math.fsum(shares)
     if abs(total - 1.0) > 1e-6:
         raise CaseError(f"the shares must add up to 1, they add up to {total:.6g}", where)

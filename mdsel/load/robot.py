@@ -53,9 +53,9 @@ import numpy as np
 from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys
 from mdsel.load import motion as mo
-from mdsel.load.builders import _number, _segment, register
 from mdsel.load.friction import motion_sign
 from mdsel.load.profile import Profile
+from mdsel.load.specs import _number, _segment, register
 
 SPEC_KEYS = (
     "type",

@@ -7,6 +7,7 @@ import pytest
 
 from mdsel.exceptions import CaseError, ProfileError
 from mdsel.load import builders as bu
+from mdsel.load import specs
 from mdsel.load.profile import Profile
 from mdsel.load.winch import winch_profile
 
@@ -174,8 +175,8 @@ def test_csv_spec(tmp_path):
         build({"type": "csv"}, base_dir=tmp_path)
 
 
-def test_register_and_plugins(monkeypatch, tmp_path):
-    monkeypatch.setattr(bu, "BUILDERS", dict(bu.BUILDERS))
+def test_register(monkeypatch):
+    monkeypatch.setattr(specs, "BUILDERS", dict(specs.BUILDERS))
 
     @bu.register("constant")
     def constant(spec, *, base_dir, where, name):
@@ -185,16 +186,25 @@ def test_register_and_plugins(monkeypatch, tmp_path):
     assert bu.register("constant")(constant) is constant  # the same function again is fine
     with pytest.raises(ValueError, match="already registered"):
         bu.register("winch")(constant)
-    # absent plugin modules are skipped, a plugin with a broken import is not
-    (tmp_path / "mdsel_broken_plugin.py").write_text("import mdsel_no_such_dependency\n")
-    monkeypatch.syspath_prepend(str(tmp_path))
-    monkeypatch.setattr(bu, "_plugins_loaded", False)
-    monkeypatch.setattr(bu, "PLUGINS", ("mdsel.load._no_such_plugin",))
-    bu.load_plugins()
-    monkeypatch.setattr(bu, "_plugins_loaded", False)
-    monkeypatch.setattr(bu, "PLUGINS", ("mdsel.load._no_such_plugin", "mdsel_broken_plugin"))
-    with pytest.raises(ModuleNotFoundError, match="mdsel_no_such_dependency"):
-        bu.load_plugins()
+
+
+def test_every_builder_module_registers_on_import_of_builders():
+    """Plain imports, no plug-in loader: importing builders registers the types of the
+    modules it imports (one type each at least), and none of them imports builders."""
+    import ast
+    import inspect
+
+    types = {f.__module__.rsplit(".", 1)[-1] for f in bu.BUILDERS.values()}
+    for module in bu.PLUGIN_MODULES:
+        name = module.__name__.rsplit(".", 1)[-1]
+        if name == "mechanisms":  # a package: its submodules register
+            assert {"linear", "rotary"} <= types
+        else:
+            assert name in types
+        tree = ast.parse(inspect.getsource(module))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom):
+                assert node.module != "mdsel.load.builders", module.__name__
 
 
 def test_chain_J_must_say_where_it_sits():

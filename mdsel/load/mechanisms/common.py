@@ -32,10 +32,10 @@ from mdsel.exceptions import CaseError, ProfileError
 from mdsel.load import chain as ch
 from mdsel.load import guards
 from mdsel.load import motion as mo
-from mdsel.load.builders import _number, _segment
 from mdsel.load.csvprofile import _rows, _text, _value
 from mdsel.load.friction import friction, motion_sign
 from mdsel.load.profile import Profile
+from mdsel.load.specs import _number, _segment
 
 MOTION_KEYS = ("segments", "profile_csv", "dt_s", "index")
 LINEAR_FORCE, ROTARY_FORCE = "F_process_N", "M_process_Nm"

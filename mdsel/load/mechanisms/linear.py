@@ -31,7 +31,6 @@ from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys
 from mdsel.load import chain as ch
 from mdsel.load import guards
-from mdsel.load.builders import _efficiencies, _number, register
 from mdsel.load.mechanisms.common import (
     MOTION_KEYS,
     chain_profile,
@@ -43,6 +42,7 @@ from mdsel.load.mechanisms.common import (
     rotating_inertia,
 )
 from mdsel.load.profile import Profile
+from mdsel.load.specs import _efficiencies, _number, register
 
 GUIDE_KEYS = (
     "angle_deg",

@@ -23,7 +23,6 @@ from pathlib import Path
 from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys
 from mdsel.load import chain as ch
-from mdsel.load.builders import _efficiencies, register
 from mdsel.load.mechanisms.common import (
     MOTION_KEYS,
     chain_profile,
@@ -35,6 +34,7 @@ from mdsel.load.mechanisms.common import (
     rotating_inertia,
 )
 from mdsel.load.profile import Profile
+from mdsel.load.specs import _efficiencies, register
 
 TABLE_KEYS = (
     "J_table_kgm2",
