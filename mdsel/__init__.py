@@ -1,12 +1,17 @@
 """mdsel: optimal selection of the motor-reducer unit of servo axes.
 
-The public API, importable from here (loaded on first use, so that ``import mdsel`` and the
-CLI stay quick)::
+The public API, importable from here::
 
     import mdsel
     case = mdsel.load_case("cases/ima.yaml")
     res = mdsel.solve_machine(case.machine_problem())   # -> mdsel.MachineResult
     res.common_unit.commercial.motor, res.to_dict(), res.to_frame()
+
+Why ``importlib`` here: the names are re-exported lazily, each module imported on first
+access (module ``__getattr__``), because importing them all would load numpy, pandas,
+scipy and cvxpy on ``import mdsel`` and on every CLI start, even ``mdsel --help`` (issue
+14). It is no plug-in mechanism: ``_EXPORTS`` names fixed modules. This package sits at
+the top layer (``docs/architecture.md``): no module of mdsel imports it.
 """
 
 from __future__ import annotations
