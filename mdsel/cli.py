@@ -1,4 +1,5 @@
-"""Command line: a thin layer over the public API.
+"""Command line: builds the parser, dispatches to :mod:`mdsel.commands` and maps
+exceptions to exit codes.
 
 Errors from :mod:`mdsel.exceptions` become one line on stderr and the error's exit code
 (``docs/errors.md``); no traceback unless ``MDSEL_DEBUG=1``.
@@ -13,6 +14,7 @@ import os
 import sys
 from pathlib import Path
 
+from mdsel.commands import Outcome
 from mdsel.exceptions import MdselError
 from mdsel.outdir import Terminated
 from mdsel.threads import pin_blas_threads
@@ -21,68 +23,47 @@ INTERNAL_ERROR = 70
 TERMINATED = 143  # 128 + SIGTERM, as a shell reports a process killed by it
 
 
-def _out(text: str) -> None:
-    sys.stdout.write(text if text.endswith("\n") else text + "\n")
+# Each command is imported when it runs, so ``mdsel --help`` stays fast.
+def _evaluate(args) -> Outcome:
+    from mdsel.commands import evaluate
+
+    return evaluate.run(args)
 
 
-def cmd_evaluate(args) -> int:
-    from mdsel.case import load_case
-    from mdsel.report.jsonout import dumps
-    from mdsel.report.text import pair_summary
-    from mdsel.select.pair import evaluate_pair
+def _axis(args) -> Outcome:
+    from mdsel.commands import axis
 
-    case = load_case(args.case)
-    try:
-        res = evaluate_pair(case.axis_problem(args.axis), args.motor, args.reducer)
-    except MdselError as exc:
-        if getattr(exc, "where", True) is None:  # name the case the motor/reducer is not in
-            raise type(exc)(str(exc), str(args.case)) from None
-        raise
-    _out(dumps(res) if args.json else pair_summary(res))
-    return 0
+    return axis.run(args)
 
 
-def cmd_catalog_show(args) -> int:
-    from mdsel.report.catalog import catalog_json, catalog_table
-    from mdsel.report.jsonout import dumps
+def _machine(args) -> Outcome:
+    from mdsel.commands import machine
 
-    _out(dumps(catalog_json(args.file)) if args.json else catalog_table(args.file))
-    return 0
+    return machine.run(args)
 
 
-def cmd_catalog_list(args) -> int:
-    from mdsel.catalog.shipped import format_shipped, shipped_catalogs
+def _catalog_show(args) -> Outcome:
+    from mdsel.commands import catalog
 
-    _out(format_shipped(shipped_catalogs()))
-    return 0
-
-
-def cmd_catalog_check(args) -> int:
-    from mdsel.report.catalog import check_catalog
-
-    _out(check_catalog(args.file))
-    return 0
+    return catalog.show(args)
 
 
-def cmd_import_mgdb(args) -> int:
-    from mdsel.catalog.mgdb import cli_import_mgdb
+def _catalog_list(args) -> Outcome:
+    from mdsel.commands import catalog
 
-    _out(cli_import_mgdb(args.dir, args.out))
-    return 0
-
-
-def cmd_axis(args) -> int:
-    from mdsel.report.axis import run_axis
-
-    _out(run_axis(args))
-    return 0
+    return catalog.list_shipped(args)
 
 
-def cmd_machine(args) -> int:
-    from mdsel.report.machine import run_machine
+def _catalog_check(args) -> Outcome:
+    from mdsel.commands import catalog
 
-    _out(run_machine(args))
-    return 0
+    return catalog.check(args)
+
+
+def _import_mgdb(args) -> Outcome:
+    from mdsel.commands import import_mgdb
+
+    return import_mgdb.run(args)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -99,7 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--reducer", required=True, help="reducer name, label (R6) or 'direct'")
     e.add_argument("--axis", help="axis name (needed when the case has several)")
     e.add_argument("--json", action="store_true", help="print one JSON object")
-    e.set_defaults(func=cmd_evaluate)
+    e.set_defaults(func=_evaluate)
 
     objectives = ["energy", "mass", "rms_torque", "rated_torque"]
     a = sub.add_parser("axis", help="stage 1 + 2 on a single-axis case")
@@ -116,7 +97,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     a.add_argument("--json", action="store_true")
     a.add_argument("--top", type=int, default=10, help="shortlist length")
-    a.set_defaults(func=cmd_axis)
+    a.set_defaults(func=_axis)
 
     m = sub.add_parser("machine", help="multi-axis machine: common unit, fewest distinct units")
     m.add_argument("case", type=Path)
@@ -148,23 +129,23 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--seed", type=int, default=0, help="seed of the uncertainty draws")
     m.add_argument("--scheduler", help="address of a running Dask scheduler (default: local)")
     m.add_argument("--workers", type=int, help="workers of the local Dask cluster")
-    m.set_defaults(func=cmd_machine)
+    m.set_defaults(func=_machine)
 
     c = sub.add_parser("catalog", help="inspect, check and import catalogs")
     csub = c.add_subparsers(dest="catalog_command", required=True)
     s = csub.add_parser("show", help="print a family with derived coefficients")
     s.add_argument("file", type=Path)
     s.add_argument("--json", action="store_true", help="every component, every parameter, SI")
-    s.set_defaults(func=cmd_catalog_show)
+    s.set_defaults(func=_catalog_show)
     li = csub.add_parser("list", help="the catalogs shipped with mdsel: name, kind, rows, source")
-    li.set_defaults(func=cmd_catalog_list)
+    li.set_defaults(func=_catalog_list)
     k = csub.add_parser("check", help="validate a catalog; non-zero exit on problems")
     k.add_argument("file", type=Path)
-    k.set_defaults(func=cmd_catalog_check)
+    k.set_defaults(func=_catalog_check)
     g = csub.add_parser("import-mgdb", help="convert MGDB CSVs into mdsel catalogs")
     g.add_argument("dir", type=Path)
     g.add_argument("--out", type=Path, required=True)
-    g.set_defaults(func=cmd_import_mgdb)
+    g.set_defaults(func=_import_mgdb)
     return p
 
 
@@ -198,10 +179,13 @@ def main(argv: list[str] | None = None) -> int:
     pin_blas_threads()
     try:
         with _quiet_native_stdout() as buf:
-            code = int(args.func(args) or 0)
-        sys.stdout.write(buf.getvalue())
+            outcome = args.func(args)
+        text = buf.getvalue() + outcome.text
+        sys.stdout.write(text if text.endswith("\n") else text + "\n")
         sys.stdout.flush()
-        return code
+        if outcome.why is not None:  # e.g. nothing feasible (6): the report is printed too
+            sys.stderr.write(f"mdsel: error: {' '.join(outcome.why.split())}\n")
+        return outcome.code
     except MdselError as exc:
         if os.environ.get("MDSEL_DEBUG"):
             raise

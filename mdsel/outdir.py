@@ -12,10 +12,15 @@
   :class:`Terminated`); both are held back during the two renames, so a signal never
   leaves the folder missing. Concurrent runs on the same folder take turns on a lock of
   the parent folder (``flock``): each leaves a complete bundle, the last one wins.
-* :func:`check_plot` / :func:`write_png`: ``--plot FILE`` must end in ``.png``, sit in an
-  existing writable folder and not be a folder; an existing file is replaced only if
-  mdsel wrote it (its PNG carries :data:`PNG_MARK`); the write is a temporary sibling and
-  a rename.
+* :func:`check_plot` / :func:`write_png` and :func:`check_html` / :func:`write_html`:
+  ``--plot FILE`` must end in ``.png``, ``--html FILE`` in ``.html`` (or ``.htm``); the
+  file must sit in an existing writable folder and not be a folder; an existing file is
+  replaced only if mdsel wrote it (its PNG carries :data:`PNG_MARK`, its page
+  :data:`HTML_MARK`); the write is a temporary sibling and a rename, with SIGINT and
+  SIGTERM cleaned up as for folders.
+
+This module is the only writer of mdsel's outputs (``machine --out``, ``axis --plot`` and
+``--html``, ``catalog import-mgdb --out``).
 """
 
 from __future__ import annotations
@@ -37,6 +42,8 @@ MANIFEST = "mdsel-manifest.json"
 """The file that marks a folder as written by mdsel; it lists the folder's files."""
 PNG_MARK = b"written by mdsel"
 """Text of the PNG ``tEXt`` chunk that marks an image as written by mdsel."""
+HTML_MARK = "<meta name='generator' content='mdsel'>"
+"""The tag in the head of every HTML report that marks it as written by mdsel."""
 
 _SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
@@ -188,28 +195,70 @@ def _umask() -> int:
     return mask
 
 
-def check_plot(path) -> Path:
-    """Refuse a ``--plot`` path mdsel cannot or may not write (module docstring)."""
+def _check_file(path, suffixes: tuple[str, ...], what: str, example: str, ours) -> Path:
+    """Refuse an output file mdsel cannot or may not write: the wrong extension, a folder,
+    a missing or read-only folder, or an existing file ``ours(head)`` does not recognise
+    as mdsel's (``head``: its first 4 kB)."""
     path = Path(path)
-    if path.suffix.lower() != ".png":
+    if path.suffix.lower() not in suffixes:
         raise OutputError(
-            f"the map is a PNG image; give a name ending in .png, not {path.suffix or 'none'!r}",
+            f"{what}; give a name ending in {suffixes[0]}, not {path.suffix or 'none'!r}",
             str(path),
         )
     _usable_parent(path)
     try:
         if path.is_dir():
-            raise OutputError("is a folder; give a file name such as map.png", str(path))
+            raise OutputError(f"is a folder; give a file name such as {example}", str(path))
         if path.exists():
             with open(path, "rb") as f:
                 head = f.read(4096)
-            if PNG_MARK not in head:
+            if not ours(head):
                 raise OutputError(
                     "exists and was not written by mdsel; choose another name", str(path)
                 )
     except OSError as exc:
         raise OutputError(f"cannot be used ({exc.strerror})", str(path)) from None
     return path
+
+
+def _write_file(path: Path, data: bytes) -> Path:
+    """``data`` to ``path`` through a temporary sibling and a rename: an error or a signal
+    (SIGINT, SIGTERM) leaves the old file as it was and no temporary file behind."""
+    with _terminate_raises():
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        try:
+            with os.fdopen(fd, "wb") as f:
+                f.write(data)
+            os.chmod(tmp, 0o666 & ~_umask())  # as a plain open() would create it
+            with _signals_held():
+                os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+    return path
+
+
+def check_plot(path) -> Path:
+    """Refuse a ``--plot`` path mdsel cannot or may not write (module docstring)."""
+    return _check_file(
+        path, (".png",), "the map is a PNG image", "map.png", lambda head: PNG_MARK in head
+    )
+
+
+def check_html(path) -> Path:
+    """Refuse an ``--html`` path mdsel cannot or may not write (module docstring)."""
+    return _check_file(
+        path, (".html", ".htm"), "the report is an HTML page", "report.html",
+        lambda head: HTML_MARK.encode() in head,
+    )  # fmt: skip
+
+
+def write_html(path, text: str) -> Path:
+    """Write the HTML page ``text`` (it carries :data:`HTML_MARK`) to ``path`` (checked by
+    :func:`check_html`) atomically."""
+    if HTML_MARK not in text[:4096]:
+        raise ValueError("an HTML report carries HTML_MARK in its head")
+    return _write_file(check_html(path), text.encode("utf-8"))
 
 
 def mark_png(data: bytes) -> bytes:
@@ -224,28 +273,19 @@ def mark_png(data: bytes) -> bytes:
 
 def write_png(path, data: bytes) -> Path:
     """Write PNG ``data`` to ``path`` (checked by :func:`check_plot`) atomically, marked."""
-    path = check_plot(path)
-    with _terminate_raises():
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        try:
-            with os.fdopen(fd, "wb") as f:
-                f.write(mark_png(data))
-            os.chmod(tmp, 0o666 & ~_umask())
-            with _signals_held():
-                os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-    return path
+    return _write_file(check_plot(path), mark_png(data))
 
 
 __all__ = [
+    "HTML_MARK",
     "MANIFEST",
     "PNG_MARK",
     "Terminated",
     "check_folder",
+    "check_html",
     "check_plot",
     "mark_png",
     "write_folder",
+    "write_html",
     "write_png",
 ]

@@ -27,6 +27,7 @@ from hypothesis import strategies as st
 from mdsel.case import load_case
 from mdsel.catalog.completion import RULES
 from mdsel.catalog.io import load_catalog
+from mdsel.commands.catalog import COMPLETE
 from mdsel.continuous.fit import fit_family
 from mdsel.exceptions import InputError
 from mdsel.load import builders
@@ -41,7 +42,6 @@ from mdsel.model.motor import (
     torque_vertex,
 )
 from mdsel.model.reducer import reflected_load
-from mdsel.report.catalog import COMPLETE
 from mdsel.select.evaluate import EvalSettings, score
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -16,6 +16,7 @@ sys.path.insert(0, str(ROOT))
 from mdsel.case import load_case  # noqa: E402
 from mdsel.cli import main  # noqa: E402
 from mdsel.report.figures import pair_figures  # noqa: E402
+from mdsel.select.curves import pair_curves  # noqa: E402
 
 AXIS_MAPS = ["winch_phase_2000", "winch_phase_3000", "winch_elau_forced"]
 PAIRS = [  # (case, motor, reducer, axis, file stem)
@@ -60,7 +61,8 @@ def main_() -> None:
             run("axis", ROOT / "cases" / f"{stem}.yaml", "--plot", tmp / f"{stem}.png")
             shutil.copy(tmp / f"{stem}.png", FIG / f"{stem}.png")
         for case, motor, reducer, axis, stem in PAIRS:
-            figs = pair_figures(load_case(ROOT / "cases" / f"{case}.yaml"), motor, reducer, axis)
+            case_ = load_case(ROOT / "cases" / f"{case}.yaml")
+            figs = pair_figures(pair_curves(case_.axis_problem(axis), motor, reducer))
             for fid, _, png in figs:
                 kind = "torque_speed" if fid.startswith("torque-speed") else "cycle"
                 (FIG / f"{kind}_{stem}.png").write_bytes(png)

@@ -803,13 +803,6 @@ def compatibility_for(src_dir: str | Path, vendors: Iterable[str] | None = None,
     return compatibility_rows(import_mgdb(src_dir, vendors, **options))
 
 
-def cli_import_mgdb(src_dir: str | Path, out_dir: str | Path, vendors=None, **options) -> str:
-    """``mdsel catalog import-mgdb SRC --out DIR``: import, write, and return the summary."""
-    imp = import_mgdb(src_dir, vendors, **options)
-    files = write_mdsel(imp, out_dir)
-    return f"{imp.report.summary()}\nwrote {len(files)} files to {Path(out_dir)}"
-
-
 __all__ = [
     "DT_EFF_K",
     "ENV_VAR",
@@ -818,7 +811,6 @@ __all__ = [
     "ImportReport",
     "MgdbImport",
     "Skipped",
-    "cli_import_mgdb",
     "compatibility_for",
     "compatibility_rows",
     "datasheet",

@@ -1,4 +1,5 @@
-"""``mdsel catalog show/check``: a family with its derived coefficients and provenance."""
+"""Text and JSON of a completed catalog (``mdsel catalog show/check``): a family with its
+derived coefficients and provenance. Formats the catalog it is given."""
 
 from __future__ import annotations
 
@@ -6,8 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mdsel.catalog.completion import complete_inverters, complete_motors, complete_reducers
-from mdsel.catalog.io import load_catalog
+from mdsel.catalog.io import Catalog
 from mdsel.report.text import table
 
 SHOW = {
@@ -31,16 +31,10 @@ SHOW = {
     "reducer": ["beta", "J_r_kgm2", "eta_dir", "eta_inv", "mass_kg"],
     "inverter": ["I_max_A", "I_n_A", "k_i0", "k_i1", "k_i2"],
 }
-COMPLETE = {"motor": complete_motors, "reducer": complete_reducers, "inverter": complete_inverters}
 
 
-def completed(path: Path):
-    cat = load_catalog(path)
-    return COMPLETE[cat.kind](cat)
-
-
-def catalog_table(path: Path) -> str:
-    cat = completed(path)
+def catalog_table(cat: Catalog) -> str:
+    """A completed catalog as a table: SI values, estimated ones starred, their rules."""
     cols = [c for c in SHOW[cat.kind] if c in cat.data] + [
         c for c in cat.data if c not in SHOW[cat.kind]
     ]
@@ -63,8 +57,8 @@ def catalog_table(path: Path) -> str:
     return head + table(shown) + (foot if n_est else "\n(no estimated values)")
 
 
-def catalog_json(path: Path) -> dict:
-    cat = completed(path)
+def catalog_json(cat: Catalog) -> dict:
+    """A completed catalog as plain Python: every parameter with its provenance."""
     comps = []
     for name in cat.names:
         params = {}
@@ -77,12 +71,12 @@ def catalog_json(path: Path) -> dict:
     return {"family": cat.family, "kind": cat.kind, "meta": meta, "components": comps}
 
 
-def check_catalog(path: Path) -> str:
-    cat = completed(path)
+def check_line(path: Path, cat: Catalog) -> str:
+    """The line of ``catalog check`` for the completed catalog ``cat`` read from ``path``."""
     n_est = int(
         cat.prov.astype(str).apply(lambda s: s.str.startswith("estimated:")).to_numpy().sum()
     )
     return f"{path}: OK — {len(cat)} {cat.kind}s, {n_est} estimated values"
 
 
-__all__ = ["catalog_json", "catalog_table", "check_catalog"]
+__all__ = ["catalog_json", "catalog_table", "check_line"]

@@ -43,24 +43,24 @@ def torque_speed_chart(curves, path=None, title: str | None = None):
     if np.nanmax(curves.M_inverter_Nm) < 1.5 * np.nanmax(curves.M_motor_Nm):
         tops.append(np.nanmax(curves.M_inverter_Nm))
         ax.plot(w, curves.M_inverter_Nm, color="darkorange", ls="--", lw=1.5,
-                label=f"inverter cap ({s['inverter']}: peak current)")  # fmt: skip
+                label=f"inverter cap ({s.inverter}: peak current)")  # fmt: skip
     rated = w <= curves.omega_n_rad_s
     ax.plot(w[rated], curves.M_lim_Nm[rated], color="navy", lw=2,
             label="M_lim(ω): continuous service (Eq. 20)")  # fmt: skip
     ax.plot(w[~rated], curves.M_lim_Nm[~rated], color="navy", lw=1, ls=":",
             label="M_lim beyond rated speed (not allowed for the RMS point)")  # fmt: skip
     ax.fill_between(w[rated], 0, curves.M_lim_Nm[rated], color="navy", alpha=0.07, lw=0)
-    w_rms, M_rms = s["omega_m_rms_rad_s"], s["M_rms_Nm"]
+    w_rms, M_rms = s.omega_m_rms_rad_s, s.M_rms_Nm
     ax.plot([w_rms], [M_rms], "o", ms=9, mfc="navy", mec="w", zorder=5,
-            label=f"RMS point: M_RMS = {fmt(M_rms)} N m, {_margin_pct(M_rms, s['M_lim_Nm'])} "
+            label=f"RMS point: M_RMS = {fmt(M_rms)} N m, {_margin_pct(M_rms, s.M_lim_Nm)} "
             "to M_lim")  # fmt: skip
     w_pk, M_pk = curves.peak_point
     ax.plot([abs(w_pk)], [abs(M_pk)], "^", ms=10, mfc="firebrick", mec="w", zorder=5,
             label=f"peak point: |M|max = {fmt(abs(M_pk))} N m, "
-            f"{_margin_pct(abs(M_pk), s['M_max_capped_Nm'])} to M_max")  # fmt: skip
-    if np.isfinite(s["omega_m_max_rad_s"]):
-        ax.axvline(s["omega_m_max_rad_s"], color="k", lw=0.8, ls="-.")
-        ax.annotate("n_max", (s["omega_m_max_rad_s"], 0), xytext=(3, 3),
+            f"{_margin_pct(abs(M_pk), s.M_max_capped_Nm)} to M_max")  # fmt: skip
+    if np.isfinite(s.omega_m_max_rad_s):
+        ax.axvline(s.omega_m_max_rad_s, color="k", lw=0.8, ls="-.")
+        ax.annotate("n_max", (s.omega_m_max_rad_s, 0), xytext=(3, 3),
                     textcoords="offset points", fontsize=7)  # fmt: skip
     ax.set_xlim(0, w[-1])
     ax.set_ylim(0, 1.1 * np.nanmax([*tops, abs(M_pk), M_rms]))
@@ -73,8 +73,8 @@ def torque_speed_chart(curves, path=None, title: str | None = None):
     return _finish(fig, path)
 
 
-def _pair_title(s: dict) -> str:
-    return f"{s['case']}\naxis {s['axis']}: {s['motor']} + {s['reducer']} (β = {fmt(s['beta'])})"
+def _pair_title(s) -> str:
+    return f"{s.case}\naxis {s.axis}: {s.motor} + {s.reducer} (β = {fmt(s.beta)})"
 
 
 def cycle_chart(curves, path=None, title: str | None = None):
@@ -100,10 +100,10 @@ def cycle_chart(curves, path=None, title: str | None = None):
     P = c["P_el"] / k
     ax.plot(t, P, color="darkgreen", lw=1.2)
     ax.fill_between(t, P, 0, where=P < 0, color="crimson", alpha=0.35, lw=0,
-                    label=f"braking: {fmt_energy(s['energy_J']['braking'])} per cycle")  # fmt: skip
+                    label=f"braking: {fmt_energy(s.energy_J.braking)} per cycle")  # fmt: skip
     ax.fill_between(t, P, 0, where=P >= 0, color="darkgreen", alpha=0.12, lw=0,
-                    label=f"drawing power; E = {fmt_energy(s['energy_J']['total'])} per cycle "
-                    f"({s['regeneration']} regeneration)")  # fmt: skip
+                    label=f"drawing power; E = {fmt_energy(s.energy_J.total)} per cycle "
+                    f"({s.regeneration} regeneration)")  # fmt: skip
     ax.axhline(0, color="k", lw=0.6)
     ax.set_ylabel(f"electric power P_el [{unit}]", fontsize=8)
     ax.legend(fontsize=7, loc="best")
@@ -114,17 +114,18 @@ def cycle_chart(curves, path=None, title: str | None = None):
     return _finish(fig, path)
 
 
-def tradeoff_chart(tradeoff: list[dict], path=None, title: str = ""):
-    """Least machine energy for at most K distinct units, K = 1 … n (a step curve)."""
-    K = np.array([p["max_units"] for p in tradeoff])
-    E = np.array([np.nan if p["energy_J"] is None else p["energy_J"] for p in tradeoff], float)
+def tradeoff_chart(tradeoff, path=None, title: str = ""):
+    """Least machine energy for at most K distinct units, K = 1 … n (a step curve);
+    ``tradeoff``: :class:`~mdsel.results.TradeoffPoint` records."""
+    K = np.array([p.max_units for p in tradeoff])
+    E = np.array([np.nan if p.energy_J is None else p.energy_J for p in tradeoff], float)
     k, unit = energy_scale(np.nanmax(np.abs(E)) if np.isfinite(E).any() else 0.0)
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     ax.step(K, E / k, where="post", color="0.4", lw=1)
     ax.plot(K, E / k, "o", color="tab:blue")
     for kk, e, p in zip(K, E, tradeoff, strict=True):
         if np.isfinite(e):
-            ax.annotate(f"{fmt(e / k)}\n{p['count']} used", (kk, e / k), xytext=(0, 8),
+            ax.annotate(f"{fmt(e / k)}\n{p.count} used", (kk, e / k), xytext=(0, 8),
                         textcoords="offset points", ha="center", fontsize=7)  # fmt: skip
     ax.set_xticks(K)
     ax.set_xlabel("at most K distinct units")

@@ -74,10 +74,12 @@ def clean_frame(df: pd.DataFrame) -> pd.DataFrame:
     return out.rename(columns=csv_name)
 
 
-def spread_lists(records: list[dict], key: str, prefix: str) -> pd.DataFrame:
-    """Records whose ``key`` holds a list: one column per position (``prefix_1``, ...)."""
+def spread_lists(records, key: str, prefix: str) -> pd.DataFrame:
+    """Records (typed results or dicts) whose ``key`` holds a list: one column per position
+    (``prefix_1``, ...)."""
     rows = []
-    for r in records:
+    for rec in records:
+        r = rec.to_dict() if hasattr(rec, "to_dict") else rec
         row = {k: v for k, v in r.items() if k != key}
         for i, v in enumerate(r.get(key) or (), 1):
             row[f"{prefix}_{i}"] = v

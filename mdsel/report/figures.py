@@ -1,6 +1,6 @@
-"""The figures of the reports, built for a command: the arrays come from
-:mod:`mdsel.select.curves` (the model), the drawing from :mod:`mdsel.report.charts` and
-:mod:`mdsel.report.plots`. Each figure is (id, caption, PNG bytes)."""
+"""The figures of the reports, drawn from arrays a command computed (with
+:mod:`mdsel.select.curves`) by :mod:`mdsel.report.charts` and :mod:`mdsel.report.plots`.
+Each figure is (id, caption, PNG bytes)."""
 
 from __future__ import annotations
 
@@ -31,41 +31,39 @@ def split_pair(text: str) -> tuple[str, str]:
     return motor, reducer
 
 
-def pair_figures(case, motor: str, reducer: str, axis: str | None = None) -> list:
-    """Torque–speed chart and cycle plots of one pair on one axis."""
+def pair_figures(curves) -> list:
+    """Torque–speed chart and cycle plots of one pair on one axis, from its computed
+    ``curves`` (:class:`mdsel.select.curves.PairCurves`)."""
     from mdsel.report.charts import cycle_chart, torque_speed_chart
-    from mdsel.select.curves import pair_curves
 
-    c = pair_curves(case.axis_problem(axis), motor, reducer)
-    s = c.summary
-    tag = f"{s['axis']}-{s['motor']}-{s['reducer']}"
-    what = f"{s['motor']} + {s['reducer']} on axis {s['axis']}"
+    s = curves.summary
+    tag = f"{s.axis}-{s.motor}-{s.reducer}"
+    what = f"{s.motor} + {s.reducer} on axis {s.axis}"
     return [
         (
             f"torque-speed-{tag}",
             f"Torque–speed chart of {what}: peak torque M_max(ω) with the inverter cap, "
             "continuous curve M_lim(ω), the cycle's trajectory, RMS and peak points.",
-            png(torque_speed_chart(c)),
+            png(torque_speed_chart(curves)),
         ),
         (
             f"cycle-{tag}",
             f"Cycle of {what}: load position, speed and torque; motor torque, current and "
             "electric power, braking energy shaded.",
-            png(cycle_chart(c)),
+            png(cycle_chart(curves)),
         ),
     ]
 
 
-def map_figure(opt: dict, grid_n: int, pairs=None, best=(), title: str = ""):
-    """The (M_n, β) map of one stage-1 problem (``opt['_problem']``)."""
+def map_figure(opt, grid: dict, pairs=None, best=(), title: str = ""):
+    """The (M_n, β) map of one stage-1 optimum ``opt`` drawn from its computed ``grid``
+    (:func:`mdsel.select.curves.map_grid`)."""
     from mdsel.report.plots import objective_map
-    from mdsel.select.curves import map_grid
 
-    fig = objective_map(map_grid(opt["_problem"], grid_n), opt if opt["feasible"] else None,
-                        pairs, best, None, title=title)  # fmt: skip
-    fam = f"{opt['motor_family']} + {opt['reducer_family'] or 'direct drive'}"
+    fig = objective_map(grid, opt if opt.feasible else None, pairs, best, None, title=title)
+    fam = f"{opt.motor_family} + {opt.reducer_family or 'direct drive'}"
     return (
-        f"map-{opt['motor_family']}-{opt['reducer_family']}".replace(" ", "_"),
+        f"map-{opt.motor_family}-{opt.reducer_family}".replace(" ", "_"),
         f"Map of {fam}: the objective over rated torque and ratio, the limits, the "
         "commercial pairs and the theoretical optimum.",
         png(fig),

@@ -10,8 +10,8 @@ import io
 
 import pandas as pd
 
+from mdsel.outdir import HTML_MARK
 from mdsel.report.glossary import NOT_APPLICABLE, NOT_GIVEN
-from mdsel.report.safe_write import MARK
 from mdsel.report.text import columns_shown
 
 CSS = """
@@ -124,7 +124,7 @@ def page(title: str, subtitle: str, sections: list[tuple[str, str, str]], files=
     )
     foot = f"<p class='note'>Files beside this report: {esc(', '.join(files))}</p>" if files else ""
     return (
-        f"<!doctype html><html lang='en'><head><meta charset='utf-8'>{MARK}"
+        f"<!doctype html><html lang='en'><head><meta charset='utf-8'>{HTML_MARK}"
         "<meta name='viewport' content='width=device-width, initial-scale=1'>"
         f"<title>{esc(title)}</title><style>{CSS}</style></head><body>"
         f"<header><h1>{esc(title)}</h1><p class='meta'>{esc(subtitle)}</p>"

@@ -13,6 +13,15 @@ DIGITS = 4
 RESIDUE = 1e-9  # relative to the figure a value belongs to (its scale)
 TINY = 1e-12  # absolute floor for values with no scale given
 
+OBJECTIVE_SHOWN: dict[str, tuple[str, float, str]] = {
+    "energy": ("energy", 1e-3, "kJ"),
+    "mass": ("mass", 1.0, "kg"),
+    "rms_torque": ("RMS torque", 1.0, "N m"),
+    "rated_torque": ("rated torque", 1.0, "N m"),
+}
+"""Objective name -> (words, factor from SI, unit) as the reports show its value (the SI
+column and unit are :data:`mdsel.results.OBJECTIVES`)."""
+
 
 def is_missing(x) -> bool:
     return x is None or (isinstance(x, float | np.floating) and math.isnan(x))
@@ -79,6 +88,7 @@ def fmt_pct(x, **kw) -> str:
 
 __all__ = [
     "DIGITS",
+    "OBJECTIVE_SHOWN",
     "clean_residue",
     "energy_scale",
     "fmt",

@@ -6,9 +6,25 @@ from __future__ import annotations
 import pandas as pd
 
 from mdsel.report import html as h
+from mdsel.report.machine import (
+    AXIS_COLUMNS,
+    SHORTLIST_COLUMNS,
+    TRADEOFF_COLUMNS,
+    axis_rows,
+    common_unit_lines,
+)
 from mdsel.report.numbers import fmt, fmt_energy, fmt_unit
 from mdsel.report.text import family_label, no_component_lines, records_frame, unchecked_text
 from mdsel.report.words import estimated_sentences, infeasible_sentences
+from mdsel.results import (
+    AxisResult,
+    Failure,
+    FewestUnits,
+    MachineAxis,
+    MachineResult,
+    Optimum,
+    SharedBus,
+)
 
 OPTIMA_COLUMNS = (
     "motor_family",
@@ -21,18 +37,18 @@ OPTIMA_COLUMNS = (
 PAIR_COLUMNS = ("motor", "reducer", "M_n_Nm", "beta", "energy_J", "mass_kg", "M_rms_Nm", "gap_pct")
 
 
-def _optima_frame(optima: list[dict]) -> pd.DataFrame:
+def _optima_frame(optima) -> pd.DataFrame:
     rows = []
     for o in optima:
-        ok = "error" not in o
+        ok = isinstance(o, Optimum)
         rows.append(
             {
-                "motor_family": o["motor_family"],
+                "motor_family": o.motor_family,
                 "reducer_family": family_label(o),
-                "opt_M_n_Nm": o["M_n_Nm"] if ok else None,
-                "opt_beta": o["beta"] if ok else None,
-                "opt_energy_J": o["energy_J"] if ok and o["feasible"] else None,
-                "active": ", ".join(o["active_constraints"]) if ok else o["error"],
+                "opt_M_n_Nm": o.M_n_Nm if ok else None,
+                "opt_beta": o.beta if ok else None,
+                "opt_energy_J": o.energy_J if ok and o.feasible else None,
+                "active": ", ".join(o.active_constraints) if ok else o.error,
             }
         )
     return pd.DataFrame(rows)
@@ -42,145 +58,146 @@ def _figures(figs) -> str:
     return "".join(h.figure(fig, cap, fid) for fid, cap, fig in figs)
 
 
-def axis_body(res: dict, figs=()) -> str:
+def axis_body(res: AxisResult, figs=()) -> str:
     """One axis: load figures, stage-1 optima, shortlist, nearest pairs, words, charts."""
-    b = res["beta_speed_limit"]
-    blim = f"{fmt(min(b))} … {fmt(max(b))}" if isinstance(b, list) else fmt(b)
+    ld = res.load
+    b = ld.beta_speed_limit
+    blim = f"{fmt(min(b))} … {fmt(max(b))}" if isinstance(b, tuple | list) else fmt(b)
     parts = [
         h.facts(
             [
-                ("cycle time t_c", fmt_unit(res["cycle_time_s"], "s")),
-                ("RMS load speed ω_l,RMS", fmt_unit(res["omega_l_rms_rad_s"], "rad/s")),
-                ("RMS load torque L_RMS", fmt_unit(res["L_rms_Nm"], "N m")),
+                ("cycle time t_c", fmt_unit(ld.cycle_time_s, "s")),
+                ("RMS load speed ω_l,RMS", fmt_unit(ld.omega_l_rms_rad_s, "rad/s")),
+                ("RMS load torque L_RMS", fmt_unit(ld.L_rms_Nm, "N m")),
                 ("speed limit on the ratio β_lim", blim),
-                ("regeneration", res["regeneration"]),
-                ("objective", res["objective"]),
-                (
-                    "commercial pairs",
-                    f"{res['pairs_feasible']} of {res['pairs_total']} feasible",
-                ),
+                ("regeneration", res.regeneration),
+                ("objective", res.objective),
+                ("commercial pairs", f"{res.pairs_feasible} of {res.pairs_total} feasible"),
             ]
         ),
         "<h3>Theoretical optimum (stage 1, continuous catalog)</h3>",
-        h.table(_optima_frame(res["continuous_optima"]), OPTIMA_COLUMNS),
+        h.table(_optima_frame(res.continuous_optima), OPTIMA_COLUMNS),
     ]
-    gaps = no_component_lines(res["continuous_optima"], "")
+    gaps = no_component_lines(res.continuous_optima, "")
     if gaps:
         parts.append(h.paragraphs(gaps, "bad"))
-    seen = {r["reducer"]: r["unchecked"] for r in res["shortlist"] if r.get("unchecked")}
+    seen = {r.reducer: list(r.unchecked) for r in res.shortlist if r.unchecked}
     if seen:
         parts.append(h.paragraphs([unchecked_text(k, v) for k, v in seen.items()], "bad"))
-    s = res.get("sensitivity")
-    if s and "error" not in s:
+    s = res.sensitivity
+    if s is not None and s.error is None:
         parts.append(
-            f"<p class='note'>Refitted by {h.esc(s['fit'])}, the optimum moves: M_n* "
-            f"{h.esc(fmt_unit(s['shift_M_n_pct'], '%'))}, β* "
-            f"{h.esc(fmt_unit(s['shift_beta_pct'], '%'))}, objective "
-            f"{h.esc(fmt_unit(s['shift_value_pct'], '%'))}.</p>"
+            f"<p class='note'>Refitted by {h.esc(s.fit)}, the optimum moves: M_n* "
+            f"{h.esc(fmt_unit(s.shift_M_n_pct, '%'))}, β* "
+            f"{h.esc(fmt_unit(s.shift_beta_pct, '%'))}, objective "
+            f"{h.esc(fmt_unit(s.shift_value_pct, '%'))}.</p>"
         )
     parts += ["<h3>Shortlist (best feasible commercial pairs)</h3>"]
-    parts.append(h.table(records_frame(res["shortlist"]), PAIR_COLUMNS))
-    if res.get("nearest"):
+    parts.append(h.table(records_frame(res.shortlist), PAIR_COLUMNS))
+    if res.nearest:
         parts += ["<h3>Pairs nearest the optimum</h3>"]
-        parts.append(h.table(records_frame(res["nearest"]), PAIR_COLUMNS))
-    if res.get("infeasible"):
-        lines = infeasible_sentences(
-            res["infeasible"]["binding_constraints"], res.get("pairs_total")
-        )
+        parts.append(h.table(records_frame(res.nearest), PAIR_COLUMNS))
+    if res.infeasible:
+        lines = infeasible_sentences(res.infeasible["binding_constraints"], res.pairs_total)
         parts.append(h.paragraphs(lines, "bad"))
-    if res["shortlist"] and res["shortlist"][0].get("estimated"):
-        best = res["shortlist"][0]
-        lines = [f"~ {best['motor']}+{best['reducer']} rests on estimated catalog values."]
-        parts.append(h.paragraphs(lines + estimated_sentences(best["estimated"]), "est"))
+    if res.shortlist and res.shortlist[0].estimated:
+        best = res.shortlist[0]
+        lines = [f"~ {best.motor}+{best.reducer} rests on estimated catalog values."]
+        parts.append(h.paragraphs(lines + estimated_sentences(best.estimated), "est"))
     parts.append(_figures(figs))
     return "".join(parts)
 
 
-def axis_page(res: dict, figs=(), files=()) -> str:
-    title = f"{res['case']} — axis {res['axis']}"
-    secs = [("axis", f"Axis {res['axis']}", axis_body(res, figs))]
+def axis_page(res: AxisResult, figs=(), files=()) -> str:
+    """The HTML report of ``mdsel axis``."""
+    title = f"{res.case} — axis {res.axis}"
+    secs = [("axis", f"Axis {res.axis}", axis_body(res, figs))]
     return h.page(title, "mdsel axis report", secs, files)
 
 
-def machine_body(res: dict, figs=()) -> str:
-    from mdsel.report.machine import (
-        AXIS_COLUMNS,
-        SHORTLIST_COLUMNS,
-        TRADEOFF_COLUMNS,
-        axis_rows,
-        common_unit_lines,
-    )
+def _fewest_units_html(fu: FewestUnits | Failure | None) -> list[str]:
+    if isinstance(fu, Failure):
+        return [h.paragraphs([f"fewest distinct units: {fu.error}"], "bad")]
+    if fu is None:
+        return []
+    parts = [
+        f"<h3>Fewest distinct units: {fu.count} ({h.esc(fu.count_kind)}), machine "
+        f"energy {h.esc(fmt_energy(fu.energy_J))} per cycle</h3>"
+    ]
+    rows = pd.DataFrame({"axis": list(fu.assignment), "pair": list(fu.assignment.values())})
+    parts.append(h.table(rows, ("axis", "pair")))
+    parts.append(f"<p class='note'>solver: {h.esc(', '.join(fu.solver_status))}</p>")
+    for unit, est in fu.estimated.items():
+        if est:
+            lines = [f"~ {unit} rests on {len(est)} estimated catalog values."]
+            parts.append(h.paragraphs(lines + estimated_sentences(est), "est"))
+    return parts
 
+
+def machine_body(res: MachineResult, figs=()) -> str:
+    """The machine section: per-axis table, common unit, fewest units, trade-off, shared
+    bus, shortlist, figures."""
     parts = [
         "<h3>Per axis: theoretical optimum and best commercial pair</h3>",
         h.table(axis_rows(res), AXIS_COLUMNS),
         "<h3>Common unit (one unit on every axis, Eq. 32)</h3>",
-        h.paragraphs(common_unit_lines(res["common_unit"])),
+        h.paragraphs(common_unit_lines(res.common_unit)),
+        *_fewest_units_html(res.fewest_units),
     ]
-    fu = res.get("fewest_units")
-    if fu and "error" not in fu:
-        parts.append(
-            f"<h3>Fewest distinct units: {fu['count']} ({h.esc(fu['count_kind'])}), machine "
-            f"energy {h.esc(fmt_energy(fu['energy_J']))} per cycle</h3>"
-        )
-        rows = pd.DataFrame(
-            {"axis": list(fu["assignment"]), "pair": list(fu["assignment"].values())}
-        )
-        parts.append(h.table(rows, ("axis", "pair")))
-        parts.append(f"<p class='note'>solver: {h.esc(', '.join(fu['solver_status']))}</p>")
-        for unit, est in fu.get("estimated", {}).items():
-            if est:
-                lines = [f"~ {unit} rests on {len(est)} estimated catalog values."]
-                parts.append(h.paragraphs(lines + estimated_sentences(est), "est"))
-    elif fu:
-        parts.append(h.paragraphs([f"fewest distinct units: {fu['error']}"], "bad"))
-    for u in res.get("uncovered_axes", []):
+    for u in res.uncovered_axes:
         lines = [f"Axis {u['axis']}: no unit can drive it."]
         parts.append(h.paragraphs(lines + infeasible_sentences(u["binding_constraints"]), "bad"))
-    if res["tradeoff"]:
+    if res.tradeoff:
         parts += ["<h3>Trade-off: at most K distinct units → least machine energy</h3>"]
-        parts.append(h.table(records_frame(res["tradeoff"]), TRADEOFF_COLUMNS))
-    sb = res.get("shared_bus")
-    if sb and "error" not in sb:
+        parts.append(h.table(records_frame(res.tradeoff), TRADEOFF_COLUMNS))
+    sb = res.shared_bus
+    if isinstance(sb, SharedBus):
         parts.append(
             h.paragraphs(
                 [
-                    f"Shared DC bus (fewest-units assignment): {fmt_energy(sb['energy_J'])} "
-                    f"drawn, {fmt_energy(sb['braking_J'])} to dump per cycle; per-axis net "
-                    f"sum {fmt_energy(sb['net_sum_J'])}, without regeneration "
-                    f"{fmt_energy(sb['no_regeneration_sum_J'])}."
+                    f"Shared DC bus (fewest-units assignment): {fmt_energy(sb.energy_J)} "
+                    f"drawn, {fmt_energy(sb.braking_J)} to dump per cycle; per-axis net "
+                    f"sum {fmt_energy(sb.net_sum_J)}, without regeneration "
+                    f"{fmt_energy(sb.no_regeneration_sum_J)}."
                 ]
             )
         )
-    if res["shortlist"]:
+    if res.shortlist:
         parts += ["<h3>Shortlist of common units</h3>"]
-        parts.append(h.table(records_frame(res["shortlist"]), SHORTLIST_COLUMNS))
+        parts.append(h.table(records_frame(res.shortlist), SHORTLIST_COLUMNS))
     parts.append(_figures(figs))
     return "".join(parts)
 
 
-def machine_page(res: dict, machine_figs=(), axis_figs=None, files=()) -> str:
-    """``axis_figs``: axis name → figures of the unit that drives it."""
+def _axis_facts(a: MachineAxis) -> list[tuple[str, str]]:
+    o, b = a.continuous_optimum, a.best_pair
+    return [
+        ("RMS load torque L_RMS", fmt_unit(a.L_rms_Nm, "N m")),
+        ("RMS load speed ω_l,RMS", fmt_unit(a.omega_l_rms_rad_s, "rad/s")),
+        ("load energy E_m", fmt_energy(a.E_m_J)),
+        ("theoretical optimum", f"M_n* = {fmt_unit(o.M_n_Nm, 'N m')}, β* = "
+         f"{fmt(o.beta)}, E* = {fmt_energy(o.energy_J)}" if o else "none"),
+        ("best commercial pair", f"{b.motor}+{b.reducer}, E = "
+         f"{fmt_energy(b.energy_J)}" if b else "none feasible"),
+    ]  # fmt: skip
+
+
+def machine_page(res: MachineResult, machine_figs=(), axis_figs=None, files=()) -> str:
+    """The HTML report of ``mdsel machine``; ``axis_figs``: axis name → figures of the unit
+    that drives it."""
     axis_figs = axis_figs or {}
     secs = [("machine", "Machine", machine_body(res, machine_figs))]
-    for a in res["axes"]:
-        o, b = a["continuous_optimum"], a["best_pair"]
-        items = [
-            ("RMS load torque L_RMS", fmt_unit(a["L_rms_Nm"], "N m")),
-            ("RMS load speed ω_l,RMS", fmt_unit(a["omega_l_rms_rad_s"], "rad/s")),
-            ("load energy E_m", fmt_energy(a["E_m_J"])),
-            ("theoretical optimum", f"M_n* = {fmt_unit(o['M_n_Nm'], 'N m')}, β* = "
-             f"{fmt(o['beta'])}, E* = {fmt_energy(o['energy_J'])}" if o else "none"),
-            ("best commercial pair", f"{b['motor']}+{b['reducer']}, E = "
-             f"{fmt_energy(b['energy_J'])}" if b else "none feasible"),
-        ]  # fmt: skip
-        unit = (res.get("fewest_units") or {}).get("assignment", {}).get(a["name"])
+    fu = res.fewest_units
+    assignment = fu.assignment if isinstance(fu, FewestUnits) else {}
+    for a in res.axes:
+        items = _axis_facts(a)
+        unit = assignment.get(a.name)
         if unit:
             items.append(("unit in the fewest-units machine", unit))
-        body = h.facts(items) + _figures(axis_figs.get(a["name"], ()))
-        secs.append((f"axis-{a['name']}", f"Axis {a['name']}", body))
-    title = res["case"]
-    sub = f"mdsel machine report — {res['regeneration']} regeneration, objective {res['objective']}"
+        body = h.facts(items) + _figures(axis_figs.get(a.name, ()))
+        secs.append((f"axis-{a.name}", f"Axis {a.name}", body))
+    title = res.case
+    sub = f"mdsel machine report — {res.regeneration} regeneration, objective {res.objective}"
     return h.page(title, sub, secs, files)
 
 

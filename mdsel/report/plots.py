@@ -19,14 +19,9 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from mdsel.report.glossary import check_words
-from mdsel.report.numbers import fmt
+from mdsel.report.numbers import OBJECTIVE_SHOWN, fmt
+from mdsel.results import Optimum
 
-UNITS = {
-    "energy": ("energy", 1e-3, "kJ"),
-    "mass": ("mass", 1.0, "kg"),
-    "rms_torque": ("RMS torque", 1.0, "N m"),
-    "rated_torque": ("rated torque", 1.0, "N m"),
-}
 STYLES = {
     "thermal": "-",
     "thermal_losses": "-",
@@ -64,8 +59,7 @@ def _limits(ax, g, feasible) -> list[Artist]:
             continue
         ls = STYLES.get(cname, "--")
         if many:
-            stack = np.stack([a.get(cname, np.full(m.shape, np.inf)) for a in g["axis_margins"]])
-            binding = np.argmin(np.where(np.isnan(stack), np.inf, stack), axis=0)
+            binding = g["binding_axis"][cname]
             for i in np.unique(binding):
                 piece = np.where(binding == i, m, np.nan)
                 if np.nanmin(piece) < 0 < np.nanmax(piece):
@@ -86,14 +80,14 @@ def _limits(ax, g, feasible) -> list[Artist]:
     return handles
 
 
-def objective_map(g: dict, opt: dict | None, pairs=None, best=(), path: Path | None = None,
+def objective_map(g: dict, opt: Optimum | None, pairs=None, best=(), path: Path | None = None,
                   title: str = ""):  # fmt: skip
     """Draw one map from ``g`` (:func:`~mdsel.select.curves.map_grid`). ``pairs``: commercial
     pairs of this family combination (columns M_n_Nm, beta, feasible, energy_J); ``best``:
     rows of the best commercial pairs (ringed); ``opt``: the theoretical optimum."""
-    name, scale, unit = UNITS[g["objective_name"]]
+    name, scale, unit = OBJECTIVE_SHOWN[g["objective_name"]]
     Z0 = g["objective"]
-    feasible = np.all([m >= 0 for m in g["margins"].values()], axis=0) & np.isfinite(Z0)
+    feasible = g["feasible"]
     if (
         g["objective_name"] == "energy"
         and np.nanmedian(np.where(np.isfinite(Z0), Z0, np.nan)) < 1e4
@@ -139,9 +133,9 @@ def objective_map(g: dict, opt: dict | None, pairs=None, best=(), path: Path | N
                        edgecolors="lime", linewidths=2, zorder=4,
                        label="best commercial pair" if k == 0 else None)  # fmt: skip
     if opt is not None:
-        yo = opt["beta"] if not one_d else opt["value"] * scale
-        ax.scatter([opt["M_n_Nm"]], [yo], marker="D", s=70, c="red", edgecolors="k", zorder=5,
-                   label=f"theoretical optimum {fmt(opt['value'] * scale)} {unit}")  # fmt: skip
+        yo = opt.beta if not one_d else opt.value * scale
+        ax.scatter([opt.M_n_Nm], [yo], marker="D", s=70, c="red", edgecolors="k", zorder=5,
+                   label=f"theoretical optimum {fmt(opt.value * scale)} {unit}")  # fmt: skip
     ax.set_xscale("log")
     _plain_log_ticks(ax.xaxis)
     ax.set_xlabel("rated torque M_n [N m]")

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from dataclasses import asdict
+
 import numpy as np
 import pandas as pd
 
 from mdsel.report.glossary import header, term
 from mdsel.report.numbers import energy_scale, fmt
 from mdsel.report.words import estimated_sentences
+from mdsel.results import PairResult
 
 
 def records_frame(records) -> pd.DataFrame:
@@ -72,55 +75,54 @@ def glossary_table(df: pd.DataFrame, keys, indent: str = "  ") -> str:
     return "\n".join(rows)
 
 
-def pair_summary(r: dict) -> str:
+def pair_summary(r: PairResult) -> str:
+    """The terminal report of ``mdsel evaluate``: every check and the energy split."""
     # J for small machines, kJ for large ones; round-off residues (1e-13 of the total) as 0
-    total = abs(r["energy_J"]["total"] or 0.0)
+    total = abs(r.energy_J.total or 0.0)
     e = {
-        key: (v if v is None or abs(v) > 1e-9 * total else 0.0) for key, v in r["energy_J"].items()
+        key: (v if v is None or abs(v) > 1e-9 * total else 0.0)
+        for key, v in asdict(r.energy_J).items()
     }
     k, unit = energy_unit(total)
+    ld = r.load
     lines = [
-        f"{r['case']} — axis {r['axis']}",
-        f"  motor {r['motor']} ({r['motor_family']}), inverter {r['inverter']}, "
-        f"reducer {r['reducer']} (β = {fmt(r['beta'])})",
-        f"  cycle t_c = {fmt(r['cycle_time_s'])} s, "
-        f"ω_l,RMS = {fmt(r['omega_l_rms_rad_s'])} rad/s, "
-        f"L_RMS = {fmt(r['L_rms_Nm'])} N m, β_lim = {fmt(r['beta_speed_limit'])}",
-        f"  thermal    M_RMS = {fmt(r['M_rms_Nm'])} N m  <=  M_lim = {fmt(r['M_lim_Nm'])} N m "
-        f"(at ω_m,RMS = {fmt(r['omega_m_rms_rad_s'])} rad/s)",
-        f"  peak       |M|max = {fmt(r['M_peak_Nm'])} N m  <=  M_max = "
-        f"{fmt(r['M_max_capped_Nm'])} N m",
-        f"  speed      ω_m,max = {fmt(r['omega_m_peak_rad_s'])} rad/s  <=  "
-        f"{fmt(r['omega_m_max_rad_s'])} rad/s",
-        f"  inertia    J_load/J_m = {fmt(r['inertia_ratio'])}"
+        f"{r.case} — axis {r.axis}",
+        f"  motor {r.motor} ({r.motor_family}), inverter {r.inverter}, "
+        f"reducer {r.reducer} (β = {fmt(r.beta)})",
+        f"  cycle t_c = {fmt(ld.cycle_time_s)} s, ω_l,RMS = {fmt(ld.omega_l_rms_rad_s)} rad/s, "
+        f"L_RMS = {fmt(ld.L_rms_Nm)} N m, β_lim = {fmt(ld.beta_speed_limit)}",
+        f"  thermal    M_RMS = {fmt(r.M_rms_Nm)} N m  <=  M_lim = {fmt(r.M_lim_Nm)} N m "
+        f"(at ω_m,RMS = {fmt(r.omega_m_rms_rad_s)} rad/s)",
+        f"  peak       |M|max = {fmt(r.M_peak_Nm)} N m  <=  M_max = {fmt(r.M_max_capped_Nm)} N m",
+        f"  speed      ω_m,max = {fmt(r.omega_m_peak_rad_s)} rad/s  <=  "
+        f"{fmt(r.omega_m_max_rad_s)} rad/s",
+        f"  inertia    J_load/J_m = {fmt(r.inertia_ratio)}"
         + (
-            f"  <=  {fmt(r['inertia_ratio_max'])} (inertia_ratio_max)"
-            if r.get("inertia_ratio_max") is not None
+            f"  <=  {fmt(r.inertia_ratio_max)} (inertia_ratio_max)"
+            if r.inertia_ratio_max is not None
             else " (no limit set: inertia_ratio_max)"
         ),
         *gearbox_lines(r),
-        f"  energy ({r['regeneration']} regeneration): total {fmt(e['total'] / k)} {unit} = "
+        f"  energy ({r.regeneration} regeneration): total {fmt(e['total'] / k)} {unit} = "
         f"load {fmt(e['load'] / k)} + reducer {fmt(e['reducer'] / k)} + copper "
         f"{fmt(e['copper'] / k)} + iron {fmt(e['iron'] / k)} + inverter "
         f"{fmt(e['inverter'] / k)} + inertia {fmt(e['inertia_damping'] / k)} {unit}; "
         f"braking {fmt(e['braking'] / k)} {unit}",
-        f"  feasible: {'yes' if r['feasible'] else 'NO'}",
+        f"  feasible: {'yes' if r.feasible else 'NO'}",
     ]
-    for v in r["violations"]:
-        lines.append(
-            f"    violated {v['constraint']}: {fmt(v['value'])} > {fmt(v['limit'])} {v['unit']}"
-        )
-    if r.get("unchecked"):
-        lines.append("  " + unchecked_text(r["reducer"], r["unchecked"]))
-    if r.get("cycle_rate_note"):
-        lines.append("  ! " + r["cycle_rate_note"])
-    if r["estimated"]:
-        lines.append(f"  ~ rests on {len(r['estimated'])} estimated catalog values:")
-        lines += [f"    {s}" for s in estimated_sentences(r["estimated"])]
+    for v in r.violations:
+        lines.append(f"    violated {v.constraint}: {fmt(v.value)} > {fmt(v.limit)} {v.unit}")
+    if r.unchecked:
+        lines.append("  " + unchecked_text(r.reducer, list(r.unchecked)))
+    if r.cycle_rate_note:
+        lines.append("  ! " + r.cycle_rate_note)
+    if r.estimated:
+        lines.append(f"  ~ rests on {len(r.estimated)} estimated catalog values:")
+        lines += [f"    {s}" for s in estimated_sentences(r.estimated)]
     return "\n".join(lines)
 
 
-def gearbox_lines(r: dict) -> list[str]:
+def gearbox_lines(r: PairResult) -> list[str]:
     """The gearbox-rating checks of one evaluated pair (docs/model.md), where rated."""
     out = []
     for label, v, lim, unit in (
@@ -129,22 +131,24 @@ def gearbox_lines(r: dict) -> list[str]:
         ("input speed", "omega_m_peak_rad_s", "omega_in_max_rad_s", "rad/s (n1max)"),
         ("mean input", "omega_m_mean_rad_s", "omega_in_n_rad_s", "rad/s (n1N)"),
     ):
-        if lim in r and r[lim] is not None and r[lim] == r[lim]:  # given (not NaN)
-            out.append(f"  {label:<13}{fmt(r[v])}  <=  {fmt(r[lim])} {unit}")
+        limit = getattr(r, lim)
+        if limit is not None and limit == limit:  # given (not NaN)
+            out.append(f"  {label:<13}{fmt(getattr(r, v))}  <=  {fmt(limit)} {unit}")
     return out
 
 
-def family_label(o: dict) -> str:
+def family_label(o) -> str:
     """A stage-1 combination's reducer family with its segment, e.g. 'br_8gp40 (reduction,
-    β 3–10)' (continuous/segments.py); the family alone when it was not split."""
-    fam = o.get("reducer_family") or "direct drive"
-    br = o.get("beta_range")
-    return f"{fam} ({o['segment']}, β {fmt(br[0])}–{fmt(br[1])})" if br else fam
+    β 3–10)' (continuous/segments.py); the family alone when it was not split. ``o``: an
+    :class:`~mdsel.results.Optimum` or :class:`~mdsel.results.StageOneFailure`."""
+    fam = o.reducer_family or "direct drive"
+    br = o.beta_range
+    return f"{fam} ({o.segment}, β {fmt(br[0])}–{fmt(br[1])})" if br else fam
 
 
 def no_component_lines(optima, indent: str = "  ") -> list[str]:
     """In words, each optimum that lies where no component exists (a gap of its family)."""
-    return [f"{indent}! {o['no_component']}" for o in optima if o and o.get("no_component")]
+    return [f"{indent}! {o.no_component}" for o in optima if o and o.no_component]
 
 
 def unchecked_text(reducer: str, missing: list[str]) -> str:

@@ -66,7 +66,7 @@ def _split(entry: str) -> tuple[str, str, str]:
     return name, col, rule
 
 
-def estimated_sentences(estimated: list[str]) -> list[str]:
+def estimated_sentences(estimated) -> list[str]:
     """Per component, one sentence: which values were estimated and by which rule; then one
     sentence on the expected errors and where the rules are documented."""
     by: dict[str, dict[str, list[str]]] = {}
@@ -94,22 +94,31 @@ LOSS_VALUES = ("R_ohm", "k_f1", "k_f2", "P_star_W", "k_i0", "k_i1", "k_i2")
 NO_LOSS_WORDS = "not computed (no loss data)"
 
 
-def energy_sentence(pair: dict) -> str | None:
-    """What the energy of a reported pair rests on, in words: not computed (a torque-only
-    sizing without loss data) or estimated losses; None when it rests on given data."""
-    name = f"{pair['motor']}+{pair['reducer']}"
-    E = pair.get("energy_J")
-    if E is None or E != E:  # None in JSON records, NaN in frames
+def energy_sentence(pair) -> str | None:
+    """What the energy of a reported pair (a :class:`~mdsel.results.PairRecord`) rests on,
+    in words: not computed (a torque-only sizing without loss data) or estimated losses;
+    None when it rests on given data."""
+    name = f"{pair.motor}+{pair.reducer}"
+    E = pair.energy_J
+    if E is None or E != E:  # None in records, NaN in frames
         return (
             f"Energy of {name}: {NO_LOSS_WORDS}: the catalog gives no winding resistance or "
             "iron-loss data, the sizing rests on torques alone (continuous limit taken "
             "conservatively from the stall to the rated point, docs/model.md)."
         )
-    cols = {_split(e)[1] for e in pair.get("estimated") or []} & set(LOSS_VALUES)
+    cols = {_split(e)[1] for e in pair.estimated or ()} & set(LOSS_VALUES)
     if not cols:
         return None
     words = " and ".join(VALUE_WORDS.get(c, c) for c in LOSS_VALUES if c in cols)
     return f"The energy of {name} rests on estimated losses (the {words})."
+
+
+def infeasible_line(binding: dict[str, int], what: str) -> str:
+    """One line (the command's stderr line) for nothing feasible: ``what`` and the checks
+    that bind, in words, most often first, with the number of pairs failing each."""
+    ranked = sorted(binding.items(), key=lambda kv: -kv[1])
+    why = ", ".join(f"{check_words(k)} ({n} pairs)" for k, n in ranked)
+    return f"{what}; binding: {why}" if why else f"{what} (results not finite)"
 
 
 def infeasible_sentences(binding: dict[str, int], total: int | None = None) -> list[str]:
@@ -135,5 +144,6 @@ __all__ = [
     "VALUE_WORDS",
     "energy_sentence",
     "estimated_sentences",
+    "infeasible_line",
     "infeasible_sentences",
 ]

@@ -72,9 +72,17 @@ def pair_curves(problem: AxisProblem, motor: str, reducer: str, n: int = 200) ->
     )
 
 
+def _binding_axis(per_axis: list[dict], check: str, shape) -> np.ndarray:
+    """Index of the axis with the smallest margin of ``check`` at each grid point (NaN and
+    an axis without that check never bind)."""
+    stack = np.stack([a.get(check, np.full(shape, np.inf)) for a in per_axis])
+    return np.argmin(np.where(np.isnan(stack), np.inf, stack), axis=0)
+
+
 def map_grid(prob, n: int = 60) -> dict:
     """A stage-1 problem on an n × n (α, β) grid, for maps: M_n, β, the objective, the
-    margins of the machine (min over axes) and of each axis (normalised as in stage 1)."""
+    margins of the machine (min over axes) and of each axis (normalised as in stage 1),
+    where it is feasible and, per check, which axis binds."""
     a = prob.motors.grid(n, "log")
     b = np.array([1.0]) if prob.reducers is None else prob.reducers.grid(n, "log")
     A, B = np.meshgrid(a, b, indexing="xy")
@@ -84,12 +92,18 @@ def map_grid(prob, n: int = 60) -> dict:
     per_axis = [
         {k: v.reshape(shape) for k, v in scaled_margins([ax], thermal).items()} for ax in e["axes"]
     ]
+    margins = {k: v.reshape(shape) for k, v in e["margins"].items()}
+    objective = e["objective"].reshape(shape)
     return {
         "M_n_Nm": e["M_n_Nm"].reshape(shape),
         "beta": B,
-        "objective": e["objective"].reshape(shape),
-        "margins": {k: v.reshape(shape) for k, v in e["margins"].items()},
+        "objective": objective,
+        "margins": margins,
+        # feasible: every check holds and the objective is finite
+        "feasible": np.all([m >= 0 for m in margins.values()], axis=0) & np.isfinite(objective),
         "axis_margins": per_axis,
+        # per check, the index of the axis whose margin is smallest (binds) at each point
+        "binding_axis": {k: _binding_axis(per_axis, k, m.shape) for k, m in margins.items()},
         "axis_names": [p.name for p in prob.profiles],
         "objective_name": prob.objective,
         "direct_drive": prob.reducers is None,

@@ -16,7 +16,6 @@ from mdsel.catalog.io import PROVENANCE, load_catalog
 from mdsel.catalog.mgdb import (
     DT_EFF_K,
     ENV_VAR,
-    cli_import_mgdb,
     compatibility_rows,
     datasheet,
     import_mgdb,
@@ -327,12 +326,6 @@ def test_bad_mgdb_cell_names_line_and_column(tmp_path):
     with pytest.raises(CatalogError, match=r"line 3, column 'V': '4x8' is not a number") as e:
         import_mgdb(tmp_path)
     assert e.value.where == str(tmp_path / "bad_motors.csv")
-
-
-def test_cli_summary(tmp_path):
-    text = cli_import_mgdb(SMALL, tmp_path / "out")
-    assert "tiny_motors" in text and "7 compatible pairs" in text and "wrote 5 files" in text
-    assert (tmp_path / "out" / "tiny_compatibility.csv").is_file()
 
 
 def test_resolve_mgdb_dir(tmp_path, monkeypatch):

@@ -57,15 +57,15 @@ def test_stage1_runs_each_segment_and_flags_an_optimum_in_a_gap():
     segs = [s for _, r, s in combinations(case) if r == "br_8gp40"]
     assert [s.kind for s in segs] == ["multiplication", "reduction"]
     opts = continuous_optima(case, [case.axes[0].profile], "energy")
-    geared = [o for o in opts if o["reducer_family"] == "br_8gp40"]
+    geared = [o for o in opts if o.reducer_family == "br_8gp40"]
     assert len(geared) == 2
     for o in geared:
-        lo, hi = o["beta_range"]
-        assert lo - 1e-9 <= o["beta"] <= hi + 1e-9 and o["no_component"] is None
-        assert o["segment"] in optimum_line(o, "energy")
+        lo, hi = o.beta_range
+        assert lo - 1e-9 <= o.beta <= hi + 1e-9 and o.no_component is None
+        assert o.segment in optimum_line(o, "energy")
 
     assert [s for _, r, s in combinations(paper) if r == "br_8gp40"] == [None]
     keys = segment_keys(paper, "br_8gp40", None, 1.04)  # the paper's B&R common unit
     assert "no gearbox exists" in keys["no_component"]
-    line = no_component_lines([{**geared[0], **keys}])[0]
+    line = no_component_lines([replace(geared[0], **keys)])[0]
     assert line.startswith("  ! β* = 1.04 lies between the br_8gp40 ratios 0.333 and 3")

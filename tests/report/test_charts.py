@@ -7,6 +7,7 @@ import pytest
 
 from mdsel.case import load_case
 from mdsel.report.charts import cycle_chart, pareto_chart, torque_speed_chart, tradeoff_chart
+from mdsel.results import TradeoffPoint
 from mdsel.select.curves import pair_curves
 
 CASES = Path(__file__).resolve().parents[2] / "cases"
@@ -46,8 +47,8 @@ def test_cycle_chart_shades_braking(curves):
 
 def test_machine_charts():
     tr = [
-        {"max_units": 1, "energy_J": 92.47, "count": 1},
-        {"max_units": 2, "energy_J": 89.63, "count": 2},
+        TradeoffPoint(max_units=1, energy_J=92.47, count=1, units=("A",), status="optimal"),
+        TradeoffPoint(max_units=2, energy_J=89.63, count=2, units=("A", "B"), status="optimal"),
     ]
     fig = tradeoff_chart(tr)
     assert [t.get_text() for t in fig.axes[0].get_xticklabels()] == ["1", "2"]

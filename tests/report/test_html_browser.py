@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from mdsel.case import load_case
-from mdsel.report.axis import map_inputs, write_axis_html
+from mdsel.commands.axis import best_map, write_report
 from mdsel.report.numbers import fmt_energy
 from mdsel.select.axis import solve_axis
 
@@ -59,7 +59,7 @@ def report(tmp_path_factory):
     case = load_case(CASES / "winch_phase_2000.yaml")
     res = solve_axis(case.axis_problem(), None, 5)
     path = tmp_path_factory.mktemp("html") / "report.html"
-    write_axis_html(res, case, path, map_inputs(res), ["M7+R6"])
+    write_report(res, case, path, best_map(res, case), ["M7+R6"])
     return path, res
 
 
@@ -74,9 +74,9 @@ def test_report_renders_in_chromium(browser, report, tmp_path):
     assert js("return document.querySelectorAll('table').length") >= 3
     heads = js("return [...document.querySelectorAll('th')].map(e => e.textContent)")
     assert {"M_n [N m]", "β [-]", "E [kJ]", "gap [%]"} <= set(heads)
-    best = res["shortlist"][0]
+    best = res.shortlist[0]
     body = js("return document.body.innerText")
-    assert best["motor"] in body and fmt_energy(best["energy_J"]).split()[0] in body
+    assert best.motor in body and fmt_energy(best.energy_J).split()[0] in body
     # the charts: the map, torque-speed and cycle charts of the best pair and of M7+R6
     ids = js("return [...document.querySelectorAll('figure')].map(f => f.id)")
     assert any(i.startswith("map-") for i in ids)

@@ -1,6 +1,9 @@
 """Sentences: estimated values and infeasible results."""
 
+from dataclasses import replace
+
 from mdsel.report.words import energy_sentence, estimated_sentences, infeasible_sentences
+from mdsel.results import PairRecord
 
 
 def test_estimated_values_in_words():
@@ -31,10 +34,11 @@ def test_no_feasible_pair_ranked_in_words_with_remedies():
 
 
 def test_energy_sentence_says_what_the_energy_rests_on():
-    pair = {"motor": "M", "reducer": "direct", "energy_J": None, "estimated": []}
+    pair = PairRecord(motor="M", reducer="direct", M_n_Nm=1.0, beta=1.0, estimated=())
     assert "not computed (no loss data)" in energy_sentence(pair)
-    pair.update(energy_J=165.9, estimated=["M.R_ohm: pstar_M0(LOO ±20 %)", "M.mass_kg: mass_J"])
+    est = ("M.R_ohm: pstar_M0(LOO ±20 %)", "M.mass_kg: mass_J")
+    pair = replace(pair, energy_J=165.9, estimated=est)
     assert energy_sentence(pair) == (
         "The energy of M+direct rests on estimated losses (the winding resistance R)."
     )
-    assert energy_sentence({**pair, "estimated": ["M.mass_kg: mass_J"]}) is None
+    assert energy_sentence(replace(pair, estimated=("M.mass_kg: mass_J",))) is None

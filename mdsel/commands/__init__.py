@@ -1,0 +1,34 @@
+"""The commands of ``mdsel``: each loads its inputs (case, catalog), calls the library
+(:mod:`mdsel.select`, :mod:`mdsel.continuous`, :mod:`mdsel.study`), decides the exit code
+and hands typed results (:mod:`mdsel.results`) to :mod:`mdsel.report` for formatting.
+
+One module per command (``evaluate``, ``catalog``, ``import_mgdb``, ``axis``, ``machine``);
+each exposes ``run(args) -> Outcome``. :mod:`mdsel.cli` only parses and dispatches.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from mdsel.exceptions import InfeasibleError
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a command gives the CLI: ``text`` for stdout, the exit ``code``, and, when the
+    code is not 0, the one stderr line ``why`` (without the ``mdsel: error:`` prefix)."""
+
+    text: str
+    code: int = 0
+    why: str | None = None
+
+    @classmethod
+    def of(cls, text: str, infeasible: str | None = None) -> Outcome:
+        """The report ``text``; exit 6 (:class:`InfeasibleError`) when ``infeasible`` says
+        why nothing is feasible, else 0."""
+        if infeasible is None:
+            return cls(text)
+        return cls(text, InfeasibleError.exit_code, infeasible)
+
+
+__all__ = ["Outcome"]
