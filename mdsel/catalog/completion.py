@@ -351,10 +351,16 @@ def derive(cat: Catalog) -> None:
             cat.set(I_col, current_from_torque(d[M_col], d["k_t1"], d["k_t2"]), "derived:Eq.8")
         if I_col in d:
             cat.set(M_col, torque_from_current(d[I_col], d["k_t1"], d["k_t2"]), "derived:Eq.6")
-    if "R_ohm" in d and "I_0_A" in d:
-        cat.set("P_star_W", p_star(d["R_ohm"], d["I_0_A"], d["d_r"]), "derived:Eq.17")
+    # Eq. 17 and Eq. 18 with the law's currents g⁻¹(M) (Eq. 8) at the stall and rated
+    # torques, not the sheet's: the model's copper loss goes with g⁻¹(M)², so its limit
+    # curve then passes through the sheet's (0, M_0) and (ω_n, M_n) even where a fitted law
+    # misses the sheet's currents (1FT7044-AK7: g(I_n) = 2.18 N m for M_n = 2 N m, 9 % above)
+    if "R_ohm" in d and "M_0_Nm" in d:
+        I_0 = current_from_torque(d["M_0_Nm"], d["k_t1"], d["k_t2"])  # Eq. 8
+        cat.set("P_star_W", p_star(d["R_ohm"], I_0, d["d_r"]), "derived:Eq.17")
     if "P_star_W" in d and "R_ohm" in d:
-        I_pts = np.stack([d["I_n_A"], d.get("I_2_A", _I2(cat))], -1)
+        I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])  # Eq. 8
+        I_pts = np.stack([I_n, d.get("I_2_A", _I2(cat))], -1)
         w_pts = np.stack([d["omega_n_rad_s"], d.get("omega_2_rad_s", np.nan * d["M_n_Nm"])], -1)
         need = ~cat.has("k_f1") & ~cat.has("k_f2")
         two = np.isfinite(I_pts).all(-1) & need.to_numpy()

@@ -308,15 +308,31 @@ def test_derive_uses_eq7_where_currents_are_given(done):
 
 
 def test_siemens_footnote5_iron_loss(done):
-    """Footnote 5 with the datasheet currents: k_f1 = d_r R (I_0² − I_n²)/ω_n = 0.0764 W s/rad
-    (docs/datasheet_families.md, section D)."""
+    """Eq. 17 and footnote 5 with the law's currents at the sheet's torques (Eq. 8, printed
+    form here): I_0 = g⁻¹(5 N m) = 5.809 A, I_n = g⁻¹(2 N m) = 2.287 A against the sheet's
+    5.7 A and 2.5 A; P* = 3·0.61·I_0² = 61.75 W, k_f1 = d_r R (I_0² − I_n²)/ω_n = 0.0830
+    W s/rad (0.0764 with the sheet's currents, docs/datasheet_families.md, section D). The
+    limit curve then passes through the sheet's stall and rated torques; with the sheet's
+    currents it would give M_lim(ω_n) = g(2.5 A) = 2.18 N m, 9 % above M_n."""
     c = done["siemens_1ft7044_ak7"]
     r = c.data.iloc[0]
+    k1, k2 = r["k_t1"], r["k_t2"]
+    assert k1 == pytest.approx(0.8833, abs=1e-4)
+    assert k2 == pytest.approx(-3.886e-3, abs=1e-6)
+
+    def g_inv(M):  # Eq. 8 as printed
+        return (-k1 + np.sqrt(k1**2 + 4 * k2 * M)) / (2 * k2)
+
+    I_0, I_n = g_inv(5.0), g_inv(2.0)
+    assert (I_0, I_n) == pytest.approx((5.809, 2.287), abs=1e-3)
     assert c.prov.iloc[0]["k_f1"] == "derived:footnote 5"
-    assert r["k_f1"] == pytest.approx(3 * 0.61 * (5.7**2 - 2.5**2) / (6000 * RPM), rel=1e-9)
-    assert r["k_f1"] == pytest.approx(0.0764, abs=1e-4) and r["k_f2"] == 0.0
-    assert r["k_t1"] == pytest.approx(0.8833, abs=1e-4)
-    assert r["k_t2"] == pytest.approx(-3.886e-3, abs=1e-6)
+    assert r["P_star_W"] == pytest.approx(3 * 0.61 * I_0**2, rel=1e-9)
+    assert r["P_star_W"] == pytest.approx(61.75, abs=0.01)
+    assert r["k_f1"] == pytest.approx(3 * 0.61 * (I_0**2 - I_n**2) / (6000 * RPM), rel=1e-9)
+    assert r["k_f1"] == pytest.approx(0.0830, abs=1e-4) and r["k_f2"] == 0.0
+    args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], k1, k2)
+    assert float(limit_torque(0.0, *args)) == pytest.approx(5.0, rel=1e-9)
+    assert float(limit_torque(6000 * RPM, *args)) == pytest.approx(2.0, rel=1e-9)
 
 
 # --- the other rules -----------------------------------------------------------------------
@@ -355,3 +371,49 @@ def test_phase_u3_linear_law_and_rated_current(done):
     assert (d["k_t2"] == 0).all() and (d["k_t1"] == d["k_T_NmA"]).all()
     assert d["I_n_A"].to_numpy() == pytest.approx((d["M_n_Nm"] / d["k_T_NmA"]).to_numpy())
     assert d.loc["U307F30", "R_ohm"] == pytest.approx(1.558, abs=0.002)
+
+
+# --- a convex Eq. 7 fit: the refitted line reaches everything derived from it (issue 11) ------
+
+
+def test_convex_fit_line_reaches_the_stall_point_and_limit_curve(tmp_path):
+    """The constructed case of tests/model/test_motor.py as a catalog: (I_n, M_n) = (1 A,
+    1 N m), (I_max, M_max) = (3 A, 225/64 N m), R = 1 Ω, M_0 = 1.2 N m. By hand: the line
+    k_t1 = 1.1546875 N m/A (the clipped parabola's 0.9140625 gave 22 % less than M_max at
+    I_max); the law's currents I_0 = 1.2/1.1546875 = 1.03924 A, I_n = 1/1.1546875 =
+    0.86604 A (not the sheet's 1 A); P* = 1.5·1·I_0² = 1.62004 W (Eq. 17); k_f1 =
+    1.5 (I_0² − I_n²)/ω_n (footnote 5); M_lim(0) = M_0 and M_lim(ω_n) = M_n (Eq. 19-20)."""
+    (tmp_path / "convex.csv").write_text(
+        "name,M_n_Nm,n_n_rpm,n_max_rpm,J_m_kgcm2,mass_kg,I_n_A,M_0_Nm,M_max_Nm,I_max_A,R_ohm\n"
+        "C1,1.0,3000,6000,0.5,1.5,1.0,1.2,3.515625,3.0,1.0\n"
+    )
+    (tmp_path / "convex.yaml").write_text("kind: motor\nfamily: convex\n")
+    cat = complete_motors(load_catalog(tmp_path / "convex.csv"))
+    r, p = cat.data.iloc[0], cat.prov.iloc[0]
+    assert p["k_t1"] == p["k_t2"] == "derived:Eq.7"
+    assert r["k_t1"] == pytest.approx(1.1546875, rel=1e-12) and r["k_t2"] == 0.0
+    I_0, I_n = 1.2 / 1.1546875, 1.0 / 1.1546875
+    assert r["I_0_A"] == pytest.approx(I_0, rel=1e-12) and r["I_n_A"] == 1.0  # the sheet's
+    assert r["P_star_W"] == pytest.approx(1.62004, abs=1e-5)
+    w_n = 3000 * RPM
+    assert r["k_f1"] == pytest.approx(1.5 * (I_0**2 - I_n**2) / w_n, rel=1e-9)
+    args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], r["k_t1"], r["k_t2"])
+    assert float(limit_torque(0.0, *args)) == pytest.approx(1.2, rel=1e-9)
+    assert float(limit_torque(w_n, *args)) == pytest.approx(1.0, rel=1e-9)
+
+
+def test_sgmah_a3a_line_and_stall_point():
+    """SGMAH-A3A (a convex two-point fit on the sheet): the line through (0.44 A, 0.0955 N m)
+    and (1.3 A, 0.286 N m) is k_t1 = (0.44·0.0955 + 1.3·0.286)/(0.44² + 1.3²) = 0.21970 N m/A;
+    the law's rated current 0.0955/0.21970 = 0.43469 A; the stall current derived with it
+    (Eq. 16-17 and the P* law) is above it, and the family passes ``catalog check``."""
+    cat = complete_motors(load_catalog(CATALOGS / "yaskawa_sgmah_200v.csv"))
+    r = cat.data.loc["SGMAH-A3A"]
+    k1 = (0.44 * 0.0955 + 1.3 * 0.286) / (0.44**2 + 1.3**2)
+    assert r["k_t1"] == pytest.approx(k1, rel=1e-12) and r["k_t2"] == 0.0
+    assert k1 == pytest.approx(0.21970, abs=1e-5)
+    I_n = 0.0955 / k1
+    assert I_n == pytest.approx(0.43469, abs=1e-5)
+    assert r["I_0_A"] > I_n and r["M_0_Nm"] > r["M_n_Nm"]
+    args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], r["k_t1"], r["k_t2"])
+    assert float(limit_torque(r["omega_n_rad_s"], *args)) == pytest.approx(0.0955, rel=1e-9)
