@@ -282,10 +282,46 @@ def _ratio_max(x, where: str) -> float | None:
     return float(x)
 
 
-def load_case(path: str | Path) -> Case:
-    """Read, validate and build a case: completed catalogs, candidates, axis profiles."""
+def _axes(raw: dict, base: Path, where: str, ratio_max: float | None) -> list[Axis]:
+    """The axes of a case (``axes`` or the file ``axes_from``), each with its load profile."""
     from mdsel.load.builders import profile_from_spec
 
+    axes_spec = raw.get("axes")
+    if raw.get("axes_from") is not None:
+        if axes_spec is not None:
+            raise CaseError("give either axes or axes_from, not both", where)
+        if not isinstance(raw["axes_from"], str):
+            raise CaseError(f"axes_from must be a file path, got {raw['axes_from']!r}", where)
+        ap = base / raw["axes_from"]
+        axes_spec = _read_yaml(ap)
+        where_axes = str(ap)
+    else:
+        where_axes = f"{where}: axes"
+    if not isinstance(axes_spec, list) or not axes_spec:
+        raise CaseError("axes must be a non-empty list", where_axes)
+    axes, seen = [], set()
+    for i, a in enumerate(axes_spec):
+        w = f"{where_axes}[{i}]"
+        check_keys(a, AXIS_KEYS, w, required=("name", "load"))
+        if not isinstance(a["name"], str | int) or isinstance(a["name"], bool) or a["name"] == "":
+            raise CaseError(f"an axis name must be text, got {a['name']!r}", w)
+        name = str(a["name"])
+        if name in seen:
+            raise CaseError(f"duplicate axis name {name!r}", w)
+        seen.add(name)
+        prof = profile_from_spec(a["load"], base_dir=base, where=f"{w}.load", name=name)
+        if ratio_max is not None and prof.J_l is None:
+            raise CaseError(
+                "inertia_ratio_max needs the load's inertia, which this load type does not "
+                "give (a CSV of torques); use a named mechanism or drop inertia_ratio_max",
+                f"{w}.load",
+            )
+        axes.append(Axis(name, prof, str(a.get("mechanism", ""))))
+    return axes
+
+
+def load_case(path: str | Path) -> Case:
+    """Read, validate and build a case: completed catalogs, candidates, axis profiles."""
     if not isinstance(path, str | Path) or not str(path):
         raise CaseError(f"load_case needs the path of a case file, got {path!r}")
     path = Path(path)
@@ -329,37 +365,7 @@ def load_case(path: str | Path) -> Case:
         raise CaseError(f"idle_loss must be true or false, got {idle_loss!r}", where)
     optimizer = _optimizer(raw.get("optimizer"), f"{where}: optimizer")
 
-    axes_spec = raw.get("axes")
-    if raw.get("axes_from") is not None:
-        if axes_spec is not None:
-            raise CaseError("give either axes or axes_from, not both", where)
-        if not isinstance(raw["axes_from"], str):
-            raise CaseError(f"axes_from must be a file path, got {raw['axes_from']!r}", where)
-        ap = base / raw["axes_from"]
-        axes_spec = _read_yaml(ap)
-        where_axes = str(ap)
-    else:
-        where_axes = f"{where}: axes"
-    if not isinstance(axes_spec, list) or not axes_spec:
-        raise CaseError("axes must be a non-empty list", where_axes)
-    axes, seen = [], set()
-    for i, a in enumerate(axes_spec):
-        w = f"{where_axes}[{i}]"
-        check_keys(a, AXIS_KEYS, w, required=("name", "load"))
-        if not isinstance(a["name"], str | int) or isinstance(a["name"], bool) or a["name"] == "":
-            raise CaseError(f"an axis name must be text, got {a['name']!r}", w)
-        name = str(a["name"])
-        if name in seen:
-            raise CaseError(f"duplicate axis name {name!r}", w)
-        seen.add(name)
-        prof = profile_from_spec(a["load"], base_dir=base, where=f"{w}.load", name=name)
-        if ratio_max is not None and prof.J_l is None:
-            raise CaseError(
-                "inertia_ratio_max needs the load's inertia, which this load type does not "
-                "give (a CSV of torques); use a named mechanism or drop inertia_ratio_max",
-                f"{w}.load",
-            )
-        axes.append(Axis(name, prof, str(a.get("mechanism", ""))))
+    axes = _axes(raw, base, where, ratio_max)
     return Case(
         path=path,
         name=str(raw.get("name", path.stem)),

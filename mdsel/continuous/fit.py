@@ -505,6 +505,27 @@ def fit_family(
         raise InputError(f"kind must be 'motor' or 'reducer', got {kind!r}")
     where = name or f"{kind} family"
     index_col = "M_n_Nm" if kind == "motor" else "beta"
+    frame, x, M_ref = _size_index(frame, kind, index_col, M_ref, where)
+    data, skipped = _columns(frame, kind, index_col, columns, incomplete, where)
+    x, names, data = _merge_duplicates(frame, x, data, kind, duplicates, where)
+    speed_col = next((c for c in ("omega_max_rad_s", "omega_n_rad_s") if c in data), None)
+    curves = _curves(frame, x, data, kind, methods, degree, n_grid, speed_col, where)
+    return ContinuousFamily(
+        kind,
+        "alpha" if kind == "motor" else "beta",
+        x,
+        names,
+        curves,
+        M_ref=M_ref,
+        name=name,
+        skipped=skipped,
+        speed_column=speed_col,
+    )
+
+
+def _size_index(frame: pd.DataFrame, kind: str, index_col: str, M_ref, where: str):
+    """The family sorted by its size index (stable), the index values x (α = M_n/M_ref,
+    Eq. 21, or β) and M_ref (default the largest M_n)."""
     if index_col not in frame.columns:
         raise CatalogError(f"a {kind} family needs the column {index_col!r}", where)
     if len(frame) == 0:
@@ -520,8 +541,11 @@ def fit_family(
     order = np.argsort(raw, kind="stable")
     frame = frame.iloc[order]
     x = raw[order] / M_ref if kind == "motor" else raw[order]
+    return frame, x, M_ref
 
-    # -- which columns
+
+def _columns(frame: pd.DataFrame, kind: str, index_col: str, columns, incomplete, where: str):
+    """The columns to fit, as float arrays, and the ones left out with the reason."""
     skipped: dict[str, str] = {}
     if columns is None:
         cand = [c for c in frame.columns if c not in _SKIP and not str(c).endswith(".prov")]
@@ -560,8 +584,12 @@ def fit_family(
                 where,
             )
         data[c] = v
+    return data, skipped
 
-    # -- duplicate index values
+
+def _merge_duplicates(frame: pd.DataFrame, x, data: dict, kind: str, duplicates, where: str):
+    """Components with the same index value: an error, or merged (``mean`` | ``first``);
+    returns the index values, the component names and the columns."""
     if np.any(np.diff(x) == 0):
         if duplicates == "error":
             dup = frame.index[np.r_[False, np.diff(x) == 0] | np.r_[np.diff(x) == 0, False]]
@@ -583,7 +611,12 @@ def fit_family(
         x = ux
     else:
         names = list(frame.index)
+    return x, names, data
 
+
+def _curves(frame, x, data: dict, kind: str, methods, degree, n_grid, speed_col, where):
+    """One curve per column: the simple methods, the uncoupled log-polynomials, then the
+    coupled groups by joint constrained least squares (:func:`_fit_group`)."""
     if isinstance(methods, Mapping):
         for c in methods:
             if c not in frame.columns:
@@ -592,7 +625,6 @@ def fit_family(
                     f"{closest(c, frame.columns)}",
                     where,
                 )
-    speed_col = next((c for c in ("omega_max_rad_s", "omega_n_rad_s") if c in data), None)
     meth = {c: _method_for(c, kind, methods) for c in data}
     for c, v in data.items():
         if np.unique(v).size == 1:
@@ -621,18 +653,7 @@ def fit_family(
             curves.update(
                 _fit_group(g, x, data, curves, cls, tmap, degree, n_grid, speed_col, where)
             )
-    curves = {c: curves[c] for c in data}  # catalog column order
-    return ContinuousFamily(
-        kind,
-        "alpha" if kind == "motor" else "beta",
-        x,
-        names,
-        curves,
-        M_ref=M_ref,
-        name=name,
-        skipped=skipped,
-        speed_column=speed_col,
-    )
+    return {c: curves[c] for c in data}  # catalog column order
 
 
 def _fit_group(group, x, data, fixed, cls, tmap, degree, n_grid, speed_col, where):

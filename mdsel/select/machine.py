@@ -185,6 +185,33 @@ def _common_unit(problem: MachineProblem, optima, units, feas, energy, value, ob
     return CommonUnit(commercial=commercial, **cont), pair_records(sl, ("gap_pct",))
 
 
+def _fewest_record(problem: MachineProblem, fu, units: pd.DataFrame, label, max_units):
+    """The MILP's fewest-units answer ``fu`` as a :class:`~mdsel.results.FewestUnits`, with
+    the estimated values and the unchecked ratings of its units."""
+    cand = problem.candidates
+    return FewestUnits(
+        count=fu.count,
+        count_kind=fu.count_kind,
+        max_units=max_units,
+        units=tuple(label[u] for u in fu.units),
+        assignment={problem.axes[a].name: label[u] for a, u in enumerate(fu.assignment)},
+        energy_J=fu.energy_J,
+        energy_axes_J=tuple(fu.axis_energy_J),
+        solver_status=tuple(fu.solver_status),
+        optimal=fu.optimal,
+        mip_gap=fu.mip_gap,
+        estimated={
+            label[u]: tuple(cand.estimated(int(units.iloc[u]["im"]), int(units.iloc[u]["ir"])))
+            for u in fu.units
+        },
+        unchecked={
+            label[u]: tuple(cand.unchecked(int(units.iloc[u]["ir"])))
+            for u in fu.units
+            if cand.unchecked(int(units.iloc[u]["ir"]))
+        },
+    )
+
+
 def solve_machine(
     problem: MachineProblem,
     objective: str | None = None,
@@ -252,28 +279,7 @@ def solve_machine(
     except InfeasibleError as exc:
         return MachineResult(**base, fewest_units=Failure(str(exc), "infeasible"), tradeoff=())
     label = [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
-    cand = problem.candidates
-    fewest = FewestUnits(
-        count=fu.count,
-        count_kind=fu.count_kind,
-        max_units=max_units,
-        units=tuple(label[u] for u in fu.units),
-        assignment={problem.axes[a].name: label[u] for a, u in enumerate(fu.assignment)},
-        energy_J=fu.energy_J,
-        energy_axes_J=tuple(fu.axis_energy_J),
-        solver_status=tuple(fu.solver_status),
-        optimal=fu.optimal,
-        mip_gap=fu.mip_gap,
-        estimated={
-            label[u]: tuple(cand.estimated(int(units.iloc[u]["im"]), int(units.iloc[u]["ir"])))
-            for u in fu.units
-        },
-        unchecked={
-            label[u]: tuple(cand.unchecked(int(units.iloc[u]["ir"])))
-            for u in fu.units
-            if cand.unchecked(int(units.iloc[u]["ir"]))
-        },
-    )
+    fewest = _fewest_record(problem, fu, units, label, max_units)
     tr = tradeoff(feas, energy, um, ur, count=count, progress=progress)
     points = tuple(
         TradeoffPoint(p.max_units, p.energy_J, p.count, tuple(label[u] for u in p.units), p.status)
