@@ -376,156 +376,42 @@ def multistart(
         starts_x[int(centre) + k] = np.where(fix, lo, np.clip(p, lo, hi))
     if not starts_u:
         raise InputError("no start points (n_starts = 0, centre = False and no x0)")
-
-    # objective scale and run order from the values at the starts
-    if batch is not None:
-        P.prefetch(starts_u)
-    f0 = np.array([P.f_raw(u) for u in starts_u])
-    cv0 = np.array([P.maxcv(u) for u in starts_u])
-    if f_scale is None:
-        finite = np.abs(f0[np.isfinite(f0)])
-        f_scale = float(np.median(finite)) if finite.size else 1.0
-    P.f_scale = f_scale if (math.isfinite(f_scale) and f_scale > 0) else 1.0
-    if order == "merit":
-        feas = cv0 <= feas_tol
-        key = np.where(feas, np.where(np.isfinite(f0), f0, np.inf), cv0)
-        run_order = np.lexsort((np.arange(len(starts_u)), key, ~feas))
-    else:
-        run_order = np.arange(len(starts_u))
+    run_order = _scale_and_order(P, starts_u, f_scale, order, feas_tol, batch is not None)
 
     cons = P.scipy_constraints(eps)
     opts = {"maxiter": maxiter, "ftol": ftol, "eps": eps}
     jac = (lambda u: P.jac_f(u, eps)) if batch is not None else None
     box = [(0.0, 1.0)] * d
-    r_max = basin_max * math.sqrt(d)
+    found = _Minima(dedup_tol, basin_factor, basin_max * math.sqrt(d))
     records: list[OptimizeResult | None] = [None] * len(starts_u)
-    minima: list[OptimizeResult] = []
-
-    def endpoint(u):
-        f = P.f_raw(u)
-        cv = P.maxcv(u)
-        return f, cv, bool(math.isfinite(f) and cv <= feas_tol)
-
-    def assign(rec, u0):
-        """Merge a feasible endpoint into the list of minima (dedup), update basin radii."""
-        u = rec.u
-        for k, m in enumerate(minima):
-            if np.max(np.abs(m.u - u)) <= dedup_tol:
-                m.starts.append(rec.index)
-                if rec.fun < m.fun:
-                    m.u, m.x, m.fun, m.maxcv = u, rec.x, rec.fun, rec.maxcv
-                if rec.converged:
-                    m.converged = True
-                    dist = float(np.linalg.norm(u0 - m.u))
-                    m.basin_radius = min(r_max, max(m.basin_radius, basin_factor * dist))
-                return k
-        radius = min(r_max, basin_factor * float(np.linalg.norm(u0 - u))) if rec.converged else 0.0
-        minima.append(
-            OptimizeResult(
-                u=u,
-                x=rec.x,
-                fun=rec.fun,
-                maxcv=rec.maxcv,
-                converged=rec.converged,
-                starts=[rec.index],
-                basin_radius=radius,
-            )
-        )
-        return len(minima) - 1
-
     for i in run_order:
         u0 = starts_u[i]
-        x0_i = starts_x[i]
-        near = [
-            k
-            for k, m in enumerate(minima)
-            if m.converged and np.linalg.norm(u0 - m.u) < m.basin_radius
-        ]
+        near = found.near(u0)
         if near:
-            records[i] = OptimizeResult(
-                index=int(i), x0=x0_i, u0=u0, x=None, u=None, fun=math.nan, status=-2,
-                message="skipped: inside the basin of a local minimum already found",
-                success=False, converged=False, feasible=False, maxcv=math.nan,
-                nit=0, nfev=0, skipped=True, minimum=near[0],
-            )  # fmt: skip
+            records[i] = _skipped(int(i), starts_x[i], u0, near[0])
             continue
-        n_before = P.nfev
-        try:
-            r = _minimize(
-                P.f, u0, method="SLSQP", jac=jac, bounds=box, constraints=cons, options=opts
-            )
-            u, status, message, nit = np.clip(r.x, 0, 1), int(r.status), str(r.message), r.nit
-        except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
-            u, status, message, nit = u0.copy(), -1, f"SLSQP raised {exc!r}", 0
-        f, cv, feasible = endpoint(u)
-        rec = OptimizeResult(
-            index=int(i), x0=x0_i, u0=u0, x=P.to_x(u), u=u, fun=f, status=status,
-            message=message, success=bool(status == 0 and feasible),
-            converged=bool(status == 0), feasible=feasible, maxcv=cv, nit=int(nit),
-            nfev=P.nfev - n_before, skipped=False, minimum=None,
-        )  # fmt: skip
-        if feasible:
-            rec.minimum = assign(rec, u0)
+        rec = _local_run(P, int(i), u0, starts_x[i], jac, box, cons, opts, feas_tol)
+        if rec.feasible:
+            rec.minimum = found.assign(rec, u0)
         records[i] = rec
 
     ran = [r for r in records if not r.skipped]
-    feasible_runs = [r for r in ran if r.feasible]
-    if feasible_runs:
-        # a converged run within round-off of the lowest value wins over a non-converged
-        # one that crept a hair past an active constraint (still within feas_tol)
-        f_min = min(r.fun for r in feasible_runs)
-        tie = f_min + 1e-8 * max(1.0, abs(f_min))
-        best = min(feasible_runs, key=lambda r: (r.fun > tie, not r.converged, r.fun, r.index))
-    else:
-        best = min(ran, key=lambda r: (r.maxcv if math.isfinite(r.maxcv) else math.inf, r.index))
-    u_best, f_best, cv_best = best.u, best.fun, best.maxcv
-    feas_best, conv_best, nit_best = best.feasible, best.converged, best.nit
-
+    best = _best_run(ran)
+    point = dict(u=best.u, fun=best.fun, maxcv=best.maxcv, feasible=best.feasible,
+                 converged=best.converged, nit=best.nit)  # fmt: skip
     polish_rec, polished = None, False
-    if polish and not (feas_best and conv_best):
-        polish_rec = _polish(P, u_best, box, cons, opts, penalty, feas_tol, d, jac)
-        cand = polish_rec.candidates
-        better = [
-            c
-            for c in cand
-            if c.feasible and (not feas_best or c.fun <= f_best + 1e-12 * max(1.0, abs(f_best)))
-        ]
-        if better:
-            c = min(better, key=lambda c: (not c.converged, c.fun))
-            u_best, f_best, cv_best, feas_best, conv_best = c.u, c.fun, c.maxcv, True, c.converged
-            nit_best = c.nit
-            polished = True
-        elif not feas_best:
-            c = min(cand, key=lambda c: c.maxcv)
-            if c.maxcv < cv_best:
-                u_best, f_best, cv_best, nit_best = c.u, c.fun, c.maxcv, c.nit
-                polished = True
+    if polish and not (best.feasible and best.converged):
+        polish_rec = _polish(P, best.u, box, cons, opts, penalty, feas_tol, d, jac)
+        polished = _take_polish(point, polish_rec.candidates)
 
     # final explicit check at the reported point
-    f_best, cv_best, feas_best = endpoint(u_best)
-    rank = sorted(range(len(minima)), key=lambda k: (minima[k].fun, k))
-    new = {old: k for k, old in enumerate(rank)}
-    minima = [minima[k] for k in rank]
-    for r in records:
-        if r.minimum is not None:
-            r.minimum = new[r.minimum]
-    n_min = len(minima)
-    if feas_best and conv_best:
-        status, success = 0, True
-        how = "polished by direct search" if polished else "SLSQP converged"
-        message = (
-            f"Optimization terminated successfully ({how}); {n_min} distinct local "
-            f"minim{'um' if n_min == 1 else 'a'} from {len(ran)} runs"
-        )
-    elif feas_best:
-        status, success = 1, False
-        message = (
-            "best feasible point did not converge (SLSQP: "
-            f"{best.message!r}{'; polish did not converge either' if polish else ''})"
-        )
-    else:
-        status, success = 2, False
-        message = f"no feasible point found (smallest constraint violation {cv_best:.3g})"
+    u_best = point["u"]
+    f_best, cv_best, feas_best = _endpoint(P, u_best, feas_tol)
+    minima = found.ranked(records)
+    status, success, message = _outcome(
+        feas_best, point["converged"], polished, polish, best.message, len(minima), len(ran),
+        cv_best,
+    )  # fmt: skip
     ineq, eq = P.g(u_best)
     return MultistartResult(
         x=P.to_x(u_best),
@@ -535,8 +421,8 @@ def multistart(
         message=message,
         maxcv=cv_best,
         constr=[a.copy() for a in ineq + eq],
-        converged=conv_best,
-        nit=int(nit_best),
+        converged=point["converged"],
+        nit=int(point["nit"]),
         nfev=P.nfev,
         starts=records,
         minima=minima,
@@ -547,6 +433,163 @@ def multistart(
         free=P.free,
         f_scale=P.f_scale,
     )
+
+
+def _scale_and_order(P, starts_u, f_scale, order: str, feas_tol: float, batch: bool):
+    """Set the objective scale ``P.f_scale`` (default the median |f| at the starts) and
+    return the run order: ``merit`` runs the feasible starts by value, then the others by
+    constraint violation; ``given`` keeps the order of the starts."""
+    if batch:
+        P.prefetch(starts_u)
+    f0 = np.array([P.f_raw(u) for u in starts_u])
+    cv0 = np.array([P.maxcv(u) for u in starts_u])
+    if f_scale is None:
+        finite = np.abs(f0[np.isfinite(f0)])
+        f_scale = float(np.median(finite)) if finite.size else 1.0
+    P.f_scale = f_scale if (math.isfinite(f_scale) and f_scale > 0) else 1.0
+    if order == "merit":
+        feas = cv0 <= feas_tol
+        key = np.where(feas, np.where(np.isfinite(f0), f0, np.inf), cv0)
+        return np.lexsort((np.arange(len(starts_u)), key, ~feas))
+    return np.arange(len(starts_u))
+
+
+def _endpoint(P, u, feas_tol: float) -> tuple[float, float, bool]:
+    """Objective, largest constraint violation and feasibility at ``u``."""
+    f = P.f_raw(u)
+    cv = P.maxcv(u)
+    return f, cv, bool(math.isfinite(f) and cv <= feas_tol)
+
+
+class _Minima:
+    """The distinct local minima found so far, with the radius of their basins (in u)."""
+
+    def __init__(self, dedup_tol: float, basin_factor: float, r_max: float):
+        self.dedup_tol, self.basin_factor, self.r_max = dedup_tol, basin_factor, r_max
+        self.items: list[OptimizeResult] = []
+
+    def near(self, u0) -> list[int]:
+        """The minima in whose basin ``u0`` lies (the start is then skipped)."""
+        return [
+            k
+            for k, m in enumerate(self.items)
+            if m.converged and np.linalg.norm(u0 - m.u) < m.basin_radius
+        ]
+
+    def assign(self, rec, u0) -> int:
+        """Merge a feasible endpoint into the list of minima (dedup), update basin radii."""
+        u = rec.u
+        for k, m in enumerate(self.items):
+            if np.max(np.abs(m.u - u)) <= self.dedup_tol:
+                m.starts.append(rec.index)
+                if rec.fun < m.fun:
+                    m.u, m.x, m.fun, m.maxcv = u, rec.x, rec.fun, rec.maxcv
+                if rec.converged:
+                    m.converged = True
+                    dist = float(np.linalg.norm(u0 - m.u))
+                    m.basin_radius = min(self.r_max, max(m.basin_radius, self.basin_factor * dist))
+                return k
+        dist = float(np.linalg.norm(u0 - u))
+        radius = min(self.r_max, self.basin_factor * dist) if rec.converged else 0.0
+        self.items.append(
+            OptimizeResult(
+                u=u,
+                x=rec.x,
+                fun=rec.fun,
+                maxcv=rec.maxcv,
+                converged=rec.converged,
+                starts=[rec.index],
+                basin_radius=radius,
+            )
+        )
+        return len(self.items) - 1
+
+    def ranked(self, records) -> list[OptimizeResult]:
+        """The minima by value; the records' ``minimum`` indices renumbered to match."""
+        rank = sorted(range(len(self.items)), key=lambda k: (self.items[k].fun, k))
+        new = {old: k for k, old in enumerate(rank)}
+        for r in records:
+            if r.minimum is not None:
+                r.minimum = new[r.minimum]
+        return [self.items[k] for k in rank]
+
+
+def _skipped(i: int, x0_i, u0, minimum: int) -> OptimizeResult:
+    """The record of a start not run: it lies in the basin of minimum ``minimum``."""
+    return OptimizeResult(
+        index=i, x0=x0_i, u0=u0, x=None, u=None, fun=math.nan, status=-2,
+        message="skipped: inside the basin of a local minimum already found",
+        success=False, converged=False, feasible=False, maxcv=math.nan,
+        nit=0, nfev=0, skipped=True, minimum=minimum,
+    )  # fmt: skip
+
+
+def _local_run(P, i: int, u0, x0_i, jac, box, cons, opts, feas_tol: float) -> OptimizeResult:
+    """One SLSQP run from start ``i`` (``u0`` scaled, ``x0_i`` as given), its record."""
+    n_before = P.nfev
+    try:
+        r = _minimize(P.f, u0, method="SLSQP", jac=jac, bounds=box, constraints=cons, options=opts)
+        u, status, message, nit = np.clip(r.x, 0, 1), int(r.status), str(r.message), r.nit
+    except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
+        u, status, message, nit = u0.copy(), -1, f"SLSQP raised {exc!r}", 0
+    f, cv, feasible = _endpoint(P, u, feas_tol)
+    return OptimizeResult(
+        index=i, x0=x0_i, u0=u0, x=P.to_x(u), u=u, fun=f, status=status,
+        message=message, success=bool(status == 0 and feasible),
+        converged=bool(status == 0), feasible=feasible, maxcv=cv, nit=int(nit),
+        nfev=P.nfev - n_before, skipped=False, minimum=None,
+    )  # fmt: skip
+
+
+def _best_run(ran) -> OptimizeResult:
+    """The best run: the feasible one of least value (a converged run within round-off of
+    it wins over a non-converged one that crept a hair past an active constraint, still
+    within feas_tol), else the one of least constraint violation."""
+    feasible_runs = [r for r in ran if r.feasible]
+    if feasible_runs:
+        f_min = min(r.fun for r in feasible_runs)
+        tie = f_min + 1e-8 * max(1.0, abs(f_min))
+        return min(feasible_runs, key=lambda r: (r.fun > tie, not r.converged, r.fun, r.index))
+    return min(ran, key=lambda r: (r.maxcv if math.isfinite(r.maxcv) else math.inf, r.index))
+
+
+def _take_polish(point: dict, cand) -> bool:
+    """Replace ``point`` (u, fun, maxcv, feasible, converged, nit of the best run) by the
+    best polish candidate when it is feasible and no worse, or (no feasible point yet)
+    less infeasible; whether it did."""
+    f_best = point["fun"]
+    better = [
+        c
+        for c in cand
+        if c.feasible and (not point["feasible"] or c.fun <= f_best + 1e-12 * max(1.0, abs(f_best)))
+    ]
+    if better:
+        c = min(better, key=lambda c: (not c.converged, c.fun))
+        point.update(u=c.u, fun=c.fun, maxcv=c.maxcv, feasible=True, converged=c.converged)
+        point["nit"] = c.nit
+        return True
+    if not point["feasible"]:
+        c = min(cand, key=lambda c: c.maxcv)
+        if c.maxcv < point["maxcv"]:
+            point.update(u=c.u, fun=c.fun, maxcv=c.maxcv, nit=c.nit)
+            return True
+    return False
+
+
+def _outcome(feasible, converged, polished, polish, slsqp_message, n_min, n_ran, cv):
+    """(status, success, message) of the search at the reported point."""
+    if feasible and converged:
+        how = "polished by direct search" if polished else "SLSQP converged"
+        return 0, True, (
+            f"Optimization terminated successfully ({how}); {n_min} distinct local "
+            f"minim{'um' if n_min == 1 else 'a'} from {n_ran} runs"
+        )  # fmt: skip
+    if feasible:
+        return 1, False, (
+            "best feasible point did not converge (SLSQP: "
+            f"{slsqp_message!r}{'; polish did not converge either' if polish else ''})"
+        )  # fmt: skip
+    return 2, False, f"no feasible point found (smallest constraint violation {cv:.3g})"
 
 
 def _polish(P, u0, box, cons, opts, penalty, feas_tol, d, jac=None):

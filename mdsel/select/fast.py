@@ -53,6 +53,7 @@ memory-bound arithmetic.
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -155,17 +156,80 @@ def evaluate_fast(
     n = im.size
     m = gather(motors, MOTOR_KEYS, im)
     r = gather(reducers, REDUCER_KEYS, ir)
-    t_c = profile.t_c
     mode = "net" if settings.regeneration == "shared_bus" else settings.regeneration
     if mode not in ("net", "none"):
         raise ValueError(f"unknown regeneration mode {settings.regeneration!r}")
     st = stats if stats is not None else {}
     st.update(pairs=n, samples=profile.n)
+    cf = _closed_forms(profile, m, r, settings)
+    st["classes"] = len(cf.uniq)
+    M_peak = _peak_torque(profile, cf, settings, st)
+    with np.errstate(invalid="ignore"):
+        I_peak = current_from_torque(M_peak, cf.k_t1, m["k_t2"])
+    I_peak = np.where(np.isnan(I_peak) & cf.ok, np.inf, I_peak)
+    st["t_closed_s"] = time.perf_counter() - tic
+    res = _closed_columns(profile, m, r, n, settings, cf, M_peak, I_peak, mode)
 
+    pruned, exact, surv = _classify(res, settings, cf)
+    st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()))
+    done = int(pruned.sum())
+    if progress is not None:
+        progress(done, n)
+    tic2 = time.perf_counter()
+    done = _score_survivors(profile, m, cf, res, surv, settings, mode, done, progress)
+    # the check computed from the samples when k_t2 ≠ 0 (P_loss or I_RMS): its band, now
+    v_col, l_col = ("P_loss_mean_W", "P_star_W")
+    if settings.thermal != "losses":
+        v_col, l_col = ("I_rms_A", "I_lim_A")
+    with np.errstate(invalid="ignore"):
+        v, L_ = res[v_col], res[l_col]
+        band = BAND * (np.abs(L_) + np.abs(v))
+        moved = surv & ~cf.linear & (np.abs(L_ - v) <= np.where(np.isfinite(band), band, 0.0))
+    exact |= moved
+    done -= int(moved.sum())
+    st["t_samples_s"] = time.perf_counter() - tic2
+
+    tic3 = time.perf_counter()
+    _score_exact(profile, m, r, res, exact, settings, done, progress, st)
+    st["t_exact_s"] = time.perf_counter() - tic3
+    mark_feasible(res, settings.thermal, n)  # exactly as score_pairs decides
+    st["feasible"] = int(res["feasible"].sum())
+    st["t_total_s"] = time.perf_counter() - tic
+    return pd.DataFrame(
+        {"motor": motors.index.to_numpy()[im], "reducer": reducers.index.to_numpy()[ir], **res}
+    )
+
+
+@dataclass
+class _ClosedForms:
+    """What the closed forms give for every pair, and what the later passes reuse."""
+
+    cls: np.ndarray  # efficiency class of each pair
+    L_hat_u: np.ndarray  # L̂ = L/η̂ per class (Eq. 1-2), over the samples
+    E_red_u: np.ndarray  # reducer loss energy per class
+    uniq: np.ndarray  # the classes' (η_dir, η_inv)
+    beta: np.ndarray
+    coef: np.ndarray  # (a, c, b) of M = a ω̇ + c ω + b L̂ per pair
+    k_t1: np.ndarray
+    Q: np.ndarray  # ∫ M² dt
+    ok: np.ndarray  # treatable in closed form
+    linear: np.ndarray  # k_t2 = 0
+    M_rms: np.ndarray
+    E_iron: np.ndarray
+    E_inertia: np.ndarray
+    E_mech: np.ndarray
+    I2: np.ndarray  # ∫ I² dt where k_t2 = 0, else NaN
+    E_copper: np.ndarray
+    E_inverter: np.ndarray
+
+
+def _closed_forms(profile: Profile, m: dict, r: dict, settings: EvalSettings) -> _ClosedForms:
+    """∫M², the RMS torque and the energy terms of every pair from the moments of the
+    profile (module docstring), and which pairs they are exact for (``ok``)."""
+    t_c = profile.t_c
     # efficiency classes: L̂ = L/η̂ (Eq. 1-2) per distinct (η_dir, η_inv)
     cls, L_hat_u, E_red_u, uniq = efficiency_classes(profile, r["eta_dir"], r["eta_inv"])
     mo = _moments(profile, L_hat_u)
-    st["classes"] = len(uniq)
 
     beta = r["beta"]
     J = m["J_m_kgm2"] + r["J_r_kgm2"]
@@ -209,12 +273,21 @@ def evaluate_fast(
             + np.where(m["k_i2"] == 0, 0.0, m["k_i2"] * I2)
             + np.where(m["k_i1"] == 0, 0.0, np.nan)  # ∫|I| needs the samples
         )
-    M_peak = np.full(n, np.nan)
-
-    # peak |M| over the hull vertices of each class (ω only where some d_m ≠ 0)
     coef = np.stack([a, c, b], axis=1)
+    return _ClosedForms(
+        cls, L_hat_u, E_red_u, uniq, beta, coef, k_t1, Q, ok, linear, M_rms, E_iron,
+        E_inertia, E_mech, I2, E_copper, E_inverter,
+    )  # fmt: skip
+
+
+def _peak_torque(profile: Profile, cf: _ClosedForms, settings: EvalSettings, st: dict):
+    """Peak |M| of the closed-form pairs over the hull vertices of each class (ω only
+    where some d_m ≠ 0); NaN for the others."""
+    ok, cls, L_hat_u, coef = cf.ok, cf.cls, cf.L_hat_u, cf.coef
+    c = coef[:, 1]
+    M_peak = np.full(cls.size, np.nan)
     n_cand, t_hull = [], 0.0
-    for u in range(len(uniq)):
+    for u in range(len(cf.uniq)):
         sel_u = np.flatnonzero(ok & (cls == u))
         if not sel_u.size:
             continue
@@ -238,35 +311,41 @@ def evaluate_fast(
                 Mk = _torque(coef[ss], X)
                 M_peak[ss] = np.maximum(Mk.max(axis=1), -Mk.min(axis=1))
     st.update(candidates_max=max(n_cand, default=0), t_hull_s=t_hull)
-    with np.errstate(invalid="ignore"):
-        I_peak = current_from_torque(M_peak, k_t1, k_t2)
-    I_peak = np.where(np.isnan(I_peak) & ok, np.inf, I_peak)
-    st["t_closed_s"] = time.perf_counter() - tic
+    return M_peak
 
+
+def _closed_columns(profile, m, r, n, settings, cf: _ClosedForms, M_peak, I_peak, mode):
+    """The result columns as far as the closed forms give them (own, writable arrays);
+    the per-sample ones (energy with ``regeneration: none``, braking) NaN."""
     res = limit_columns(profile, m, r, n, settings.inertia_ratio_max)  # as score_pairs
     res.update(
         {
-            "M_rms_Nm": M_rms,
+            "M_rms_Nm": cf.M_rms,
             # Eq. 8 with k_t2 = 0: I = |M|/k_t1, so I_RMS = M_RMS/k_t1; else from the samples
-            "I_rms_A": np.where(linear, M_rms / k_t1, np.nan),
+            "I_rms_A": np.where(cf.linear, cf.M_rms / cf.k_t1, np.nan),
             "M_peak_Nm": M_peak,
             "I_peak_A": I_peak,
             "energy_J": np.full(n, np.nan),
-            "E_reducer": E_red_u[cls],
-            "E_inertia": E_inertia,
-            "E_copper": E_copper,
-            "E_iron": E_iron,
-            "E_inverter": E_inverter,
+            "E_reducer": cf.E_red_u[cf.cls],
+            "E_inertia": cf.E_inertia,
+            "E_copper": cf.E_copper,
+            "E_iron": cf.E_iron,
+            "E_inverter": cf.E_inverter,
             "E_braking": np.full(n, np.nan),
         }
     )
     res = {k: np.array(v, dtype=float) for k, v in res.items()}  # own, writable columns
-    res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / t_c
+    res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / profile.t_c
     if mode == "net":
-        res["energy_J"] = E_mech + E_copper + E_iron + E_inverter
+        res["energy_J"] = cf.E_mech + cf.E_copper + cf.E_iron + cf.E_inverter
+    return res
 
-    # classify: pruned (violates a closed-form constraint beyond the band), exact path
-    # (inside the band, or not treatable in closed form), survivors (per-sample kernel)
+
+def _classify(res: dict, settings: EvalSettings, cf: _ClosedForms):
+    """(pruned, exact, survivors): pruned violate a closed-form constraint beyond the band;
+    the exact path takes those inside the band or not treatable in closed form; the
+    survivors get the per-sample kernel."""
+    n = cf.ok.size
     active = active_limits(settings.thermal)
     pruned = np.zeros(n, dtype=bool)
     near = np.zeros(n, dtype=bool)
@@ -281,29 +360,27 @@ def evaluate_fast(
                 near |= np.abs(margin) <= band
     # with k_t2 ≠ 0, P_loss (thermal "losses") and I_RMS (thermal_current, under
     # "rms_torque") need the samples: such pairs are never pruned, so all margins are wanted
-    pruned &= linear
-    exact = ~ok | (near & ~pruned)
+    pruned &= cf.linear
+    exact = ~cf.ok | (near & ~pruned)
     pruned &= ~exact
-    surv = ~pruned & ~exact
-    st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()))
-    done = int(pruned.sum())
-    if progress is not None:
-        progress(done, n)
+    return pruned, exact, ~pruned & ~exact
 
-    # survivors: the per-sample terms only
-    tic2 = time.perf_counter()
-    for u in range(len(uniq)):
-        sel_u = np.flatnonzero(surv & (cls == u))
+
+def _score_survivors(profile, m, cf: _ClosedForms, res, surv, settings, mode, done, progress):
+    """The per-sample terms of the survivors, into ``res``; returns the pairs settled."""
+    t_c, n, linear, I2, k_t1 = profile.t_c, cf.ok.size, cf.linear, cf.I2, cf.k_t1
+    for u in range(len(cf.uniq)):
+        sel_u = np.flatnonzero(surv & (cf.cls == u))
         for lin in (True, False):
             sel = sel_u[linear[sel_u] == lin]
             if not sel.size:
                 continue
-            X = np.stack([profile.omega_l_dot, profile.omega_l, L_hat_u[u]])
+            X = np.stack([profile.omega_l_dot, profile.omega_l, cf.L_hat_u[u]])
             step = max(1, min(settings.chunk_values, CACHE_VALUES) // profile.n)
             for s0 in range(0, sel.size, step):
                 ss = sel[s0 : s0 + step]
                 par = {k: m[k][ss] for k in KERNEL_KEYS}
-                out = _kernel(profile, _torque(coef[ss], X), par, beta[ss], lin, mode)
+                out = _kernel(profile, _torque(cf.coef[ss], X), par, cf.beta[ss], lin, mode)
                 res["E_braking"][ss] = out["E_braking"]
                 if lin:
                     if "int_absM" in out:
@@ -316,30 +393,22 @@ def evaluate_fast(
                     res["I_rms_A"][ss] = np.sqrt(out["int_I2"] / t_c)
                     res["E_copper"][ss] = out["E_copper"]
                     res["E_inverter"][ss] = out["E_inverter"]
-                    res["P_loss_mean_W"][ss] = (out["E_copper"] + E_iron[ss]) / t_c
+                    res["P_loss_mean_W"][ss] = (out["E_copper"] + cf.E_iron[ss]) / t_c
                 if mode == "none":
                     res["energy_J"][ss] = out["E_pos"]
                 else:
                     res["energy_J"][ss] = (
-                        E_mech[ss] + res["E_copper"][ss] + E_iron[ss] + res["E_inverter"][ss]
+                        cf.E_mech[ss] + res["E_copper"][ss] + cf.E_iron[ss] + res["E_inverter"][ss]
                     )
                 done += ss.size
                 if progress is not None:
                     progress(done, n)
-    # the check computed from the samples when k_t2 ≠ 0 (P_loss or I_RMS): its band, now
-    v_col, l_col = ("P_loss_mean_W", "P_star_W")
-    if settings.thermal != "losses":
-        v_col, l_col = ("I_rms_A", "I_lim_A")
-    with np.errstate(invalid="ignore"):
-        v, L_ = res[v_col], res[l_col]
-        band = BAND * (np.abs(L_) + np.abs(v))
-        moved = surv & ~linear & (np.abs(L_ - v) <= np.where(np.isfinite(band), band, 0.0))
-    exact |= moved
-    done -= int(moved.sum())
-    st["t_samples_s"] = time.perf_counter() - tic2
+    return done
 
-    # the exact path for the rest
-    tic3 = time.perf_counter()
+
+def _score_exact(profile, m, r, res, exact, settings, done, progress, st) -> None:
+    """The pairs of ``exact`` scored by the pair model (:func:`score_pairs`), into ``res``."""
+    n = exact.size
     sel = np.flatnonzero(exact)
     st["exact"] = int(sel.size)
     step = max(1, settings.chunk_values // profile.n)
@@ -353,14 +422,6 @@ def evaluate_fast(
         done += ss.size
         if progress is not None:
             progress(done, n)
-    st["t_exact_s"] = time.perf_counter() - tic3
-
-    mark_feasible(res, settings.thermal, n)  # exactly as score_pairs decides
-    st["feasible"] = int(res["feasible"].sum())
-    st["t_total_s"] = time.perf_counter() - tic
-    return pd.DataFrame(
-        {"motor": motors.index.to_numpy()[im], "reducer": reducers.index.to_numpy()[ir], **res}
-    )
 
 
 # The loops below work on small chunks (CACHE_VALUES). They avoid BLAS on purpose: a
