@@ -22,7 +22,9 @@ own layer. The layers, lowest first::
 A new top-level module or package must be placed in :data:`LAYERS` (and in the docs).
 
 Within a package, modules must not import each other in a loop; checked for the packages
-in :data:`ACYCLIC`. Loops left elsewhere (outside the owners' reach of this change):
+in :data:`ACYCLIC`. In :data:`SHORT` (select/, continuous/, case.py) a function's code, after
+its signature and docstring, stays within :data:`MAX_BODY` lines unless its docstring says
+why (``Long because ...``). Loops left elsewhere (outside the owners' reach of this change):
 catalog (checks <-> io), study (cluster <-> uncertainty), report (machine <-> pages).
 """
 
@@ -52,6 +54,26 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 )
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}
 ACYCLIC = ("model", "load", "continuous", "select")
+SHORT = ("select", "continuous", "case")
+MAX_BODY = 80
+
+
+def long_functions(source: str, limit: int = MAX_BODY) -> list[tuple[str, int, int, int]]:
+    """(name, line, total lines, code lines after the docstring) of every function whose
+    code exceeds ``limit`` lines and whose docstring does not say ``Long because``."""
+    out = []
+    for node in ast.walk(ast.parse(source)):
+        if not isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+            continue
+        doc = ast.get_docstring(node) or ""
+        first = node.body[0]
+        has_doc = isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant)
+        start = first.end_lineno + 1 if has_doc and first.end_lineno else first.lineno
+        assert node.end_lineno is not None
+        body = node.end_lineno - start + 1
+        if body > limit and "Long because" not in doc:
+            out.append((node.name, node.lineno, node.end_lineno - node.lineno + 1, body))
+    return out
 
 
 def module_sources(root: Path = ROOT) -> dict[str, str]:
@@ -192,3 +214,18 @@ def test_an_import_loop_is_found():
         "mdsel.load.c": "from mdsel.load.a import g\n",
     }
     assert cycles(fake) == [["mdsel.load.a", "mdsel.load.b"]]
+
+
+@pytest.mark.parametrize("package", SHORT)
+def test_functions_stay_short(package):
+    found = {m: long_functions(s) for m, s in module_sources().items() if top(m) == package}
+    assert {m: f for m, f in found.items() if f} == {}
+
+
+def test_a_long_function_is_found():
+    body = "".join(f"    x{i} = {i}\n" for i in range(81))
+    assert long_functions(f'def f():\n    """Doc."""\n{body}') == [("f", 1, 83, 81)]
+    assert long_functions(f"def f():\n{body}") == [("f", 1, 82, 81)]
+    assert long_functions(f'def f():\n    """Long because: one table."""\n{body}') == []
+    eighty = "".join(f"    x{i} = {i}\n" for i in range(80))
+    assert long_functions(f'def f():\n    """Doc."""\n{eighty}') == []
