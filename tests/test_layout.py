@@ -24,8 +24,8 @@ A new top-level module or package must be placed in :data:`LAYERS` (and in the d
 Within a package, modules must not import each other in a loop; checked for the packages
 in :data:`ACYCLIC`. In :data:`SHORT` (select/, continuous/, case.py) a function's code, after
 its signature and docstring, stays within :data:`MAX_BODY` lines unless its docstring says
-why (``Long because ...``). Loops left elsewhere (outside the owners' reach of this change):
-catalog (checks <-> io), study (cluster <-> uncertainty), report (machine <-> pages).
+why (``Long because ...``). Loops left elsewhere (outside the reach of this change): catalog
+(checks <-> io), study (cluster <-> uncertainty, both lazy).
 """
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("mdsel",),
 )
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}
-ACYCLIC = ("model", "load", "continuous", "select")
+ACYCLIC = ("model", "load", "continuous", "select", "report", "commands")
 SHORT = ("select", "continuous", "case")
 MAX_BODY = 80
 
