@@ -22,7 +22,13 @@ import numpy as np
 
 from mdsel.model.axis import cycle_energy, power_terms
 from mdsel.model.limits import mark_feasible
-from mdsel.model.motor import limit_current, limit_radicand, limit_torque, torque_vertex
+from mdsel.model.motor import (
+    current_from_torque,
+    limit_current,
+    limit_radicand,
+    limit_torque,
+    torque_vertex,
+)
 from mdsel.model.ratings import cubic_mean_torque, mean_speed
 from mdsel.model.reducer import reflected_load
 
@@ -244,15 +250,19 @@ def limit_columns(
     # below the curve: conservative (a departure from the paper, docs/model.md)
     no_loss = ~np.isfinite(m["R_ohm"] + m["P_star_W"] + m["k_f1"] + m["k_f2"])
     M_0 = m.get("M_0_Nm", m["M_n_Nm"])
-    chord = M_0 + (m["M_n_Nm"] - M_0) * omega_m_rms / m["omega_n_rad_s"]
-    M_lim = np.where(no_loss, np.maximum(chord, 0.0), M_lim)
+    x = omega_m_rms / m["omega_n_rad_s"]
+    M_lim = np.where(no_loss, np.maximum(M_0 + (m["M_n_Nm"] - M_0) * x, 0.0), M_lim)
+    # the same chord in current for the I_RMS check, from the law's currents at the stall
+    # and rated torques (Eq. 8): Eq. 19 is concave in ω, so it lies below it too
+    I_0, I_n = (current_from_torque(M, m["k_t1"], m["k_t2"]) for M in (M_0, m["M_n_Nm"]))
+    I_lim = np.where(no_loss, np.maximum(I_0 + (I_n - I_0) * x, 0.0), limit_current(*lim_args))
     return {
         "M_n_Nm": m["M_n_Nm"],
         "beta": r["beta"],
         "omega_m_rms_rad_s": omega_m_rms,
         "M_lim_Nm": M_lim,
         "I_lim_A2": limit_radicand(*lim_args),
-        "I_lim_A": limit_current(*lim_args),  # Eq. 19
+        "I_lim_A": I_lim,  # Eq. 19 (the chord without loss data)
         "M_max_capped_Nm": m["M_max_eff_Nm"],  # M_max capped by the inverter (Sec. 3.1)
         "M_vertex_Nm": torque_vertex(m["k_t1"], m["k_t2"]),
         "I_inv_max_A": m["I_inv_max_A"],
