@@ -173,7 +173,7 @@ def build_winch(spec: Mapping, *, base_dir: Path, where: str, name: str) -> Prof
     try:
         return winch_profile(WinchParams(**values), drag=drag, dt_s=dt, name=name)
     except mo.SamplingError as exc:
-        raise CaseError(f"dt_s: {exc}; use a larger dt_s", where) from None
+        raise CaseError(f"dt_s: {exc}", where) from None
 
 
 # --- motion --------------------------------------------------------------------------------
@@ -255,18 +255,10 @@ def build_motion(spec: Mapping, *, base_dir: Path, where: str, name: str) -> Pro
     segments = _cycle(spec["segments"], where)
     t_c = sum(s.duration for s in segments)
     dt = None if spec.get("dt_s") is None else _number(spec, "dt_s", where, lo=0.0)
-    shortest = min(range(len(segments)), key=lambda i: segments[i].duration)
-    if dt is not None and dt > segments[shortest].duration:
-        raise CaseError(
-            f"dt_s = {dt:g} s is longer than the shortest segment (segments[{shortest}], "
-            f"{segments[shortest].duration:g} s), which it would not resolve; use a dt_s of at "
-            "most a tenth of it",
-            where,
-        )
-    try:
+    try:  # a dt_s longer than the shortest move, or too many samples: SamplingError
         kin = mo.cam_cycle(segments, dt)
     except mo.SamplingError as exc:
-        raise CaseError(f"dt_s: {exc}; use a larger dt_s", where) from None
+        raise CaseError(f"dt_s: {exc}", where) from None
     if "chain" in spec:
         one_block = [k for k in ONE_BLOCK_KEYS if k in spec]
         if one_block:

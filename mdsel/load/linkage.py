@@ -48,7 +48,9 @@ the motion visits, else CaseError.
 Sampling: the samples are spread over the pieces of the cycle in proportion to their
 duration, with a pair of samples 1e-7·t_c apart at every instant where θ̈ (and so L and
 the sign of the power) may jump, so the trapezoidal cycle integrals of
-:class:`~mdsel.load.profile.Profile` stay accurate (E_m to ~1e-6 at 4000 samples).
+:class:`~mdsel.load.profile.Profile` stay accurate (E_m to ~1e-6 at 4000 samples). A
+piece that moves gets at least ``MIN_INTERVALS`` = 32 intervals however short (so there
+may be a few more samples than ``samples``); ``samples`` is at most 1,000,000.
 """
 
 from __future__ import annotations
@@ -63,8 +65,8 @@ import numpy as np
 
 from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys, closest
-from mdsel.load.motion import LAWS
-from mdsel.load.profile import Profile
+from mdsel.load.motion import LAWS, MIN_INTERVALS
+from mdsel.load.profile import MAX_SAMPLES, Profile
 from mdsel.load.specs import register
 from mdsel.model.reducer import eta_hat
 
@@ -147,6 +149,13 @@ class CycleMotion:
             if seg.law is not None:
                 out.update(seg.start + seg.length * b for b in LAW_BREAKS.get(seg.law, ()))
         return sorted(min(max(b, 0.0), 1.0) for b in out)
+
+    def moves_at(self, u: float) -> bool:
+        """Whether θ changes at u = t/t_c (a law's piece, or a uniform rotation)."""
+        if self.uniform > 0.0:
+            return True
+        seg = next((s for s in self.segments if u <= s.start + s.length), self.segments[-1])
+        return seg.law is not None
 
     def evaluate(self, t: np.ndarray, t_c: float):
         """θ, θ̇, θ̈ at times ``t`` (each sample is evaluated in the piece that contains it)."""
@@ -243,6 +252,9 @@ def time_grid(motion: CycleMotion, t_c: float, samples: int, where: str = "sampl
     share = extra * lengths / lengths.sum()
     n = np.floor(share).astype(int)
     n[np.argsort(n - share)[: extra - n.sum()]] += 1  # largest remainders
+    # a piece that moves, however short, gets >= MIN_INTERVALS intervals (k + 1 of them)
+    moving = np.array([motion.moves_at(0.5 * (a + b)) for a, b in pieces])
+    n = np.where(moving, np.maximum(n, MIN_INTERVALS - 1), n)
     eps = 0.5e-7
     parts = []
     for (a, b), k in zip(pieces, n, strict=True):
@@ -343,6 +355,8 @@ def build_linkage(
     samples = spec.get("samples", 4000)
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 16:
         raise CaseError(f"samples must be an integer >= 16, got {samples!r}", where)
+    if samples > MAX_SAMPLES:
+        raise CaseError(f"samples = {samples:,} is beyond {MAX_SAMPLES:,}, the limit", where)
     harmonics = _harmonics(spec.get("J_harmonics"), f"{where}.J_harmonics")
     motion = spec["motion"]
     parsed = parse_motion(motion, f"{where}.motion")

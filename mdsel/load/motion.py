@@ -15,7 +15,13 @@
 
 Sampling: every segment is sampled uniformly with a step ≤ ``dt`` and both its ends, so
 the segment boundaries are samples; so are the jumps of θ̈ inside a ``const_accel`` law
-(:func:`knots`). :class:`Kinematics` is *two-sided*: each interior boundary appears
+(:func:`knots`). Every piece that moves gets at least :data:`MIN_INTERVALS` intervals
+whatever ``dt``, so a step close to a segment's length still resolves its law; a ``dt``
+longer than the shortest move of a cam cycle is refused (:class:`SamplingError`: it is a
+unit mistake, not a sampling choice), and so is one that would give more than
+:data:`~mdsel.load.profile.MAX_SAMPLES` samples, before anything is allocated.
+
+:class:`Kinematics` is *two-sided*: each interior boundary appears
 twice, once with the left and once with the right limits of θ̈ (and of anything computed
 from it, such as a load torque), so that what jumps there is computed on each side.
 :func:`merge_breakpoints` then keeps both one-sided samples where anything jumps (the
@@ -201,33 +207,47 @@ def _mergeable(t: np.ndarray, arrays) -> np.ndarray:
 
 
 class SamplingError(ValueError):
-    """A sampling step that would give more than :data:`MAX_SAMPLES` samples."""
+    """A sampling step that would not resolve a segment, or give too many samples; the
+    message ends with the fix (the caller names the file and the key)."""
 
 
-def _intervals(breaks: np.ndarray, dt: float) -> list[int]:
-    """Number of sampling intervals of each segment: step ≤ dt, at least one."""
+MIN_INTERVALS = 32
+"""Fewest sampling intervals of a piece that moves, whatever the step. With 32, every
+peak of the laws of :data:`LAWS` is a sample (all but poly345's acceleration, sampled
+0.11 % low, at u = 7/32 instead of 0.2113), and the trapezoidal RMS of the cycloidal and
+harmonic laws is exact (tests/load/test_motion.py)."""
+
+
+def _intervals(breaks: np.ndarray, dt: float, least: Sequence[int]) -> list[int]:
+    """Number of sampling intervals of each piece: step ≤ dt, at least ``least[k]``."""
     return [
-        max(1, math.ceil((t1 - t0) / dt * (1.0 - 1e-12))) for t0, t1 in itertools.pairwise(breaks)
+        max(m, math.ceil((t1 - t0) / dt * (1.0 - 1e-12)))
+        for (t0, t1), m in zip(itertools.pairwise(breaks), least, strict=True)
     ]
 
 
-def _sample_times(breaks: np.ndarray, dt: float):
-    """Per-segment local times: uniform, step ≤ dt, both ends; returns (t, τ, segment).
+def _sample_times(breaks: np.ndarray, dt: float, moving: Sequence[bool] | None = None):
+    """Per-piece local times: uniform, step ≤ dt, both ends; returns (t, τ, piece).
 
-    Raises :class:`SamplingError` (before allocating anything) if that is more than
-    :data:`~mdsel.load.profile.MAX_SAMPLES` samples."""
+    ``moving[k]``: piece k moves, so it gets at least :data:`MIN_INTERVALS` intervals
+    (default: every piece). Raises :class:`SamplingError` (before allocating anything) if
+    that is more than :data:`~mdsel.load.profile.MAX_SAMPLES` samples."""
     if not dt > 0:
         raise ValueError(f"sampling step dt must be > 0, got {dt!r}")
     span = float(breaks[-1] - breaks[0])
     if not span / dt < MAX_SAMPLES:  # also catches an overflowing quotient
         raise SamplingError(
-            f"a step of {dt:g} s over {span:g} s gives more than {MAX_SAMPLES:,} samples, the limit"
+            f"a step of {dt:g} s over {span:g} s gives more than {MAX_SAMPLES:,} samples, "
+            f"the limit; use a step of at least {span / MAX_SAMPLES:.3g} s"
         )
-    counts = _intervals(breaks, dt)
+    if moving is None:
+        moving = [True] * (len(breaks) - 1)
+    counts = _intervals(breaks, dt, [MIN_INTERVALS if m else 1 for m in moving])
     if sum(counts) + len(counts) > MAX_SAMPLES:
         raise SamplingError(
-            f"a step of {dt:g} s gives {sum(counts) + len(counts):,} samples; the limit is "
-            f"{MAX_SAMPLES:,}"
+            f"a step of {dt:g} s gives {sum(counts) + len(counts):,} samples "
+            f"({len(counts):,} pieces, at least {MIN_INTERVALS} intervals on each move); the "
+            f"limit is {MAX_SAMPLES:,}; use a larger step or fewer segments"
         )
     t_all, tau_all, seg_all = [], [], []
     for k, ((t0, t1), n) in enumerate(zip(itertools.pairwise(breaks), counts, strict=True)):
@@ -239,6 +259,22 @@ def _sample_times(breaks: np.ndarray, dt: float):
         tau_all.append(tau)
         seg_all.append(np.full(n + 1, k))
     return np.concatenate(t_all), np.concatenate(tau_all), np.concatenate(seg_all)
+
+
+def check_step(dt: float, durations: Sequence[float], moving: Sequence[bool], what: str) -> None:
+    """Refuse a step ``dt`` [s] longer than the shortest moving piece of ``durations`` [s]
+    (``what`` names the pieces in the message, e.g. ``"segments"``): it would not resolve
+    it, and is a unit mistake, not a sampling choice."""
+    moves = [k for k, m in enumerate(moving) if m]
+    if not moves:
+        return
+    k = min(moves, key=lambda i: durations[i])
+    if dt > durations[k]:
+        raise SamplingError(
+            f"a step of {dt:g} s is longer than the shortest move, {what}[{k}] "
+            f"({durations[k]:g} s), which it would not resolve; use a step of at most "
+            f"{durations[k]:g} s"
+        )
 
 
 # --- cam cycles ----------------------------------------------------------------------------
@@ -290,11 +326,17 @@ def cam_cycle(segments: Sequence[Segment], dt: float | None = None, theta0: floa
     Parameters
     ----------
     segments : the segments in order; t_c is the sum of their durations
-    dt : sampling step [s]; default t_c/2000 (≥ 2000 intervals per cycle)
+    dt : sampling step [s], at most the shortest move (else :class:`SamplingError`);
+        default t_c/2000 (≥ 2000 intervals per cycle); every move gets at least
+        :data:`MIN_INTERVALS` intervals
     theta0 : position at t = 0 [rad or m]
     """
     if not segments:
         raise ValueError("a cycle needs at least one segment")
+    if dt is not None:
+        check_step(
+            dt, [s.duration for s in segments], [s.stroke != 0 for s in segments], "segments"
+        )
     durations = np.array([s.duration for s in segments], dtype=float)
     breaks = np.concatenate([[0.0], np.cumsum(durations)])
     t_c = float(breaks[-1])
@@ -308,7 +350,8 @@ def cam_cycle(segments: Sequence[Segment], dt: float | None = None, theta0: floa
     u0_of = np.array([u0 for _, u0, _ in pieces])
     u1_of = np.array([u1 for _, _, u1 in pieces])
     piece_breaks = np.concatenate([breaks[k_of] + durations[k_of] * u0_of, [t_c]])
-    t, tau, piece = _sample_times(piece_breaks, t_c / 2000.0 if dt is None else float(dt))
+    moving = [segments[k].stroke != 0.0 for k in k_of]
+    t, tau, piece = _sample_times(piece_breaks, t_c / 2000.0 if dt is None else float(dt), moving)
     seg = k_of[piece]
     u = np.clip(u0_of[piece] + tau / durations[seg], 0.0, 1.0)
     last = np.flatnonzero(np.diff(piece) != 0)  # left copies of the piece ends
@@ -393,8 +436,10 @@ class PiecewiseMotion:
         )
 
     def sample(self, dt: float) -> Kinematics:
-        """Two-sided :class:`Kinematics` with step ≤ ``dt`` [s] and every breakpoint."""
-        t, tau, seg = _sample_times(self.t - self.t[0], dt)
+        """Two-sided :class:`Kinematics` with step ≤ ``dt`` [s] and every breakpoint; every
+        interval that moves gets at least :data:`MIN_INTERVALS` sampling intervals."""
+        moving = (self.a != 0.0) | (self.v[:-1] != 0.0)
+        t, tau, seg = _sample_times(self.t - self.t[0], dt, moving.tolist())
         a = self.a[seg]
         return Kinematics(
             t,
@@ -483,11 +528,13 @@ def zone_move(
 
 __all__ = [
     "LAWS",
+    "MIN_INTERVALS",
     "Kinematics",
     "PiecewiseMotion",
     "SamplingError",
     "Segment",
     "cam_cycle",
+    "check_step",
     "const_accel",
     "cycloidal",
     "harmonic",

@@ -14,8 +14,9 @@ torque at the reducer output (Eq. 3 for one rigid body with potential V = G sin 
 The motion is a cam cycle of point-to-point moves and dwells (the segment keys of
 ``type: motion``, ``mdsel/load/builders.py``), each with a ``payload`` flag; the strokes
 must add up to zero (the joint ends where it starts: one periodic cycle). Where the flag
-changes between segments, the boundary sample takes the mean of both sides
-(``mdsel.load.motion.merge_breakpoints``).
+changes between segments, the profile keeps both one-sided values of the boundary
+(``mdsel.load.motion.merge_breakpoints``). ``samples`` is a minimum: every move gets at
+least ``MIN_INTERVALS`` (32) intervals, however short; at most 1,000,000.
 
 Spec keys (YAML mapping under ``load:``)::
 
@@ -54,7 +55,7 @@ from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys
 from mdsel.load import motion as mo
 from mdsel.load.friction import motion_sign
-from mdsel.load.profile import Profile
+from mdsel.load.profile import MAX_SAMPLES, Profile
 from mdsel.load.specs import _number, _segment, register
 
 SPEC_KEYS = (
@@ -157,11 +158,18 @@ def build_robot_joint(
     samples = spec.get("samples", DEFAULT_SAMPLES)
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < MIN_SAMPLES:
         raise CaseError(f"samples must be an integer >= {MIN_SAMPLES}, got {samples!r}", where)
+    if samples > MAX_SAMPLES:
+        raise CaseError(f"samples = {samples:,} is beyond {MAX_SAMPLES:,}, the limit", where)
     theta0 = math.radians(_number(spec, "theta0_deg", where, 0.0))
     p = joint_params(spec, where)
     t_c = sum(s.duration for s in segments)
-    # cam_cycle samples each segment with a step <= dt and both ends: >= `samples` per cycle
-    kin = mo.cam_cycle(segments, t_c / samples, theta0)
+    # cam_cycle samples each segment with a step <= dt and both ends: >= `samples` per
+    # cycle, and >= MIN_INTERVALS per move however short (the step may not exceed it)
+    shortest = min(s.duration for s in segments if s.stroke != 0)
+    try:
+        kin = mo.cam_cycle(segments, min(t_c / samples, shortest), theta0)
+    except mo.SamplingError as exc:  # too many segments for the sample limit
+        raise CaseError(f"samples: {exc}", where) from None
     held_k = np.asarray(held)[kin.segment]
     sgn = motion_sign(kin.theta_dot, kin.t)  # friction up to the instant a move stops
     L = joint_torque(kin.theta, kin.theta_dot, kin.theta_ddot, held_k, p, sgn)

@@ -34,13 +34,20 @@ winch shaft, i.e. at the reducer output.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
 from mdsel.exceptions import ProfileError
 from mdsel.load.chain import Block, inverse_kinematics, load_torque
-from mdsel.load.motion import Kinematics, PiecewiseMotion, merge_breakpoints, zone_move
+from mdsel.load.motion import (
+    Kinematics,
+    PiecewiseMotion,
+    SamplingError,
+    merge_breakpoints,
+    zone_move,
+)
 from mdsel.load.profile import Profile
 
 AIR, WATER = 0, 1
@@ -165,6 +172,26 @@ def winch_load(kin: Kinematics, zone, params: WinchParams = WinchParams(), drag=
     return L, T
 
 
+def check_crossings(motion: PiecewiseMotion, dt_s: float) -> None:
+    """Refuse a step ``dt_s`` [s] longer than the shortest crossing of a medium (the drop
+    through the air, the time under water, the lift through the air): it would not resolve
+    it. (Every interval of the motion gets :data:`~mdsel.load.motion.MIN_INTERVALS`
+    samples anyway; a step that long is a unit mistake.)"""
+    zone = motion.zone
+    assert zone is not None  # __post_init__ sets zone on every PiecewiseMotion
+    new_run = np.flatnonzero(np.diff(zone) != 0) + 1
+    edges = np.concatenate([[0], new_run, [zone.size]])
+    spans = [float(motion.t[j] - motion.t[i]) for i, j in itertools.pairwise(edges)]
+    where = ("in the air", "under water")
+    k = int(np.argmin(spans))
+    if dt_s > spans[k]:
+        raise SamplingError(
+            f"a step of {dt_s:g} s is longer than the shortest crossing of a medium "
+            f"({spans[k]:.4g} s {where[zone[edges[k]]]}), which it would not resolve; "
+            f"use a step of at most {spans[k]:.4g} s"
+        )
+
+
 def winch_profile(
     params: WinchParams = WinchParams(),
     *,
@@ -178,10 +205,12 @@ def winch_profile(
     ----------
     params : mechanism and motion parameters (Table 1 defaults)
     drag : "opposing" (default, physical) or "as_printed" (Eq. 30 as printed)
-    dt_s : sampling step; every breakpoint is a sample too [s]
+    dt_s : sampling step, at most the shortest crossing of a medium (else
+        :class:`~mdsel.load.motion.SamplingError`); every breakpoint is a sample too [s]
     name : profile label
     """
     motion = winch_motion(params)
+    check_crossings(motion, dt_s)
     kin = motion.sample(dt_s)
     assert motion.zone is not None  # __post_init__ sets zone on every PiecewiseMotion
     L, T = winch_load(kin, motion.zone[kin.segment], params, drag)
@@ -217,6 +246,7 @@ __all__ = [
     "DRAG_MODES",
     "WATER",
     "WinchParams",
+    "check_crossings",
     "lifting_energy",
     "winch_block",
     "winch_forces",

@@ -285,3 +285,20 @@ def test_missing_required_key():
     del spec["J_kgm2"]
     with pytest.raises(CaseError, match="missing required key 'J_kgm2'"):
         build_linkage(spec)
+
+
+def test_a_short_rise_is_resolved_whatever_the_sample_count():
+    """A rise of 0.1 % of the cycle got ~4 of 4000 samples; now at least MIN_INTERVALS, so
+    the cycloidal peak speed 2h/(rise t_c) is a sample."""
+    from mdsel.load.motion import MIN_INTERVALS
+
+    motion = {"law": "cycloidal", "stroke_rad": 1.0, "rise": 0.001, "return": 0.5}
+    p = build_linkage(_spec(motion=motion), base_dir=ROOT, where="w", name="a")
+    rise = p.t <= 0.001 * T_C
+    assert np.count_nonzero(rise) >= MIN_INTERVALS
+    assert np.max(p.omega_l) == pytest.approx(2.0 / (0.001 * T_C), rel=1e-6)
+
+
+def test_sample_count_is_bounded_before_allocating():
+    with pytest.raises(CaseError, match="samples = 100,000,000,000 is beyond 1,000,000"):
+        build_linkage(_spec(samples=10**11), base_dir=ROOT, where="w", name="a")

@@ -169,3 +169,97 @@ def test_zone_move_then_and_errors():
         mo.zone_move([1.0, -1.0], [1.0, 1.0], 1.0)
     with pytest.raises(ValueError):
         mo.zone_move([1.0], [1.0], 1.0, v_start=2.0)
+
+
+# --- sampling resolves every segment (issue 11) ----------------------------------------------
+
+
+def _cycle_rms(kin, x):
+    k = kin.merged()
+    return math.sqrt(np.trapezoid(x(k) ** 2, k.t) / kin.t_c)
+
+
+def test_a_step_as_long_as_the_segment_still_resolves_the_law():
+    """dt = T left only the two ends of each segment (ω_RMS = 0, issue 11); now every move
+    gets MIN_INTERVALS intervals: the closed forms of the cycloidal law, h = 3 rad,
+    T = 0.5 s: peak θ̇ = 2h/T, peak θ̈ = 2πh/T², θ̇_RMS = √1.5 h/T (mean of (1 − cos)²)."""
+    h, T = 3.0, 0.5
+    kin = mo.cam_cycle([mo.Segment.rise(T, h), mo.Segment.ret(T, h)], dt=T)
+    assert np.max(np.abs(kin.theta_dot)) == pytest.approx(2 * h / T, rel=1e-12)
+    assert np.max(np.abs(kin.theta_ddot)) == pytest.approx(2 * math.pi * h / T**2, rel=1e-12)
+    assert _cycle_rms(kin, lambda k: k.theta_dot) == pytest.approx(math.sqrt(1.5) * h / T, 1e-12)
+    assert kin.t.size >= 2 * (mo.MIN_INTERVALS + 1)
+
+
+def test_poly345_peak_acceleration_at_the_coarsest_step():
+    """The one peak not on a sample at 32 intervals: s'' peaks at u = 1/2 − √3/6 with
+    10/√3; the sample at u = 7/32 is 0.11 % low, never high."""
+    kin = mo.cam_cycle([mo.Segment.rise(1.0, 1.0, "poly345"), mo.Segment.ret(1.0, 1.0)], 1.0)
+    ratio = np.max(kin.theta_ddot[kin.segment == 0]) / (10 / math.sqrt(3))
+    assert 0.998 < ratio <= 1.0
+
+
+def test_a_step_longer_than_the_shortest_move_is_refused_a_short_dwell_is_not():
+    segs = [mo.Segment.rise(1.0, 1.0), mo.Segment.dwell(0.01), mo.Segment.ret(0.2, 1.0)]
+    with pytest.raises(mo.SamplingError, match=r"shortest move, segments\[2\] \(0.2 s\)"):
+        mo.cam_cycle(segs, dt=0.25)
+    kin = mo.cam_cycle(segs, dt=0.2)  # longer than the dwell: it is constant, its ends do
+    assert np.count_nonzero(kin.segment == 1) == 2
+
+
+def test_sample_count_is_bounded_before_allocating(monkeypatch):
+    monkeypatch.setattr(mo, "MAX_SAMPLES", 1000)
+    many = [mo.Segment.rise(1.0, 1.0), mo.Segment.ret(1.0, 1.0)] * 20  # 40 moves x 33
+    with pytest.raises(mo.SamplingError, match=r"1,320 samples .*the limit is 1,000"):
+        mo.cam_cycle(many, dt=1.0)
+    with pytest.raises(mo.SamplingError, match="more than 1,000 samples"):
+        mo.cam_cycle(many[:2], dt=1e-3)
+
+
+def test_piecewise_motion_refines_every_moving_interval():
+    move = mo.zone_move([1.0], [1.0], 1.0)  # 1 s up to speed, 0 s cruise, 1 s down
+    kin = move.sample(100.0)
+    assert [np.count_nonzero(kin.segment == k) for k in range(move.a.size)] == [
+        mo.MIN_INTERVALS + 1
+    ] * move.a.size
+    assert np.max(kin.theta_dot) == pytest.approx(1.0, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("load", "message"),
+    [
+        (
+            {"type": "motion", "J_kgm2": 1.0, "dt_s": 0.6},
+            r"dt_s: a step of 0.6 s is longer than the shortest move, segments\[0\] \(0.5 s\)",
+        ),
+        (
+            {"type": "motion", "J_kgm2": 1.0, "dt_s": 1.0e-9},
+            r"dt_s: a step of 1e-09 s over 1 s gives more than 1,000,000 samples",
+        ),
+        (
+            {"type": "belt", "r_pulley_m": 0.04, "m_carriage_kg": 15, "dt_s": 1.0e6},
+            r"dt_s: a step of 1e\+06 s is longer than the shortest move",
+        ),
+        (
+            {
+                "type": "ball_screw",
+                "lead_m": 0.01,
+                "J_screw_kgm2": 1e-4,
+                "m_carriage_kg": 15,
+                "dt_s": 1e-9,
+            },
+            r"dt_s: a step of 1e-09 s over 1 s gives more than 1,000,000 samples",
+        ),
+    ],
+)
+def test_every_builder_with_segments_checks_its_step(load, message):
+    from mdsel.exceptions import CaseError
+
+    linear = load["type"] != "motion"
+    key = "stroke_m" if linear else "stroke_rad"
+    kind = ("move", "move") if linear else ("rise", "return")
+    seg = [{"kind": kind[0], "duration_s": 0.5, key: 0.3}, {"kind": kind[1], "duration_s": 0.5}]
+    seg[1][key] = -0.3 if linear else 0.3
+    spec = {**load, "segments": seg}
+    with pytest.raises(CaseError, match=message):
+        profile_from_spec(spec, base_dir=".", where="c.yaml: axes[0].load", name="x")

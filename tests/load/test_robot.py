@@ -154,3 +154,24 @@ def test_case_file_load_spec():
     ref = build()
     np.testing.assert_allclose(prof.L, ref.L)
     assert prof.n >= 10000
+
+
+def test_a_move_shorter_than_the_sample_step_is_resolved():
+    """samples = 1000 over 10 s is a 10 ms step; a 1 ms move got one interval (its ends,
+    where θ̇ = 0). Now it gets MIN_INTERVALS: the cycloidal peak speed 2h/T is a sample."""
+    from mdsel.load.motion import MIN_INTERVALS
+
+    h = math.radians(1.0)
+    segs = [
+        {"kind": "rise", "duration_s": 0.001, "stroke_deg": 1.0},
+        {"kind": "dwell", "duration_s": 9.998},
+        {"kind": "return", "duration_s": 0.001, "stroke_deg": 1.0},
+    ]
+    p = build(segments=segs, samples=1000)
+    assert np.count_nonzero(p.t <= 0.001) >= MIN_INTERVALS
+    assert np.max(p.omega_l) == pytest.approx(2 * h / 0.001, rel=1e-9)
+
+
+def test_sample_count_is_bounded_before_allocating():
+    with pytest.raises(CaseError, match="samples = 100,000,000,000 is beyond 1,000,000"):
+        build(samples=10**11)

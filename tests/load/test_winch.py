@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from mdsel.exceptions import ProfileError
+from mdsel.load import motion as mo
 from mdsel.load import winch as wi
 from mdsel.units import RPM
 
@@ -146,3 +147,24 @@ def test_peaks_are_exact_at_any_step():
     the sampling step (averaging the two sides made it ≈ 1 % low and step dependent)."""
     peaks = [np.max(np.abs(wi.winch_profile(dt_s=dt).L)) for dt in (0.5, 0.01)]
     assert peaks[0] == pytest.approx(peaks[1], rel=1e-12)
+
+
+def test_a_step_longer_than_a_crossing_is_refused():
+    """Issue 11: ``dt_s: 1.0e+6`` was accepted. The shortest crossing of a medium is the
+    air, 1.5 s + 12.583 s (module docstring) each way."""
+    air = 1.5 + (P.h_air - 0.5 * P.p_dot_1**2 / P.p_ddot_0) / P.p_dot_1
+    with pytest.raises(mo.SamplingError, match=rf"\({air:.4g} s in the air\)"):
+        wi.winch_profile(dt_s=1.0e6)
+    with pytest.raises(mo.SamplingError, match="more than 1,000,000 samples"):
+        wi.winch_profile(dt_s=1.0e-9)
+
+
+def test_the_coarsest_step_allowed_stays_close_to_the_fine_one(profiles):
+    """At dt = the air crossing every phase still has MIN_INTERVALS intervals: the peaks
+    are exact and the RMS values within 0.1 % of dt = 0.01 s."""
+    fine = profiles["opposing"]
+    coarse = wi.winch_profile(dt_s=14.08)
+    assert np.max(np.abs(coarse.L)) == pytest.approx(np.max(np.abs(fine.L)), rel=1e-12)
+    assert coarse.L_rms == pytest.approx(fine.L_rms, rel=1e-3)
+    assert coarse.omega_l_rms == pytest.approx(fine.omega_l_rms, rel=1e-3)
+    assert coarse.E_m == pytest.approx(fine.E_m, rel=1e-3)

@@ -120,7 +120,10 @@ def _from_segments(spec: Mapping, where: str, linear: bool, index_default: bool)
     if all(s.stroke == 0 for s in segments):
         raise CaseError("the cycle has no move (only dwells)", where)
     dt = None if spec.get("dt_s") is None else _number(spec, "dt_s", where, lo=0.0)
-    kin = mo.cam_cycle(segments, dt)
+    try:
+        kin = mo.cam_cycle(segments, dt)
+    except mo.SamplingError as exc:  # a dt_s longer than the shortest move, or too fine
+        raise CaseError(f"dt_s: {exc}", where) from None
     t_c = float(kin.breaks[-1])
     moves = sum(s.stroke != 0 for s in segments)
     source = f"{moves} moves, {len(segments) - moves} dwells, t_c = {t_c:.6g} s"

@@ -583,7 +583,7 @@
 - id: case_dt_too_coarse
   argv: [evaluate, case_dt_too_coarse.yaml, --motor, M2, --reducer, R6]
   code: 4
-  contains: [case_dt_too_coarse.yaml, 'axes[0].load: dt_s = 1e+06 s is longer than the shortest segment', 'segments[0]']
+  contains: [case_dt_too_coarse.yaml, 'axes[0].load: dt_s: a step of 1e+06 s is longer than the shortest move, segments[0] (0.5 s)', 'use a step of at most 0.5 s']
 - id: case_huge_external_torque
   argv: [evaluate, case_huge_external_torque.yaml, --motor, M2, --reducer, R6]
   code: 4
@@ -633,3 +633,28 @@
   argv: [catalog, check, cat_misspelled_mass.csv]
   code: 3
   contains: [cat_misspelled_mass.csv, "line 1, column 'mas_kg' is not a known quantity", "did you mean 'mass_kg'?"]
+# --- sampling resolves every segment, for every load builder (issue 11, mdsel/load/) ---
+- id: load_winch_dt_coarse
+  argv: [evaluate, load_winch_dt_coarse.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [load_winch_dt_coarse.yaml, 'axes[0].load: dt_s: a step of 1e+06 s is longer than the shortest crossing of a medium (14.08 s in the air)', use a step of at most 14.08 s]
+- id: load_belt_dt_coarse
+  argv: [evaluate, load_belt_dt_coarse.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [load_belt_dt_coarse.yaml, 'axes[0].load: dt_s: a step of 1e+06 s is longer than the shortest move, segments[0] (0.5 s)']
+- id: load_belt_dt_fine
+  argv: [evaluate, load_belt_dt_fine.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [load_belt_dt_fine.yaml, 'axes[0].load: dt_s: a step of 1e-09 s over 1 s gives more than 1,000,000 samples, the limit', use a step of at least 1e-06 s]
+- id: load_robot_samples_huge
+  argv: [evaluate, load_robot_samples_huge.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [load_robot_samples_huge.yaml, 'axes[0].load: samples = 100,000,000,000 is beyond 1,000,000, the limit']
+- id: load_linkage_samples_huge
+  argv: [evaluate, load_linkage_samples_huge.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [load_linkage_samples_huge.yaml, 'axes[0].load: samples = 100,000,000,000 is beyond 1,000,000, the limit']
+- id: load_modes_dt_coarse
+  argv: [evaluate, load_modes_dt_coarse.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [load_modes_dt_coarse.yaml, 'axes[0].load.modes[0].load: dt_s: a step of 0.6 s is longer than the shortest move, segments[0] (0.5 s)']
