@@ -56,7 +56,7 @@ CASES = [
     ("catalog", 3, ["catalog", "check", "cat_unknown_unit.csv"], None, "unknown unit 'kgmm2'"),
     ("case", 4, ["evaluate", "case_fs_mismatch.yaml", *EVAL], None, "f_s_Hz 10000"),
     ("profile", 5, ["evaluate", "case_profile_not_periodic.yaml", *EVAL], None, "not periodic"),
-    ("infeasible", 6, ["machine", str(SMALL), "--max-units", "0"], None, ""),
+    ("infeasible", 6, ["machine", str(SMALL), "--max-units", "0"], None, "the least possible is 1"),
     ("solver", 7, ["machine", str(SMALL)], "solver", "(solver status: user_limit)"),
     ("out_under_a_file", 8, ["machine", str(SMALL), "--out", "{file}/sub"], None, "is a file"),
     (
@@ -81,7 +81,7 @@ def run(argv, cwd, inject=None, **kw):
     )
 
 
-PENDING = {"infeasible": "c12cmd (issue 11): nothing feasible exits 6; remove this mark"}
+PENDING: dict[str, str] = {}  # ident -> reason, for a code not yet produced (strict xfail)
 
 
 def _params():
@@ -111,7 +111,10 @@ def test_exit_code_through_the_cli(code, argv, inject, part, tmp_path):
     if code == 0:
         assert err == "" and out
         return
-    assert out == ""
+    if code == 6:  # nothing feasible: the report of what was computed is still printed
+        assert "no assignment uses at most 0 distinct units" in err
+    else:
+        assert out == ""
     if code == 2 and "required" in part:  # argparse: its usage line, then the error
         assert err.splitlines()[-1].endswith(part)
         return
