@@ -196,6 +196,24 @@ class Violation(Result):
 
 
 @dataclass(frozen=True)
+class PairViolations(Result):
+    """The checks one catalog pair fails (the record of a selection where none passes)."""
+
+    motor: str
+    reducer: str
+    violations: tuple[Violation, ...]
+
+
+@dataclass(frozen=True)
+class Infeasible(Result):
+    """Why no pair is feasible: per check, how many pairs fail it (``binding_constraints``),
+    and every pair's failed checks (``pairs``)."""
+
+    binding_constraints: dict[str, int]
+    pairs: tuple[PairViolations, ...]
+
+
+@dataclass(frozen=True)
 class PairResult(Result):
     """One motor-reducer pair scored exactly on one axis (``mdsel evaluate``).
 
@@ -375,7 +393,8 @@ class AxisResult(Result):
 
     ``pairs`` is the table of every scored catalog pair (one row per pair, the columns of
     :func:`mdsel.model.pair.score_pairs` plus names and families); ``to_frame()`` returns it.
-    ``infeasible`` (optional) counts, per check, the pairs it rules out when none is feasible.
+    ``infeasible`` (optional), when no pair is feasible: per check the pairs it rules out,
+    and every pair's failed checks.
     """
 
     case: str
@@ -392,7 +411,7 @@ class AxisResult(Result):
     pairs_feasible: int
     sensitivity: Sensitivity | None = field(default=None, metadata=OPTIONAL)
     nearest: tuple[PairRecord, ...] | None = field(default=None, metadata=OPTIONAL)
-    infeasible: dict | None = field(default=None, metadata=OPTIONAL)
+    infeasible: Infeasible | None = field(default=None, metadata=OPTIONAL)
     pairs: pd.DataFrame | None = field(default=None, repr=False, compare=False, metadata=NOT_JSON)
 
     @property
@@ -420,6 +439,16 @@ class MachineAxis(Result):
     continuous_optimum: Optimum | None
     best_pair: PairRecord | None
     binding_constraints: dict | None = field(default=None, metadata=OPTIONAL)
+
+
+@dataclass(frozen=True)
+class UncoveredAxis(Result):
+    """An axis of a machine no candidate unit can drive: per check, how many units fail it,
+    and every unit's failed checks on that axis."""
+
+    axis: str
+    binding_constraints: dict[str, int]
+    pairs: tuple[PairViolations, ...]
 
 
 @dataclass(frozen=True)
@@ -517,7 +546,7 @@ class MachineResult(Result):
     axes: tuple[MachineAxis, ...]
     common_unit: CommonUnit
     shortlist: tuple[PairRecord, ...]
-    uncovered_axes: tuple[dict, ...]
+    uncovered_axes: tuple[UncoveredAxis, ...]
     fewest_units: FewestUnits | Failure | None
     tradeoff: tuple[TradeoffPoint, ...]
     shared_bus: SharedBus | Failure | None = field(default=None, metadata=OPTIONAL)
@@ -550,17 +579,20 @@ __all__ = [
     "EnergyTerms",
     "Failure",
     "FewestUnits",
+    "Infeasible",
     "MachineAxis",
     "MachineResult",
     "Optimum",
     "PairRecord",
     "PairResult",
+    "PairViolations",
     "Result",
     "Sensitivity",
     "SharedBus",
     "StageOneFailure",
     "StartRecord",
     "TradeoffPoint",
+    "UncoveredAxis",
     "Violation",
     "py",
     "to_json",

@@ -186,3 +186,50 @@ def test_marked_png_is_still_a_valid_png():
 
     img = mpimg.imread(io.BytesIO(outdir.mark_png(PNG)), format="png")
     assert img.shape[:2] == (1, 1)
+
+
+PAGE = f"<!doctype html><html><head>{outdir.HTML_MARK}<title>r</title></head></html>"
+
+
+def test_html_paths(tmp_path):
+    for bad, message in [
+        ("r.txt", "ending in .html, not '.txt'"),
+        ("missing/r.html", "does not exist"),
+    ]:
+        with pytest.raises(OutputError, match=message):
+            outdir.check_html(tmp_path / bad)
+    (tmp_path / "dir.html").mkdir()
+    with pytest.raises(OutputError, match="is a folder"):
+        outdir.check_html(tmp_path / "dir.html")
+    mine = tmp_path / "notes.html"
+    mine.write_text("<html>my notes</html>")  # a user's page is not replaced
+    with pytest.raises(OutputError, match="was not written by mdsel"):
+        outdir.write_html(mine, PAGE)
+    assert mine.read_text() == "<html>my notes</html>"
+    ours = tmp_path / "report.htm"
+    outdir.write_html(ours, PAGE)
+    outdir.write_html(ours, PAGE.replace("<title>r", "<title>again"))  # mdsel's own page
+    assert "again" in ours.read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["dir.html", "notes.html", "report.htm"]
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
+    ours = tmp_path / "report.html"
+    outdir.write_html(ours, PAGE)
+
+    def broken(src, dst):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(outdir.os, "replace", broken)
+    with pytest.raises(OSError):
+        outdir.write_html(ours, PAGE.replace("<title>r", "<title>new"))
+    assert ours.read_text() == PAGE and [p.name for p in tmp_path.iterdir()] == ["report.html"]
+
+
+def test_axis_html_refuses_a_users_page_before_any_work(tmp_path):
+    page = tmp_path / "report.html"
+    page.write_text("<html>mine</html>")
+    p = mdsel("axis", ROOT / "cases" / "winch_phase_2000.yaml", "--html", page, cwd=tmp_path)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode == 8 and out == "" and err.count("\n") == 1
+    assert "was not written by mdsel" in err and page.read_text() == "<html>mine</html>"

@@ -87,7 +87,7 @@ def infeasible_reason(res: AxisResult) -> str | None:
     if res.infeasible is None:
         return None
     what = f"no pair of the {res.pairs_total} can drive axis {res.axis}"
-    return infeasible_line(res.infeasible["binding_constraints"], what)
+    return infeasible_line(res.infeasible.binding_constraints, what)
 
 
 def axis_text(res: AxisResult, case_name: str) -> str:
@@ -111,7 +111,7 @@ def axis_text(res: AxisResult, case_name: str) -> str:
     if res.nearest:
         lines += ["nearest the optimum:", pairs_table(res.nearest)]
     if res.infeasible:
-        lines += infeasible_sentences(res.infeasible["binding_constraints"], res.pairs_total)
+        lines += infeasible_sentences(res.infeasible.binding_constraints, res.pairs_total)
     best = res.shortlist[0] if res.shortlist else None
     if best is not None and best.estimated:
         lines.append(f"~ the best pair {best.motor}+{best.reducer} rests on estimated values:")

@@ -127,8 +127,8 @@ def machine_text(res: MachineResult) -> str:
     if isinstance(res.shared_bus, SharedBus):
         lines.append(shared_bus_line(res.shared_bus))
     for u in res.uncovered_axes:
-        lines.append(f"axis {u['axis']}: no unit can drive it.")
-        lines += [f"  {x}" for x in infeasible_sentences(u["binding_constraints"])]
+        lines.append(f"axis {u.axis}: no unit can drive it.")
+        lines += [f"  {x}" for x in infeasible_sentences(u.binding_constraints)]
     if res.shortlist:
         lines += [
             "shortlist of common units:",
@@ -142,7 +142,7 @@ def infeasible_reason(res: MachineResult) -> str | None:
     no unit can drive (its binding checks in words), or no assignment within --max-units."""
     if res.uncovered_axes:
         return "; ".join(
-            infeasible_line(u["binding_constraints"], f"no unit can drive axis {u['axis']}")
+            infeasible_line(u.binding_constraints, f"no unit can drive axis {u.axis}")
             for u in res.uncovered_axes
         )
     if isinstance(res.fewest_units, Failure):

@@ -98,7 +98,7 @@ def axis_body(res: AxisResult, figs=()) -> str:
         parts += ["<h3>Pairs nearest the optimum</h3>"]
         parts.append(h.table(records_frame(res.nearest), PAIR_COLUMNS))
     if res.infeasible:
-        lines = infeasible_sentences(res.infeasible["binding_constraints"], res.pairs_total)
+        lines = infeasible_sentences(res.infeasible.binding_constraints, res.pairs_total)
         parts.append(h.paragraphs(lines, "bad"))
     if res.shortlist and res.shortlist[0].estimated:
         best = res.shortlist[0]
@@ -145,8 +145,8 @@ def machine_body(res: MachineResult, figs=()) -> str:
         *_fewest_units_html(res.fewest_units),
     ]
     for u in res.uncovered_axes:
-        lines = [f"Axis {u['axis']}: no unit can drive it."]
-        parts.append(h.paragraphs(lines + infeasible_sentences(u["binding_constraints"]), "bad"))
+        lines = [f"Axis {u.axis}: no unit can drive it."]
+        parts.append(h.paragraphs(lines + infeasible_sentences(u.binding_constraints), "bad"))
     if res.tradeoff:
         parts += ["<h3>Trade-off: at most K distinct units → least machine energy</h3>"]
         parts.append(h.table(records_frame(res.tradeoff), TRADEOFF_COLUMNS))

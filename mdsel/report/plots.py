@@ -45,6 +45,12 @@ def _plain_log_ticks(axis) -> None:
     axis.set_minor_formatter(ticker.NullFormatter())
 
 
+def _crosses_zero(m: np.ndarray) -> bool:
+    """Whether the margins ``m`` (NaN: unknown) change sign over the grid."""
+    known = m[~np.isnan(m)]
+    return bool(known.size) and bool(known.min() < 0 < known.max())
+
+
 def _limits(ax, g, feasible) -> list[Artist]:
     """Zero contours of the checks; on a machine, each piece coloured by the axis that binds
     there (the axis with the smallest margin of that check). Returns legend handles."""
@@ -55,14 +61,14 @@ def _limits(ax, g, feasible) -> list[Artist]:
     handles: list[Artist] = []
     used_axes: set[int] = set()
     for cname, m in g["margins"].items():
-        if not (np.nanmin(m) < 0 < np.nanmax(m)):
+        if not _crosses_zero(m):
             continue
         ls = STYLES.get(cname, "--")
         if many:
             binding = g["binding_axis"][cname]
             for i in np.unique(binding):
                 piece = np.where(binding == i, m, np.nan)
-                if np.nanmin(piece) < 0 < np.nanmax(piece):
+                if _crosses_zero(piece):
                     ax.contour(X, Y, piece, levels=[0.0], colors=[palette(i % 10)],
                                linestyles=[ls], linewidths=1.5)  # fmt: skip
                     used_axes.add(int(i))
@@ -88,10 +94,8 @@ def objective_map(g: dict, opt: Optimum | None, pairs=None, best=(), path: Path 
     name, scale, unit = OBJECTIVE_SHOWN[g["objective_name"]]
     Z0 = g["objective"]
     feasible = g["feasible"]
-    if (
-        g["objective_name"] == "energy"
-        and np.nanmedian(np.where(np.isfinite(Z0), Z0, np.nan)) < 1e4
-    ):
+    finite = Z0[np.isfinite(Z0)]  # none where nothing is feasible (e.g. no current)
+    if g["objective_name"] == "energy" and finite.size and np.median(finite) < 1e4:
         scale, unit = 1.0, "J"  # fmt: skip
     fig, ax = plt.subplots(figsize=(7.5, 6.2))
     Z = Z0 * scale
@@ -100,6 +104,8 @@ def objective_map(g: dict, opt: Optimum | None, pairs=None, best=(), path: Path 
     if one_d:
         x = g["M_n_Nm"][0]
         ax.plot(x, Z[0], "k-", lw=1.5, label=f"{name} [{unit}]")
+        if not finite.size:  # no value to draw: the axis still spans the sizes
+            ax.set_xlim(np.nanmin(x), np.nanmax(x))
         ax.plot(x[feasible[0]], Z[0][feasible[0]], "g-", lw=3, alpha=0.5, label="feasible")
         ax.set_ylabel(f"{name} [{unit}]")
     else:

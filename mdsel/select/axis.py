@@ -8,10 +8,25 @@ from dataclasses import replace
 from mdsel.continuous.problem import build_problem
 from mdsel.continuous.segments import Segment, gap_note, segments
 from mdsel.exceptions import InputError
-from mdsel.results import AxisResult, Optimum, PairRecord, Sensitivity, StageOneFailure
+from mdsel.results import (
+    AxisResult,
+    Infeasible,
+    Optimum,
+    PairRecord,
+    Sensitivity,
+    StageOneFailure,
+)
 from mdsel.select.pair import axis_summary
 from mdsel.select.problem import AxisProblem, MachineProblem
-from mdsel.select.stage2 import binding, evaluate_all, nearest, objective_column, pareto, shortlist
+from mdsel.select.stage2 import (
+    binding,
+    evaluate_all,
+    nearest,
+    objective_column,
+    pair_violations,
+    pareto,
+    shortlist,
+)
 
 
 def combinations(problem: AxisProblem | MachineProblem, direct_only: bool = False) -> list[tuple]:
@@ -222,7 +237,9 @@ def solve_axis(
         pareto_energy_size=pair_records(pareto(res, "energy_J", "M_n_Nm")),
         pairs_total=len(res),
         pairs_feasible=int(res["feasible"].sum()),
-        infeasible=None if res["feasible"].any() else {"binding_constraints": binding(res)},
+        infeasible=(
+            None if res["feasible"].any() else Infeasible(binding(res), pair_violations(res))
+        ),
         pairs=res,
     )
 

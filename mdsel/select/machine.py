@@ -20,13 +20,14 @@ from mdsel.results import (
     PairRecord,
     SharedBus,
     TradeoffPoint,
+    UncoveredAxis,
     py,
 )
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
 from mdsel.select.evaluate import EvalSettings, evaluate_pairs
 from mdsel.select.milp import fewest_units, tradeoff
 from mdsel.select.problem import MachineProblem
-from mdsel.select.stage2 import binding, objective_column
+from mdsel.select.stage2 import binding, objective_column, pair_violations
 
 
 def axes_matrix(
@@ -257,8 +258,8 @@ def solve_machine(
     ok_optima = [o for o in optima if isinstance(o, Optimum)]
     common, sl = _common_unit(problem, ok_optima, units, feas, energy, value, objective, top)
     uncovered = tuple(
-        {"axis": a.name, "binding_constraints": a.binding_constraints}
-        for a, f in zip(axes, feas, strict=True)
+        UncoveredAxis(a.name, a.binding_constraints or {}, pair_violations(fr))
+        for a, f, fr in zip(axes, feas, frames, strict=True)
         if not f.any()
     )
     base = dict(
@@ -269,6 +270,9 @@ def solve_machine(
         common_unit=common,
         shortlist=sl,
         uncovered_axes=uncovered,
+        frames=tuple(frames),  # in every outcome: --out holds every pair, feasible or not
+        units=units,
+        optima=tuple(optima),
     )
     if uncovered:
         return MachineResult(**base, fewest_units=None, tradeoff=())
@@ -290,9 +294,6 @@ def solve_machine(
         fewest_units=fewest,
         tradeoff=points,
         shared_bus=shared_bus(problem, fu.assignment, units),
-        frames=tuple(frames),
-        units=units,
-        optima=tuple(optima),
     )
 
 

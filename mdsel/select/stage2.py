@@ -8,6 +8,8 @@ import pandas as pd
 from mdsel.exceptions import InputError
 from mdsel.keys import closest
 from mdsel.load.profile import Profile
+from mdsel.model.limits import violations
+from mdsel.results import PairViolations, Violation
 from mdsel.select.candidates import Candidates
 from mdsel.select.evaluate import EvalSettings
 from mdsel.select.fast import evaluate_fast
@@ -86,6 +88,15 @@ def pareto(res: pd.DataFrame, x: str = "energy_J", y: str = "mass_kg") -> pd.Dat
     return ok.loc[keep]
 
 
+def pair_violations(res: pd.DataFrame) -> tuple[PairViolations, ...]:
+    """Every pair's failed checks (:func:`mdsel.model.limits.violations`), for the record
+    of a selection where nothing is feasible."""
+    return tuple(
+        PairViolations(r["motor"], r["reducer"], tuple(Violation(**v) for v in violations(r)))
+        for r in res.to_dict("records")
+    )
+
+
 def binding(res: pd.DataFrame) -> dict[str, int]:
     """For infeasible pairs: how many fail each constraint."""
     out = {}
@@ -102,6 +113,7 @@ __all__ = [
     "evaluate_all",
     "nearest",
     "objective_column",
+    "pair_violations",
     "pareto",
     "shortlist",
 ]
