@@ -381,16 +381,17 @@ class ContinuousFamily:
         z = self.check_domain(x)
         cols = self.columns if columns is None else list(columns)
         out = {self.index: z}
-        stacked = None
+        stacked, where = None, {}
         if self._stacked is not None and any(c in self._stacked[1] for c in cols):
+            where = self._stacked[1]
             stacked = self._stacked[2](z)  # (..., k): every stacked column at once
         for col in cols:
             if col == self.index:
                 continue
             if col not in self.curves:
                 raise KeyError(f"{col!r} is not a column of this family{closest(col, self.curves)}")
-            if stacked is not None and col in self._stacked[1]:
-                out[col] = stacked[..., self._stacked[1][col]]
+            if stacked is not None and col in where:
+                out[col] = stacked[..., where[col]]
             else:
                 out[col] = self.curves[col](z)
         if z.ndim == 0:

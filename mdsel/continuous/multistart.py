@@ -362,7 +362,7 @@ def multistart(
     if batch is not None and P.eq:
         raise InputError("batch evaluation takes inequality constraints only")
     d = P.d
-    user = [] if x0 is None else np.atleast_2d(np.asarray(x0, dtype=float))
+    user = np.zeros((0, lo.size)) if x0 is None else np.atleast_2d(np.asarray(x0, dtype=float))
     if len(user) and user.shape[1] != lo.size:
         raise InputError(f"x0 points need {lo.size} coordinates, got {user.shape[1]}")
     user_u = [P.to_u(p) for p in user]
@@ -394,8 +394,9 @@ def multistart(
         if rec.feasible:
             rec.minimum = found.assign(rec, u0)
         records[i] = rec
+    done = [r for r in records if r is not None]  # every start has its record now
 
-    ran = [r for r in records if not r.skipped]
+    ran = [r for r in done if not r.skipped]
     best = _best_run(ran)
     point = dict(u=best.u, fun=best.fun, maxcv=best.maxcv, feasible=best.feasible,
                  converged=best.converged, nit=best.nit)  # fmt: skip
@@ -407,7 +408,7 @@ def multistart(
     # final explicit check at the reported point
     u_best = point["u"]
     f_best, cv_best, feas_best = _endpoint(P, u_best, feas_tol)
-    minima = found.ranked(records)
+    minima = found.ranked(done)
     status, success, message = _outcome(
         feas_best, point["converged"], polished, polish, best.message, len(minima), len(ran),
         cv_best,
@@ -424,12 +425,12 @@ def multistart(
         converged=point["converged"],
         nit=int(point["nit"]),
         nfev=P.nfev,
-        starts=records,
+        starts=done,
         minima=minima,
         best_start=best.index,
         polish=polish_rec,
         polished=polished,
-        n_skipped=sum(r.skipped for r in records),
+        n_skipped=sum(r.skipped for r in done),
         free=P.free,
         f_scale=P.f_scale,
     )

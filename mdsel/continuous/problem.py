@@ -194,6 +194,7 @@ class ContinuousProblem:
             if hi > lo and (abs(v - lo) <= 1e-6 * hi or abs(v - hi) <= 1e-6 * hi):
                 active.append(f"{name}_bound")
         feasible = all(v >= -1e-6 for v in g.values())
+        assert self.motors.M_ref is not None  # fit_family sets M_ref on every motor family
         return Optimum(
             objective=self.objective,
             value=float(exact["objective"][0]),
