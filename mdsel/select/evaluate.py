@@ -4,6 +4,7 @@ profile by the pair model (:func:`mdsel.model.pair.score_pairs`), as a table."""
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 
 from mdsel.model.limits import LIMITS, mark_feasible, violations
@@ -35,8 +36,8 @@ def evaluate_pairs(
     profile: ProfileLike,
     motors: pd.DataFrame,
     reducers: pd.DataFrame,
-    im: np.ndarray,
-    ir: np.ndarray,
+    im: npt.ArrayLike,
+    ir: npt.ArrayLike,
     settings: EvalSettings = DEFAULT_SETTINGS,
     keep_power: bool = False,
 ) -> pd.DataFrame:

@@ -26,6 +26,7 @@ from mdsel.results import (
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
 from mdsel.select.evaluate import EvalSettings, evaluate_pairs
 from mdsel.select.milp import fewest_units, tradeoff
+from mdsel.select.milp.parts import check_count
 from mdsel.select.problem import MachineProblem
 from mdsel.select.stage2 import binding, objective_column, pair_violations
 
@@ -278,13 +279,14 @@ def solve_machine(
         return MachineResult(**base, fewest_units=None, tradeoff=())
     um = units["motor"].tolist()
     ur = [None if r == "direct" else r for r in units["reducer"]]
+    kind = check_count(count)
     try:
-        fu = fewest_units(feas, energy, um, ur, count=count, max_units=max_units)
+        fu = fewest_units(feas, energy, um, ur, count=kind, max_units=max_units)
     except InfeasibleError as exc:
         return MachineResult(**base, fewest_units=Failure(str(exc), "infeasible"), tradeoff=())
     label = [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
     fewest = _fewest_record(problem, fu, units, label, max_units)
-    tr = tradeoff(feas, energy, um, ur, count=count, progress=progress)
+    tr = tradeoff(feas, energy, um, ur, count=kind, progress=progress)
     points = tuple(
         TradeoffPoint(p.max_units, p.energy_J, p.count, tuple(label[u] for u in p.units), p.status)
         for p in tr

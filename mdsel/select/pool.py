@@ -250,7 +250,7 @@ def design_pool(
     presolve(st)
     stages: list[dict] = []
     statuses: list[str] = []
-    gap = 0.0
+    gap: float | None = 0.0  # absolute gap of the energy MILP [J]; None: it reported none
     # every axis its own best unit: optimal whenever those parts fit the caps
     best = np.argmin(st.cost, axis=1)
     open_g = np.zeros(st.n_groups, bool)
@@ -293,7 +293,7 @@ def design_pool(
         machine_e[mname] = float(en[np.arange(len(axes)), u].sum())
         weighted += w * machine_e[mname]
     motors = sorted({m for asg in assignment.values() for m, _ in asg.values()})
-    reducers = sorted({g for asg in assignment.values() for _, g in asg.values()} - {None})
+    reducers = sorted({g for asg in assignment.values() for _, g in asg.values() if g is not None})
     return PoolResult(
         motors=motors,
         reducers=reducers,

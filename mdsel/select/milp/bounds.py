@@ -17,22 +17,25 @@ def greedy(values: np.ndarray, kinds: np.ndarray, caps: dict, total_less=0, kind
     ``total_less``/``kind_less`` tighten the caps by one (room for a forced part)."""
     cand = np.flatnonzero(values < 0)
     cand = cand[np.argsort(values[cand], kind="stable")]
-    T = caps.get("total")
+    T: int | None = caps.get("total")
     T = None if T is None else T - total_less
-    kc = {k: caps.get(k) for k in (MOTOR, REDUCER)}
-    if kind_less is not None and kc[kind_less] is not None:
-        kc[kind_less] -= 1
+    kc: dict[int, int | None] = {k: caps.get(k) for k in (MOTOR, REDUCER)}
+    less = None if kind_less is None else kc[kind_less]
+    if kind_less is not None and less is not None:
+        kc[kind_less] = less - 1
     if (T is not None and T < 0) or any(v is not None and v < 0 for v in kc.values()):
         return None  # no room for the forced part
     if kc[MOTOR] is None and kc[REDUCER] is None:
         return cand if T is None else cand[:T]
-    out, used = [], {MOTOR: 0, REDUCER: 0}
+    out: list[int] = []
+    used = {MOTOR: 0, REDUCER: 0}
     for g in cand:
         if T is not None and len(out) >= T:
             break
         k = int(kinds[g])
-        if kc[k] is None or used[k] < kc[k]:
-            out.append(g)
+        cap = kc[k]
+        if cap is None or used[k] < cap:
+            out.append(int(g))
             used[k] += 1
     return np.asarray(out, dtype=np.int64)
 

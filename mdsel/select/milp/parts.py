@@ -9,9 +9,9 @@ for :mod:`mdsel.select.milp` and :mod:`mdsel.select.pool`.
 from __future__ import annotations
 
 import difflib
-from collections.abc import Sequence
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, cast
 
 import numpy as np
 
@@ -66,12 +66,13 @@ def check_matrices(feasible, energy, unit_motor, unit_reducer, weights, where):
     return feasible, energy, unit_motor, unit_reducer, weights
 
 
-def check_count(count: str) -> str:
+def check_count(count: str) -> Count:
+    """``count`` itself, once it is one of :data:`COUNTS` (else :class:`InputError`)."""
     if count not in COUNTS:
         close = difflib.get_close_matches(str(count), COUNTS, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else ""
         raise InputError(f"count={count!r} is not one of {', '.join(COUNTS)}{hint}")
-    return count
+    return cast(Count, count)  # checked against COUNTS, the values of Count, just above
 
 
 def check_cap(value, name):
@@ -179,6 +180,7 @@ class Structure:
 def structure_for(count, feasible, energy, weights, unit_motor, unit_reducer) -> Structure:
     """Columns and parts for one machine and one count kind (feasible/energy: covered rows)."""
     n_units = feasible.shape[1]
+    keys: Sequence[Hashable]
     if count == "units":
         keys = list(range(n_units))
     elif count == "motors":
