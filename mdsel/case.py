@@ -214,8 +214,8 @@ def _catalogs_inner(spec: dict, base: Path, where: str, losses: bool = True):
         motors += [c for c in cats.values() if c.kind == "motor"]
         reducers += [c for c in cats.values() if c.kind == "reducer"]
         compat_rows = mgdb.compatibility_for(src, m.get("vendors"))
-    for kind, cats in (("motor", motors), ("reducer", reducers)):
-        for c in cats:
+    for kind, group in (("motor", motors), ("reducer", reducers)):
+        for c in group:
             if c.kind != kind:
                 raise CaseError(
                     f"{c.path.name if c.path else c.family} is a {c.kind} catalog, "
@@ -238,18 +238,17 @@ def _catalogs_inner(spec: dict, base: Path, where: str, losses: bool = True):
     if not isinstance(direct, bool):
         raise CaseError(f"direct_drive must be true or false, got {direct!r}", where)
     cand = build_candidates(motors, reducers, inverters, direct, losses)
-    comp = spec.get("compatibility")
-    if comp is not None:
-        comp = _paths(comp, base, f"{where}.compatibility")
-        if len(comp) != 1:
+    comp: Path | list[list[str]] | None = compat_rows  # a file, MGDB's rows, or every pair
+    if spec.get("compatibility") is not None:
+        files = _paths(spec["compatibility"], base, f"{where}.compatibility")
+        if len(files) != 1:
             raise CaseError("give one compatibility file", f"{where}.compatibility")
-        comp = comp[0]
-    if comp is not None or compat_rows is not None:
+        comp = files[0]
+    if comp is not None:
         from mdsel.catalog.compat import load_compatibility
 
-        src = comp if comp is not None else compat_rows
         names_r = [n for n in cand.reducers.index]
-        mat = load_compatibility(src, list(cand.motors.index), names_r)
+        mat = load_compatibility(comp, list(cand.motors.index), names_r)
         if direct:
             mat[:, names_r.index("direct")] = True
         cand.compat = mat

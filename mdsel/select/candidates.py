@@ -63,8 +63,8 @@ class Candidates:
                 np.arange(len(self.motors)), np.arange(len(self.reducers)), indexing="ij"
             )
             return im.ravel(), ir.ravel()
-        im, ir = np.nonzero(self.compat)
-        return im, ir
+        allowed_m, allowed_r = np.nonzero(self.compat)
+        return allowed_m, allowed_r
 
     def check_losses(self, objective: str, thermal: str, needs: str = "") -> None:
         """CatalogError (the missing column, as at load) when ``objective`` (e.g. a command
@@ -177,7 +177,8 @@ def build_candidates(
         raise CatalogError(
             f"expected an inverter family, got a {inverters.kind}", str(inverters.path)
         )
-    frames, provs, fams, mlabels = [], [], {}, {}
+    frames, provs, fams = [], [], {}
+    mlabels: dict[str, str] = {}  # motor name -> paper label (M2, ...)
     for cat in motor_families:
         done = complete_motors(cat, losses) if cat.meta.get("completed") is not True else cat
         d, p = attach_inverters(done, inverters)
@@ -186,14 +187,15 @@ def build_candidates(
         frames.append(d)
         provs.append(p)
         fams[done.family] = done
-        mlabels.update({n: lab for n, lab in done.labels.items() if lab})
+        mlabels.update({str(n): str(lab) for n, lab in done.labels.items() if lab})
     motors = pd.concat(frames)
     motor_prov = pd.concat(provs).fillna("")
     if motors.index.duplicated().any():
         dup = motors.index[motors.index.duplicated()][0]
         raise CatalogError(f"motor {dup!r} appears in two of the case's motor catalogs")
 
-    rframes, rprovs, rfams, rlabels = [], [], {}, {}
+    rframes, rprovs, rfams = [], [], {}
+    rlabels: dict[str, str] = {}  # reducer name -> paper label (R6, ...)
     for cat in reducer_families:
         if cat.kind != "reducer":
             raise CatalogError(f"expected a reducer family, got a {cat.kind}", str(cat.path))
@@ -205,7 +207,7 @@ def build_candidates(
         rframes.append(d)
         rprovs.append(p)
         rfams[done.family] = done
-        rlabels.update({n: lab for n, lab in done.labels.items() if lab})
+        rlabels.update({str(n): str(lab) for n, lab in done.labels.items() if lab})
     if direct_drive:
         rframes.append(pd.DataFrame({"family": "direct drive", **DIRECT_DRIVE}, index=[DIRECT]))
         rprovs.append(

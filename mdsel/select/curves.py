@@ -13,6 +13,7 @@ import numpy as np
 
 from mdsel.model.envelope import continuous_envelope, pair_cycle, peak_envelope
 from mdsel.model.limits import scaled_margins
+from mdsel.results import PairResult
 from mdsel.select.pair import evaluate_pair
 from mdsel.select.problem import AxisProblem
 
@@ -27,7 +28,7 @@ class PairCurves:
     M_lim_Nm: np.ndarray  # continuous-service curve, Eq. 20
     omega_n_rad_s: float  # rated speed: M_lim is known up to here (Eq. 19-20)
     cycle: dict  # t, theta_l, omega_l, L, omega_m, M, I, P_el, ... (arrays over t)
-    summary: dict  # evaluate_pair's result (M_rms_Nm, M_lim_Nm, margins, energy_J, ...)
+    summary: PairResult  # evaluate_pair's result (M_rms_Nm, M_lim_Nm, margins, energy_J, ...)
 
     @property
     def peak_point(self) -> tuple[float, float]:

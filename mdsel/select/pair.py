@@ -49,7 +49,7 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
     ax, cand, settings = problem.axis, problem.candidates, problem.settings
     im, ir = cand.motor_index(motor), cand.reducer_index(reducer)
     res = evaluate_pairs(ax.profile, cand.motors, cand.reducers, [im], [ir], settings)
-    r = {k: py(v) for k, v in res.iloc[0].items()}
+    r = {str(k): py(v) for k, v in res.iloc[0].items()}
     mrow = cand.motors.iloc[im]
     with np.errstate(divide="ignore"):  # ω_l ≡ 0: no speed limit on β (inf, null in JSON)
         lim = float(mrow["omega_n_rad_s"] / ax.profile.omega_l_rms)
