@@ -433,15 +433,16 @@ def _check_stall(cat: Catalog, where: str) -> None:
     line of Eq. 7, I_n = 0.44 A on the sheet)."""
     d = cat.data
     rel = 1e-9
-    I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])  # Eq. 8
+    I_n = np.asarray(current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"]), float)  # Eq. 8
     low = np.flatnonzero(d["I_0_A"].to_numpy(float) < I_n * (1 - rel))
     if low.size:
         i = int(low[0])
         r = d.iloc[i]
         raise CatalogError(
             f"{_row(cat, i)}: stall current I_0_A = {r['I_0_A']:.4g} A (M_0 = {r['M_0_Nm']:g} "
-            f"N m) is below the rated I_n = {I_n[i]:.4g} A (M_n_Nm = {r['M_n_Nm']:g} N m by "
-            "Eq. 8): the rated point lies outside the continuous-service limit (Eq. 16-17)",
+            f"N m) is below the rated current the torque law gives, g^-1(M_n) = {I_n[i]:.4g} A "
+            f"(M_n_Nm = {r['M_n_Nm']:g} N m, Eq. 8): the rated point lies outside the "
+            "continuous-service limit (Eq. 16-17)",
             where,
         )
 
@@ -452,14 +453,14 @@ def _check_limit_curve(cat: Catalog, where: str) -> None:
     d = cat.data
     rel = 1e-9
     lim = (d["P_star_W"], d["R_ohm"], d["d_r"], d["k_f1"], d["k_f2"], d["k_t1"], d["k_t2"])
-    M_lim = limit_torque(d["omega_n_rad_s"], *lim)  # Eq. 19-20 at the rated speed
-    out = np.flatnonzero(M_lim.to_numpy(float) < d["M_n_Nm"].to_numpy(float) * (1 - rel))
+    M_lim = np.asarray(limit_torque(d["omega_n_rad_s"], *lim), float)  # Eq. 19-20 at ω_n
+    out = np.flatnonzero(M_lim < d["M_n_Nm"].to_numpy(float) * (1 - rel))
     if out.size:  # NaN (no loss data: a torque-only sizing) is not compared
         i = int(out[0])
         r = d.iloc[i]
         raise CatalogError(
             f"{_row(cat, i)}: M_n_Nm = {r['M_n_Nm']:g} N m lies outside the motor's own "
-            f"continuous-service limit, M_lim(omega_n) = {M_lim.iloc[i]:.4g} N m (Eq. 19-20 "
+            f"continuous-service limit, M_lim(omega_n) = {M_lim[i]:.4g} N m (Eq. 19-20 "
             f"with P* = {r['P_star_W']:.4g} W, R = {r['R_ohm']:.4g} ohm, k_f1 = "
             f"{r['k_f1']:.4g} W s/rad, k_f2 = {r['k_f2']:.4g} W s2/rad2): the iron loss at the "
             "rated speed leaves too little for the rated current",
@@ -489,23 +490,22 @@ def check_complete(cat: Catalog, losses: bool = True) -> None:
             )
     _check_stall(cat, where)
     d = cat.data
-    for i, name in enumerate(cat.names):
-        r = d.iloc[i]
-        cols = [c for c in needed if c != "omega_max_rad_s"]
+    for i in range(len(cat)):
+        r, row = d.iloc[i], _row(cat, i)
+        cols = list(needed)  # n_max too: an infinite one would skip the speed check
         finite = np.isfinite(r[cols].to_numpy(float))
         if not finite.all():
             col = cols[int(np.flatnonzero(~finite)[0])]
-            raise CatalogError(f"{name}: completed {col} = {r[col]:g} is not finite", where)
+            raise CatalogError(f"{row}: completed {col} = {r[col]:g} is not finite", where)
         lossy = np.isfinite(r[list(LOSS_DATA)].to_numpy(float)).all()  # else torque-only
         if lossy and r["R_ohm"] <= 0:
-            raise CatalogError(f"{name}: completed R = {r['R_ohm']:g} ohm is not positive", where)
+            raise CatalogError(f"{row}: completed R = {r['R_ohm']:g} ohm is not positive", where)
         if lossy and not r["P_star_W"] > 0:
-            raise CatalogError(f"{name}: P* = {r['P_star_W']:g} W (Eq. 17) is not positive", where)
-        w_top = r["omega_max_rad_s"] if np.isfinite(r["omega_max_rad_s"]) else r["omega_n_rad_s"]
-        w = np.linspace(0.0, w_top, 9)
+            raise CatalogError(f"{row}: P* = {r['P_star_W']:g} W (Eq. 17) is not positive", where)
+        w = np.linspace(0.0, r["omega_max_rad_s"], 9)
         if lossy and (r["k_f1"] < 0 or np.any(iron_loss(w, r["k_f1"], r["k_f2"]) < 0)):
             raise CatalogError(
-                f"{name}: iron-loss coefficients k_f1 = {r['k_f1']:.4g} W s/rad, k_f2 = "
+                f"{row}: iron-loss coefficients k_f1 = {r['k_f1']:.4g} W s/rad, k_f2 = "
                 f"{r['k_f2']:.4g} W s2/rad2 give negative losses below omega_max (Eq. 10, 18)",
                 where,
             )

@@ -49,3 +49,19 @@ def test_the_good_twin_of_the_impossible_files_passes():
     """The refused files are cat_good_motors with one value changed: the checks refuse that
     value, not the rest of the table."""
     complete_motors(load_catalog(BAD / "cat_good_motors.csv"))
+
+
+def test_stall_current_below_the_laws_rated_current_is_refused(tmp_path):
+    """A stall current I_0 = 1 A given with the law k_t1 = 0.8 N m/A (k_t2 = 0): the law's
+    rated current is g⁻¹(M_n) = 1/0.8 = 1.25 A (Eq. 8), so the rated point lies outside
+    the continuous-service limit; refused after completion, naming the line and columns."""
+    (tmp_path / "m.csv").write_text(
+        "name,M_n_Nm,n_n_rpm,n_max_rpm,J_m_kgcm2,mass_kg,I_0_A,M_max_Nm,k_t1_NmA,k_t2_NmA2,R_ohm\n"
+        "BM1,1.0,3000,6000,0.5,1.5,1.0,3.0,0.8,0,4.0\n"
+    )
+    (tmp_path / "m.yaml").write_text("kind: motor\nfamily: m\n")
+    with pytest.raises(CatalogError) as exc:
+        complete_motors(load_catalog(tmp_path / "m.csv"))
+    text = str(exc.value)
+    for part in ("m.csv", "line 2 (BM1)", "I_0_A = 1 A", "g^-1(M_n) = 1.25 A", "M_n_Nm = 1 N m"):
+        assert part in text, (part, text)
