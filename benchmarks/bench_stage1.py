@@ -1,4 +1,5 @@
-"""Stage 1 on the winch: multistart SLSQP vs a dense grid search reaching the same value.
+"""Stage 1 on the winch: multistart SLSQP (the paper's, and the commands' seeded one) vs a
+dense grid search reaching the same value.
 
 Run: python benchmarks/bench_stage1.py [case.yaml] — prints cores, peak memory, medians.
 """
@@ -32,6 +33,12 @@ def main(path="cases/winch_phase_3000.yaml", repeats=3):
         res = prob.solve(case.optimizer.n_starts, case.optimizer.seed)
         t_ms.append(time.perf_counter() - t)
     target = res["value"]
+    # the commands' default seeding: a 16² grid + the Sobol points, SLSQP from 3 valleys
+    t_seeded = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        seeded = prob.solve(case.optimizer.n_starts, case.optimizer.seed, 16, 3)
+        t_seeded.append(time.perf_counter() - t)
     # grid search: refine n until the best feasible grid value is within 0.1 % of the optimum
     n, t_grid, best = 20, None, np.inf
     while n <= 640:
@@ -51,10 +58,15 @@ def main(path="cases/winch_phase_3000.yaml", repeats=3):
         f"optimum {target / 1e3:.3f} kJ at M_n {res['M_n_Nm']:.2f} N m, beta {res['beta']:.3f}"
     )
     print(
+        f"seeded (16² grid + {case.optimizer.n_starts} Sobol, 3 SLSQP runs): median "
+        f"{statistics.median(t_seeded):.3f} s, optimum {seeded['value'] / 1e3:.3f} kJ"
+    )
+    print(
         f"grid search {n}x{n}: {t_grid:.3f} s, best feasible {best / 1e3:.3f} kJ "
         f"({(best / target - 1) * 100:+.3f} %)"
     )
     print(f"ratio grid / multistart: {t_grid / ms:.1f}")
+    print(f"ratio grid / seeded: {t_grid / statistics.median(t_seeded):.1f}")
 
 
 if __name__ == "__main__":
