@@ -42,6 +42,32 @@ AXIS_KEYS = ("name", "mechanism", "description", "load")
 
 @dataclass
 class Case:
+    """A case file, read and validated (:func:`load_case`).
+
+    Attributes
+    ----------
+    path : Path
+        The case file.
+    name, description : str
+        From the file.
+    candidates : Candidates
+        Motors and reducers, completed, in SI, with provenance.
+    axes : list of Axis
+        Every axis with its load profile.
+    settings : EvalSettings
+        Regeneration mode, thermal criterion, inertia-ratio bound.
+    objective : str
+        A key of :data:`mdsel.results.OBJECTIVES`.
+    bus : dict
+        The DC-bus settings as given (V_DC_V, f_s_Hz, regeneration).
+    optimizer : OptimizerCfg
+        Stage-1 settings.
+    motor_families, reducer_families : list of Catalog
+        The catalogs as loaded.
+    inverters : Catalog or None
+        The inverter family as loaded.
+    """
+
     path: Path
     name: str
     description: str
@@ -320,7 +346,25 @@ def _axes(raw: dict, base: Path, where: str, ratio_max: float | None) -> list[Ax
 
 
 def load_case(path: str | Path) -> Case:
-    """Read, validate and build a case: completed catalogs, candidates, axis profiles."""
+    """Read, validate and build a case: completed catalogs, candidates, axis profiles.
+
+    Parameters
+    ----------
+    path : str or Path
+        The case's YAML file; the catalogs and profiles it names are relative to its folder.
+
+    Returns
+    -------
+    Case
+        The candidates (SI, with provenance), one load profile per axis and the settings;
+        ``machine_problem()`` and ``axis_problem(name)`` give the inputs of
+        :func:`mdsel.solve_machine` and :func:`mdsel.solve_axis`.
+
+    Raises
+    ------
+    CaseError, CatalogError
+        A bad key, value or file: the message names the file and the key or row.
+    """
     if not isinstance(path, str | Path) or not str(path):
         raise CaseError(f"load_case needs the path of a case file, got {path!r}")
     path = Path(path)

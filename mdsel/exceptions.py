@@ -19,7 +19,13 @@ from __future__ import annotations
 
 
 class MdselError(Exception):
-    """Base of every mdsel error; ``exit_code`` is what the CLI returns."""
+    """Base of every mdsel error; ``exit_code`` is what the CLI returns.
+
+    Attributes
+    ----------
+    exit_code : int
+        The CLI's exit status for this error (docs/errors.md).
+    """
 
     exit_code = 1
 

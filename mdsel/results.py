@@ -155,7 +155,25 @@ LEGACY = {
 
 @dataclass(frozen=True)
 class AxisLoad(Result):
-    """Load figures of one axis over one cycle (at the reducer output)."""
+    """Load figures of one axis over one cycle (at the reducer output).
+
+    Attributes
+    ----------
+    cycle_time_s : float
+        Cycle time t_c [s].
+    omega_l_rms_rad_s, omega_l_peak_rad_s : float
+        RMS and peak load speed ω_l [rad/s].
+    L_rms_Nm, L_peak_Nm : float
+        RMS and peak load torque L [N m].
+    E_m_J : float
+        ∫ L ω_l dt, the net mechanical energy at the load shaft per cycle [J].
+    samples : int
+        Samples of the profile.
+    source : str
+        Where the profile comes from (file, mechanism or motion law).
+    beta_speed_limit : float or tuple of float, optional
+        β_lim = ω_m,n / ω_l,RMS per rated speed of the candidate motors (Sec. 4.1) [-].
+    """
 
     cycle_time_s: float
     omega_l_rms_rad_s: float
@@ -171,8 +189,26 @@ class AxisLoad(Result):
 
 @dataclass(frozen=True)
 class EnergyTerms(Result):
-    """Eq. 27 split by where the energy goes, per cycle [J]; ``total`` in the case's
-    regeneration mode, ``braking`` = ∫ max(−P_el, 0) dt."""
+    """Eq. 27 split by where the energy goes, per cycle [J].
+
+    Attributes
+    ----------
+    total : float
+        Electric energy per cycle in the case's regeneration mode (Eq. 27) [J].
+    load : float
+        Work done on the load [J].
+    reducer : float
+        Reducer losses (efficiency by power direction) [J].
+    inertia_damping : float
+        The motor-shaft work ∫ M ω_m dt less the load and reducer terms: the net work on
+        the rotor and reducer inertias (and the gearbox idle drag when it is on) [J].
+    copper, iron : float
+        Motor copper and iron losses (Eqs 9-10) [J].
+    inverter : float
+        Inverter losses (Eq. 12) [J].
+    braking : float
+        ∫ max(−P_el, 0) dt, the energy returned to the bus [J].
+    """
 
     total: float
     load: float
@@ -186,7 +222,17 @@ class EnergyTerms(Result):
 
 @dataclass(frozen=True)
 class Violation(Result):
-    """A failed check (:data:`mdsel.model.limits.LIMITS`): ``margin = limit − value`` < 0."""
+    """A failed check (:data:`mdsel.model.limits.LIMITS`): ``margin = limit − value`` < 0.
+
+    Attributes
+    ----------
+    constraint : str
+        Name of the check (a key of ``LIMITS``).
+    value, limit, margin : float or None
+        The quantity, its bound and limit − value, in ``unit`` [unit].
+    unit : str
+        Unit of the three numbers.
+    """
 
     constraint: str
     value: float | None
@@ -217,9 +263,66 @@ class Infeasible(Result):
 class PairResult(Result):
     """One motor-reducer pair scored exactly on one axis (``mdsel evaluate``).
 
-    ``M_max_capped_Nm`` is the motor's peak torque capped by what its inverter's current
-    gives (Sec. 3.1); ``margins`` holds limit − value of every active check, in its unit
-    (``None``: the catalog gives no such limit, unchecked).
+    Attributes
+    ----------
+    case, axis : str
+        Names of the case and of the axis.
+    load : AxisLoad
+        The axis's load figures (flattened into ``to_dict()``).
+    motor, motor_family, inverter, reducer : str
+        Catalog names (``direct``: direct drive).
+    M_n_Nm : float
+        Motor rated torque [N m].
+    beta : float
+        Reduction ratio β = ω_m / ω_l [-].
+    M_rms_Nm : float
+        RMS motor torque over the cycle (Eq. 25) [N m].
+    omega_m_rms_rad_s : float
+        RMS motor speed [rad/s].
+    M_lim_Nm : float
+        Continuous-service limit at the RMS speed (Eq. 20) [N m].
+    M_peak_Nm : float
+        Peak motor torque over the cycle [N m].
+    M_max_capped_Nm : float
+        The motor's peak torque capped by what its inverter's current gives (Sec. 3.1)
+        [N m].
+    I_peak_A : float
+        Peak motor current [A].
+    omega_m_peak_rad_s, omega_m_max_rad_s : float
+        Peak motor speed over the cycle and the motor's maximum speed [rad/s].
+    P_loss_mean_W, P_star_W : float
+        Mean motor losses and the motor's admissible losses P* (Eq. 17) [W].
+    mass_kg : float
+        Mass of motor, reducer and inverter (Eq. 28) [kg].
+    inertia_ratio : float
+        (J_r + J_l/β²)/J_m [-].
+    inertia_ratio_max : float or None
+        The case's bound on ``inertia_ratio`` (None: reported, not checked) [-].
+    regeneration, thermal : str
+        Regeneration mode of Eq. 27 and thermal criterion.
+    energy_J : EnergyTerms
+        Energy per cycle by where it goes [J].
+    feasible : bool
+        Every active check passes.
+    margins : dict of str to float
+        Limit − value of every active check, in its unit (``None``: the catalog gives no
+        such limit, unchecked) [unit of the check].
+    violations : tuple of Violation
+        The failed checks.
+    estimated : tuple of str
+        The estimated catalog values the pair rests on, in words.
+    unchecked : tuple of str
+        Gearbox ratings lacking, so those checks are unchecked (sheet symbols).
+    cycle_rate_note : str, optional
+        In words, when the axis cycles faster than the rate the gearbox's T2B is rated for.
+    L_peak_Nm, M_out_peak_lim_Nm : float, optional
+        Peak output torque and its limit T2B (or the emergency torque) [N m].
+    L_rating_Nm, M_out_cont_Nm : float, optional
+        The sheet's rating torque and its limit T2N [N m].
+    omega_in_max_rad_s : float, optional
+        Reducer maximum input speed n1max [rad/s].
+    omega_m_mean_rad_s, omega_in_n_rad_s : float, optional
+        Mean input speed and its limit n1N [rad/s].
     """
 
     case: str
@@ -266,7 +369,33 @@ class PairResult(Result):
 
 @dataclass(frozen=True)
 class PairRecord(Result):
-    """A catalog pair in a shortlist, a Pareto front or the nearest to the optimum."""
+    """A catalog pair in a shortlist, a Pareto front or the nearest to the optimum.
+
+    Attributes
+    ----------
+    motor, reducer : str
+        Catalog names (``direct``: direct drive).
+    M_n_Nm : float
+        Motor rated torque [N m].
+    beta : float
+        Reduction ratio [-].
+    energy_J : float, optional
+        Energy per cycle (Eq. 27) [J].
+    mass_kg : float, optional
+        Mass (Eq. 28) [kg].
+    M_rms_Nm : float, optional
+        RMS motor torque (Eq. 25) [N m].
+    inertia_ratio : float, optional
+        (J_r + J_l/β²)/J_m [-].
+    feasible : bool, optional
+        Every active check passes.
+    gap_pct : float, optional
+        Objective above the theoretical optimum's value [%].
+    distance : float, optional
+        Distance to the optimum in (log M_n, log β) [-].
+    estimated, unchecked : tuple of str, optional
+        Estimated catalog values and unchecked gearbox ratings, in words.
+    """
 
     motor: str
     reducer: str
@@ -298,7 +427,24 @@ class PairRecord(Result):
 
 @dataclass(frozen=True)
 class StartRecord(Result):
-    """One start of the multistart: from ``x0`` = (α, β) to ``x``, objective ``fun``."""
+    """One start of the multistart: from ``x0`` = (α, β) to ``x``, objective ``fun``.
+
+    Attributes
+    ----------
+    x0, x : tuple of float
+        Start and end point (α, β) [-] (``x`` None: skipped).
+    fun : float or None
+        Objective at ``x`` [unit of the objective].
+    status : int
+        SLSQP's status (-2: skipped inside a known basin).
+    success, skipped : bool
+        Converged and feasible; skipped by the basin filter.
+    message : str
+        The solver's message.
+    seed_value : float, optional
+        The objective at ``x0`` when the start is a scored seed point [unit of the
+        objective].
+    """
 
     x0: tuple[float, ...]
     x: tuple[float, ...] | None
@@ -315,11 +461,55 @@ class StartRecord(Result):
 class Optimum(Result):
     """The theoretical optimum of one motor family × reducer family (stage 1).
 
-    ``value`` is the objective in its unit (:data:`OBJECTIVES`); ``margins`` the normalised
-    margins of Eq. 26 at the optimum (≥ 0 satisfied); ``active_constraints`` those within
-    tolerance, plus ``alpha_bound`` / ``beta_bound``; ``status``/``message``/``converged``
-    the solver's word and ``starts`` every start (optional: machines leave it out).
-    ``problem`` is the :class:`~mdsel.continuous.problem.ContinuousProblem` (not in JSON).
+    Attributes
+    ----------
+    objective : str
+        A key of :data:`OBJECTIVES`.
+    value : float
+        The objective at the optimum [its unit, :data:`OBJECTIVES`].
+    alpha, beta : float
+        α = M_n / M_ref (Eq. 21) and β at the optimum [-].
+    M_n_Nm : float
+        Rated torque α M_ref [N m].
+    energy_J : float
+        Energy per cycle over every axis (Eq. 32) [J].
+    mass_kg : float
+        Mass (Eq. 28) [kg].
+    M_rms_Nm : float
+        RMS motor torque (Eq. 25) [N m].
+    energy_axes_J : tuple of float
+        Energy per cycle of each axis [J].
+    margins : dict of str to float
+        Normalised margins of Eq. 26 at the optimum (≥ 0 satisfied) [-].
+    active_constraints, constraint_names : tuple of str
+        The checks within tolerance (plus ``alpha_bound`` / ``beta_bound``); every check.
+    feasible, converged : bool
+        Every margin ≥ 0; the solver converged.
+    status : int
+        The solver's status.
+    message : str
+        The solver's message.
+    fit : str
+        ``interpolation`` or ``approximation``.
+    direct_drive : bool
+        No reducer (β = 1).
+    motor_family, reducer_family : str
+        The families fitted.
+    M_ref_Nm : float
+        Reference torque of α [N m].
+    seeding : dict, optional
+        How the starts were seeded: grid size, Sobol points, whether a seed was feasible.
+    segment : str, optional
+        The reducer segment (reduction, multiplication, direct).
+    beta_range : tuple of float, optional
+        The segment's β range [-].
+    no_component : str, optional
+        Where an interpolated catalog has a gap, whether β* lies where no gearbox exists
+        (in words).
+    starts : tuple of StartRecord, optional
+        Every start (machines leave it out).
+    problem : ContinuousProblem
+        The stage-1 problem (not in JSON).
     """
 
     objective: str
@@ -356,7 +546,23 @@ class Optimum(Result):
 
 @dataclass(frozen=True)
 class StageOneFailure(Result):
-    """A family combination stage 1 could not treat, and why."""
+    """A family combination stage 1 could not treat, and why.
+
+    Attributes
+    ----------
+    motor_family : str
+        Motor family.
+    reducer_family : str or None
+        Reducer family (None: direct drive).
+    error : str
+        Why, in words.
+    segment : str, optional
+        The reducer segment (reduction, multiplication, direct).
+    beta_range : tuple of float, optional
+        The segment's β range [-].
+    no_component : str, optional
+        Where an interpolated catalog has a gap, in words.
+    """
 
     motor_family: str
     reducer_family: str | None
@@ -371,7 +577,25 @@ class StageOneFailure(Result):
 @dataclass(frozen=True)
 class Sensitivity(Result):
     """The optimum with the other catalog fit (interpolation ↔ approximation) and how far
-    it moves [%]; ``error`` instead where that fit fails."""
+    it moves; ``error`` instead where that fit fails.
+
+    Attributes
+    ----------
+    fit : str
+        The other fit.
+    M_n_Nm : float, optional
+        Rated torque at its optimum [N m].
+    beta : float, optional
+        β at its optimum [-].
+    value : float, optional
+        The objective there [its unit].
+    feasible : bool, optional
+        Every margin ≥ 0.
+    shift_M_n_pct, shift_beta_pct, shift_value_pct : float, optional
+        Relative shifts of M_n, β and the objective [%].
+    error : str, optional
+        Why the other fit failed.
+    """
 
     fit: str
     M_n_Nm: float | None = field(default=None, metadata=OPTIONAL)
@@ -391,10 +615,34 @@ class Sensitivity(Result):
 class AxisResult(Result):
     """Both stages on one axis (``mdsel axis``).
 
-    ``pairs`` is the table of every scored catalog pair (one row per pair, the columns of
-    :func:`mdsel.model.pair.score_pairs` plus names and families); ``to_frame()`` returns it.
-    ``infeasible`` (optional), when no pair is feasible: per check the pairs it rules out,
-    and every pair's failed checks.
+    Attributes
+    ----------
+    case, axis : str
+        Names of the case and of the axis.
+    load : AxisLoad
+        Load figures (flattened into ``to_dict()``).
+    objective, regeneration : str
+        The objective (:data:`OBJECTIVES`) and regeneration mode.
+    continuous_optimum : Optimum or None
+        The best stage-1 optimum over the family combinations.
+    continuous_optima : tuple of Optimum or StageOneFailure
+        Stage 1 for every family combination.
+    shortlist : tuple of PairRecord
+        The best feasible catalog pairs (stage 2).
+    pareto_energy_mass, pareto_energy_size : tuple of PairRecord
+        Pareto fronts energy-mass and energy-rated torque.
+    pairs_total, pairs_feasible : int
+        Catalog pairs scored and feasible.
+    sensitivity : Sensitivity, optional
+        The optimum with the other catalog fit.
+    nearest : tuple of PairRecord, optional
+        The catalog pairs nearest to the optimum.
+    infeasible : Infeasible, optional
+        When no pair is feasible: per check the pairs it rules out, and every pair's failed
+        checks.
+    pairs : DataFrame or None
+        Every scored catalog pair (the columns of :func:`mdsel.model.pair.score_pairs` plus
+        names and families); ``to_frame()`` returns it (not in JSON).
     """
 
     case: str
@@ -428,7 +676,27 @@ class AxisResult(Result):
 
 @dataclass(frozen=True)
 class MachineAxis(Result):
-    """One axis of a machine: load figures, its own optimum, its best commercial pair."""
+    """One axis of a machine: load figures, its own optimum, its best commercial pair.
+
+    Attributes
+    ----------
+    name, mechanism : str
+        Axis name and the mechanism it drives.
+    L_rms_Nm : float
+        RMS load torque [N m].
+    omega_l_rms_rad_s : float
+        RMS load speed [rad/s].
+    E_m_J : float
+        Net mechanical energy at the load shaft per cycle [J].
+    cycle_time_s : float
+        Cycle time [s].
+    continuous_optimum : Optimum or None
+        The axis's own stage-1 optimum.
+    best_pair : PairRecord or None
+        Its best feasible catalog pair.
+    binding_constraints : dict, optional
+        When no pair is feasible: per check, how many pairs fail it.
+    """
 
     name: str
     mechanism: str
@@ -453,7 +721,23 @@ class UncoveredAxis(Result):
 
 @dataclass(frozen=True)
 class CommercialUnit(Result):
-    """The catalog unit that drives every axis at least cost (Eq. 32)."""
+    """The catalog unit that drives every axis at least cost (Eq. 32).
+
+    Attributes
+    ----------
+    motor, reducer : str
+        Catalog names.
+    M_n_Nm : float
+        Motor rated torque [N m].
+    beta : float
+        Reduction ratio [-].
+    energy_J : float
+        Energy per cycle over every axis (Eq. 32) [J].
+    energy_axes_J : tuple of float
+        Energy per cycle of each axis [J].
+    estimated, unchecked : tuple of str
+        Estimated catalog values and lacking gearbox ratings, in words.
+    """
 
     motor: str
     reducer: str
@@ -468,7 +752,15 @@ class CommercialUnit(Result):
 @dataclass(frozen=True)
 class CommonUnit(Result):
     """The common unit: the continuous optimum over every axis (with and without reducer)
-    and the best commercial unit (``None``: none drives every axis)."""
+    and the best commercial unit.
+
+    Attributes
+    ----------
+    commercial : CommercialUnit or None
+        The best catalog unit (None: none drives every axis).
+    continuous, continuous_direct : Optimum, optional
+        The stage-1 optimum with a reducer and with direct drive.
+    """
 
     commercial: CommercialUnit | None
     continuous: Optimum | None = field(default=None, metadata=OPTIONAL)
@@ -479,9 +771,30 @@ class CommonUnit(Result):
 class FewestUnits(Result):
     """The fewest distinct units (MILP) and the least energy with them.
 
-    ``solver_status`` lists every stage's status, ``optimal`` whether all were optimal,
-    ``mip_gap`` the relative gap of the energy stage; ``estimated`` per unit the estimated
-    catalog values it rests on.
+    Attributes
+    ----------
+    count : int
+        How many distinct items of ``count_kind``.
+    count_kind : str
+        What is counted: units, motors, reducers or parts.
+    max_units : int or None
+        The cap asked for.
+    units : tuple of str
+        The units used (``motor+reducer``).
+    assignment : dict of str to str
+        Axis -> unit.
+    energy_J : float
+        Machine energy per cycle [J].
+    energy_axes_J : tuple of float
+        Energy per cycle of each axis [J].
+    solver_status : tuple of str
+        Every MILP stage's status.
+    optimal : bool
+        Every stage was optimal.
+    mip_gap : float or None
+        Relative gap of the energy stage [-].
+    estimated, unchecked : dict of str to tuple of str
+        Per unit, the estimated catalog values and lacking gearbox ratings, in words.
     """
 
     count: int
@@ -500,7 +813,15 @@ class FewestUnits(Result):
 
 @dataclass(frozen=True)
 class Failure(Result):
-    """A step that gave no answer, and why (``solver_status`` where a solver said so)."""
+    """A step that gave no answer, and why.
+
+    Attributes
+    ----------
+    error : str
+        Why, in words.
+    solver_status : str, optional
+        The solver's status, where a solver said so.
+    """
 
     error: str
     solver_status: str | None = field(default=None, metadata=OPTIONAL)
@@ -508,7 +829,21 @@ class Failure(Result):
 
 @dataclass(frozen=True)
 class TradeoffPoint(Result):
-    """At most ``max_units`` distinct units -> the least machine energy [J]."""
+    """At most ``max_units`` distinct units -> the least machine energy.
+
+    Attributes
+    ----------
+    max_units : int
+        The cap on distinct units.
+    energy_J : float
+        The least machine energy per cycle under it [J].
+    count : int
+        Distinct units the solution uses.
+    units : tuple of str
+        Those units.
+    status : str
+        The MILP's status.
+    """
 
     max_units: int
     energy_J: float
@@ -519,7 +854,20 @@ class TradeoffPoint(Result):
 
 @dataclass(frozen=True)
 class SharedBus(Result):
-    """Machine energy with one DC bus over the fewest-units assignment [J, W]."""
+    """Machine energy with one DC bus over the fewest-units assignment.
+
+    Attributes
+    ----------
+    energy_J : float
+        Energy per cycle drawn from the supply: the axes' electric powers summed instant
+        by instant, then regeneration clipped [J].
+    braking_J : float
+        Energy per cycle the bus must dump (braking resistor) [J].
+    net_sum_J, no_regeneration_sum_J : float
+        The sum of the axes' energies with net regeneration and with none [J].
+    peak_power_W, peak_regenerated_W : float
+        Peak power drawn and peak power returned by the bus [W].
+    """
 
     energy_J: float
     braking_J: float
@@ -533,11 +881,34 @@ class SharedBus(Result):
 class MachineResult(Result):
     """Everything ``mdsel machine`` reports.
 
-    ``frames`` holds, per axis, the table of every unit scored on it (same rows as
-    ``units``); ``units`` the candidate units (motor, reducer, M_n_Nm, beta, families and
-    their indices in the candidate tables); ``optima`` the stage-1 optima of the common
-    unit per family combination. None of them is in ``to_dict()``; ``to_frame()`` stacks
-    ``frames`` with an ``axis`` column.
+    Attributes
+    ----------
+    case, objective, regeneration : str
+        Case name, objective (:data:`OBJECTIVES`) and regeneration mode.
+    axes : tuple of MachineAxis
+        Per axis: load figures, own optimum, best pair.
+    common_unit : CommonUnit
+        One unit for every axis (Eq. 32).
+    shortlist : tuple of PairRecord
+        The best common catalog units.
+    uncovered_axes : tuple of UncoveredAxis
+        Axes no candidate unit can drive, with the checks that rule them out.
+    fewest_units : FewestUnits or Failure or None
+        The fewest distinct units (MILP); None when an axis is uncovered.
+    tradeoff : tuple of TradeoffPoint
+        Distinct units vs least machine energy.
+    shared_bus : SharedBus or Failure, optional
+        Energy with one DC bus.
+    uncertainty : dict, optional
+        The uncertainty study (:mod:`mdsel.study.uncertainty`), when asked for.
+    frames : tuple of DataFrame
+        Per axis, every unit scored on it (rows as ``units``; not in JSON);
+        ``to_frame()`` stacks them with an ``axis`` column.
+    units : DataFrame or None
+        The candidate units: motor, reducer, M_n_Nm, beta, families and their indices in
+        the candidate tables (not in JSON).
+    optima : tuple of Optimum or StageOneFailure
+        Stage-1 optima of the common unit per family combination (not in JSON).
     """
 
     case: str

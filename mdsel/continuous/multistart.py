@@ -41,20 +41,36 @@ from mdsel.exceptions import InputError
 class MultistartResult(OptimizeResult):
     """Result of :func:`multistart` (an ``OptimizeResult``; attribute or key access).
 
-    x, fun : best point (all variables, fixed ones included) and its objective
-    success, status, message : see the module docstring; ``success`` is never True for an
-        infeasible or unconverged point
-    maxcv : the largest constraint violation at ``x`` (0 when feasible)
-    constr : constraint values at ``x`` (one array per constraint)
-    nit : SLSQP iterations of the run that produced ``x``; ``nfev`` : all objective calls
-    converged : whether ``x`` is a strictly converged SLSQP point or a converged polish
-    starts : one ``OptimizeResult`` per start (``x0, x, fun, status, message, success,
-        nit, nfev, maxcv, feasible, converged, skipped, minimum``), in generation order
-    minima : distinct feasible local minima (``x, fun, maxcv, converged, starts,
-        basin_radius``), best first
-    best_start : index in ``starts`` of the run behind ``x`` (before polishing)
-    polish : the polish record (or None); ``polished`` : whether it improved ``x``
-    n_skipped : starts skipped by the basin filter
+    Attributes
+    ----------
+    x : ndarray
+        Best point, all variables (fixed ones included) [units of the variables].
+    fun : float
+        Objective at ``x`` [unit of the objective].
+    success, status, message : bool, int, str
+        See the module docstring; ``success`` is never True for an infeasible or
+        unconverged point.
+    maxcv : float
+        The largest constraint violation at ``x`` (0 when feasible) [unit of the
+        constraints].
+    constr : list of ndarray
+        Constraint values at ``x`` (one array per constraint).
+    nit, nfev : int
+        SLSQP iterations of the run that produced ``x``; all objective calls.
+    converged : bool
+        Whether ``x`` is a strictly converged SLSQP point or a converged polish.
+    starts : list of OptimizeResult
+        One per start (``x0, x, fun, status, message, success, nit, nfev, maxcv, feasible,
+        converged, skipped, minimum``), in generation order.
+    minima : list of OptimizeResult
+        Distinct feasible local minima (``x, fun, maxcv, converged, starts,
+        basin_radius``), best first.
+    best_start : int
+        Index in ``starts`` of the run behind ``x`` (before polishing).
+    polish, polished : OptimizeResult or None, bool
+        The polish record; whether it improved ``x``.
+    n_skipped : int
+        Starts skipped by the basin filter.
     """
 
 

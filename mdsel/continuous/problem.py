@@ -44,7 +44,23 @@ def _unit(x, lo: float, hi: float) -> np.ndarray:
 
 @dataclass
 class ContinuousProblem:
-    """min f(α, β) s.t. Eq. 26 on every axis, over continuous catalogs."""
+    """min f(α, β) s.t. Eq. 26 on every axis, over continuous catalogs.
+
+    Attributes
+    ----------
+    motors : ContinuousFamily
+        The motor family over α = M_n / M_ref (Eq. 21).
+    reducers : ContinuousFamily or None
+        The reducer family over β; None: direct drive, β = 1.
+    profiles : list of Profile
+        The load of every axis the unit drives.
+    settings : EvalSettings
+        Regeneration mode and thermal criterion.
+    objective : str
+        A key of :data:`mdsel.results.OBJECTIVES`.
+    fit : str
+        ``interpolation`` or ``approximation``.
+    """
 
     motors: ContinuousFamily
     reducers: ContinuousFamily | None  # None: direct drive, β = 1
@@ -275,8 +291,32 @@ def build_problem(
 ) -> ContinuousProblem:
     """A continuous problem for one motor family and one reducer family (None: direct).
 
-    ``beta_range`` (lo, hi): only the reducers with lo <= β <= hi (one segment of the
-    family, :mod:`mdsel.continuous.segments`), so that no gearbox is invented in a gap."""
+    Parameters
+    ----------
+    candidates : Candidates
+        The case's motors and reducers (:func:`mdsel.select.candidates.build_candidates`).
+    family : str
+        Motor family, fitted over α = M_n / M_ref (Eq. 21).
+    reducer_family : str or None
+        Reducer family, fitted over β; ``None``: direct drive (β = 1).
+    profiles : list of Profile
+        The load profile of every axis the unit drives (Eq. 32 sums their energies).
+    settings : EvalSettings
+        Regeneration mode and thermal criterion.
+    objective : str
+        ``energy`` [J], ``mass`` [kg], ``rms_torque`` or ``rated_torque`` [N m].
+    fit : str
+        ``interpolation`` (the catalog points, PCHIP) or ``approximation`` (the
+        regressions of Table 2).
+    beta_range : tuple of float, optional
+        (lo, hi) [-]: only the reducers with lo <= β <= hi (one segment of the family,
+        :mod:`mdsel.continuous.segments`), so that no gearbox is invented in a gap.
+
+    Returns
+    -------
+    ContinuousProblem
+        Stage 1 of the paper, solved by its ``solve`` method.
+    """
     mf = motor_frame(candidates.motors, family)
     mm = None if fit == "interpolation" else APPROXIMATION_MOTOR
     cm = fit_family(mf, "motor", methods=mm, name=family)

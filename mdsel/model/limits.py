@@ -20,7 +20,25 @@ import numpy as np
 
 
 class Limit(NamedTuple):
-    """One named check: ``margin = res[limit] − res[value]`` in ``unit``."""
+    """One named check: ``margin = res[limit] − res[value]`` in ``unit``.
+
+    Attributes
+    ----------
+    value : str
+        Result column of the quantity checked.
+    limit : str
+        Result column of its bound (NaN: no such limit in the catalog).
+    unit : str
+        Unit of value, limit and margin.
+    scale : str
+        Result column that normalises the margin in stage 1.
+    thermal : str or None
+        Active only under this thermal criterion (None: always).
+    rounded : bool
+        The fast path's closed form reproduces the value to rounding only.
+    stage1 : bool
+        Also a constraint of the continuous problem (stage 1).
+    """
 
     value: str  # result column of the quantity checked
     limit: str  # result column of its bound (NaN: no such limit in the catalog)

@@ -98,7 +98,22 @@ class ProfileLike(Protocol):
 
 @dataclass(frozen=True)
 class EvalSettings:
-    """How pairs are judged: regeneration mode of Eq. 27 and the thermal criterion."""
+    """How pairs are judged: regeneration mode of Eq. 27 and the thermal criterion.
+
+    Attributes
+    ----------
+    regeneration : str
+        ``net``, ``none`` or ``shared_bus`` (per axis, shared_bus counts as net).
+    thermal : str
+        ``rms_torque`` (Eq. 26) or ``losses`` (mean motor losses <= P*).
+    inertia_ratio_max : float or None
+        Bound on J_load/J_m [-]; None: reported, not checked.
+    chunk_values : int
+        Pairs × samples evaluated per chunk (bounds the memory).
+    idle_loss : bool
+        The gearbox's idle torque as a drag on the motor shaft (docs/model.md "Gearbox
+        ratings"): a departure from the paper, off by default.
+    """
 
     regeneration: str = "net"  # net | none | shared_bus (per axis, shared_bus counts as net)
     thermal: str = "rms_torque"  # rms_torque (Eq. 26) | losses (mean motor losses <= P*)

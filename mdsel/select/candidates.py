@@ -38,7 +38,21 @@ def uses_losses(objective: str, thermal: str) -> bool:
 
 @dataclass
 class Candidates:
-    """Motors (with inverter columns) and reducers of a case, in SI, with provenance."""
+    """Motors (with inverter columns) and reducers of a case, in SI, with provenance.
+
+    Attributes
+    ----------
+    motors, reducers : DataFrame
+        One row per component, indexed by name, SI columns (``family`` first).
+    motor_prov, reducer_prov : DataFrame
+        The provenance of every value (datasheet, paper:…, derived:…, estimated:…).
+    families, reducer_families : dict of str to Catalog
+        The completed catalogs by family name.
+    compat : ndarray of bool or None
+        (n_motors, n_reducers) allowed pairs; None: every pair.
+    motor_labels, reducer_labels : dict of str to str
+        Name -> the paper's label (``M2``, ``R6``).
+    """
 
     motors: pd.DataFrame
     motor_prov: pd.DataFrame
@@ -170,7 +184,31 @@ def build_candidates(
 ) -> Candidates:
     """Complete the families, assign inverters, stack them, add direct drive.
 
-    ``losses=False``: a torque-only sizing, motors without loss data are allowed."""
+    Parameters
+    ----------
+    motor_families : list of Catalog
+        Motor catalogs (completed here by the rules of :mod:`mdsel.catalog.completion`
+        unless their metadata say ``completed: true``).
+    reducer_families : list of Catalog
+        Reducer catalogs.
+    inverters : Catalog
+        The inverter family; each motor gets the smallest drive that covers it.
+    direct_drive : bool
+        Add the direct drive (β = 1, lossless, no inertia) as the reducer ``direct``.
+    losses : bool
+        ``False``: a torque-only sizing, motors without loss data are allowed.
+
+    Returns
+    -------
+    Candidates
+        Motors (with their inverter's columns) and reducers stacked in SI, with the
+        provenance of every value and the paper labels.
+
+    Raises
+    ------
+    CatalogError
+        No motor catalog, a catalog of the wrong kind, or a name in two catalogs.
+    """
     if not motor_families:
         raise CatalogError("the case names no motor catalog")
     if inverters.kind != "inverter":

@@ -43,10 +43,26 @@ def evaluate_pairs(
 ) -> pd.DataFrame:
     """Score pairs (motors.iloc[im], reducers.iloc[ir]) exactly on ``profile``.
 
-    Returns one row per pair with RMS/peak quantities, limits, energy terms [J], the margin
-    of each check (limit − value, in the check's unit; NaN where the catalog gives no such
-    limit) and ``feasible``. With ``keep_power`` the per-sample electric power of each pair
-    is returned in ``out.attrs["P_el"]`` [W] (for the shared-bus energy).
+    Parameters
+    ----------
+    profile : Profile
+        Load at the reducer output over one cycle.
+    motors, reducers : DataFrame
+        Candidate tables in SI (:class:`mdsel.select.candidates.Candidates`).
+    im, ir : array_like of int
+        Row positions of the pairs' motors and reducers (same length n).
+    settings : EvalSettings
+        Regeneration mode, thermal criterion, inertia-ratio bound.
+    keep_power : bool
+        Also return the per-sample electric power of each pair.
+
+    Returns
+    -------
+    DataFrame
+        One row per pair: RMS/peak quantities [N m, A, rad/s], limits, energy terms [J],
+        the margin of each check (limit − value, in the check's unit; NaN where the catalog
+        gives no such limit) and ``feasible``. With ``keep_power``, the (n, samples) electric
+        power in ``out.attrs["P_el"]`` [W] (for the shared-bus energy).
     """
     im = np.asarray(im, dtype=int)
     ir = np.asarray(ir, dtype=int)

@@ -64,6 +64,20 @@ def machine_demand(problem: MachineProblem, weight: float = 1.0, direct_only: bo
     """A machine as a :class:`mdsel.select.pool.MachineDemand` (every axis × every allowed
     unit scored exactly), for :func:`mdsel.select.pool.design_pool`.
 
+    Parameters
+    ----------
+    problem : MachineProblem
+        The machine (e.g. ``load_case(path).machine_problem()``).
+    weight : float
+        Machines of this kind built (or any non-negative volume weight) [-].
+    direct_only : bool
+        Only direct-drive units.
+
+    Returns
+    -------
+    MachineDemand
+        Feasibility and energy per cycle [J] of every unit on every axis.
+
     >>> from mdsel.case import load_case                      # doctest: +SKIP
     >>> from mdsel.select.pool import design_pool              # doctest: +SKIP
     >>> ima = load_case("cases/ima.yaml").machine_problem()    # doctest: +SKIP

@@ -45,7 +45,7 @@ class MachineDemand:
     name : str
         Machine name (unique within a pool design).
     weight : float
-        Units of this machine built per year (or any non-negative volume weight); the
+        Units of this machine built per year (or any non-negative volume weight) [-]; the
         objective is Σ weight × machine energy per cycle.
     feasible : (A, U) array of bool
         ``feasible[a, u]``: candidate unit ``u`` can drive axis ``a`` of this machine.
@@ -91,7 +91,7 @@ class PoolResult:
     optimal : bool
         Every stage returned optimal (the energy within ``mip_rel_gap``).
     mip_gap : float or None
-        Gap of the energy stage relative to the weighted energy.
+        Gap of the energy stage relative to the weighted energy [-].
     presolve : dict
         Sizes and times of the presolve and of each stage.
     """
@@ -199,7 +199,7 @@ def design_pool(
     time_limit_s : float, optional
         Wall-clock budget of the solves [s]; a stopped solve is reported (``optimal`` False).
     mip_rel_gap : float
-        Stopping gap of the energy stage, relative to the total weighted energy.
+        Stopping gap of the energy stage, relative to the total weighted energy [-].
     verbose : bool
         Print the HiGHS logs.
 

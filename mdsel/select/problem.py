@@ -20,7 +20,17 @@ from mdsel.select.candidates import Candidates
 
 @dataclass(frozen=True)
 class Axis:
-    """One axis of a machine: its name, its load profile and the mechanism it drives."""
+    """One axis of a machine: its name, its load profile and the mechanism it drives.
+
+    Attributes
+    ----------
+    name : str
+        Axis name (unique in its case).
+    profile : Profile
+        Load at the reducer output over one cycle.
+    mechanism : str
+        The mechanism it drives, in words ("" when the profile is given directly).
+    """
 
     name: str
     profile: Profile
@@ -29,7 +39,25 @@ class Axis:
 
 @dataclass(frozen=True)
 class OptimizerCfg:
-    """Stage-1 settings: multistart size, seed, catalog fitting (interpolation | approximation)."""
+    """Stage-1 settings: multistart size, seed, catalog fitting (interpolation | approximation).
+
+    Attributes
+    ----------
+    n_starts : int
+        Sobol starts of the multistart.
+    seed : int
+        Seed of the Sobol sequence.
+    fit : str
+        ``interpolation`` (PCHIP through the catalog) or ``approximation`` (Table 2).
+    grid : int
+        Points per side of the (α, β) maps.
+    seed_grid : int
+        A seed_grid² grid plus the Sobol points scored in one call, one SLSQP from the
+        best; 0: the paper's multistart from every Sobol start.
+    reducer_gaps : str
+        ``interpolate`` (the paper's single family; an optimum in a gap is flagged in
+        words) or ``split`` (one continuous family per segment: no invented gearbox).
+    """
 
     n_starts: int = 24
     seed: int = 0
