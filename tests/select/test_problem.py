@@ -1,0 +1,55 @@
+"""The library's inputs: a problem built by hand solves like the case that names the same
+profiles and catalogs, and a case's problems carry what the case file says."""
+
+from dataclasses import FrozenInstanceError
+from pathlib import Path
+
+import pytest
+
+from mdsel.case import load_case
+from mdsel.exceptions import CaseError, InputError
+from mdsel.select.candidates import build_candidates
+from mdsel.select.pair import evaluate_pair
+from mdsel.select.problem import Axis, AxisProblem, MachineProblem
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def winch():
+    return load_case(ROOT / "cases" / "winch_phase_2000.yaml")
+
+
+def test_a_problem_built_without_a_case_file(winch):
+    """From a profile and catalogs, no YAML: the paper's M2+R6 winch pair (Sec. 4.1), whose
+    peak motor torque the CLI prints as 53.92 N m (docs/validation.md)."""
+    cand = build_candidates(winch.motor_families, winch.reducer_families, winch.inverters)
+    prob = AxisProblem("by hand", Axis("winch", winch.axes[0].profile), cand, winch.settings)
+    res = evaluate_pair(prob, "M2", "R6")
+    assert res.case == "by hand" and res.axis == "winch"
+    assert res.M_peak_Nm == pytest.approx(53.92, abs=0.005)
+
+
+def test_case_problems_carry_the_case(winch):
+    ap = winch.axis_problem()
+    assert (ap.name, ap.axis.name, ap.objective) == (winch.name, winch.axes[0].name, "energy")
+    assert ap.candidates is winch.candidates and ap.optimizer == winch.optimizer
+    mp = winch.machine_problem()
+    assert mp.axes == tuple(winch.axes) and mp.inverters is winch.inverters
+    assert mp.axis_problem() == ap
+    with pytest.raises(FrozenInstanceError):
+        ap.objective = "mass"  # type: ignore[misc]
+
+
+def test_naming_an_axis():
+    ima = load_case(ROOT / "cases" / "ima.yaml")
+    mp = ima.machine_problem()
+    name = ima.axes[2].name
+    assert mp.axis_problem(name).axis is ima.axes[2]
+    with pytest.raises(InputError, match="no axis 'nope'"):
+        mp.axis_problem("nope")
+    with pytest.raises(InputError, match="no axis None"):  # 8 axes: one must be named
+        mp.axis_problem()
+    with pytest.raises(CaseError, match="choose one with --axis"):
+        ima.axis_problem()
+    assert isinstance(mp, MachineProblem)
