@@ -15,7 +15,7 @@ from mdsel.continuous.segments import GAP_MODES
 from mdsel.exceptions import CaseError, CatalogError
 from mdsel.keys import check_keys, closest, number_hint, parse_yaml, read_text
 from mdsel.model.pair import REGENERATION, THERMAL, EvalSettings
-from mdsel.select.candidates import Candidates, build_candidates, uses_losses
+from mdsel.select.candidates import Candidates, build_candidates, restrict_pairs, uses_losses
 from mdsel.select.problem import Axis, AxisProblem, MachineProblem, OptimizerCfg
 
 OBJECTIVES = ("energy", "mass", "rms_torque", "rated_torque")
@@ -271,13 +271,7 @@ def _catalogs_inner(spec: dict, base: Path, where: str, losses: bool = True):
             raise CaseError("give one compatibility file", f"{where}.compatibility")
         comp = files[0]
     if comp is not None:
-        from mdsel.catalog.compat import load_compatibility
-
-        names_r = [n for n in cand.reducers.index]
-        mat = load_compatibility(comp, list(cand.motors.index), names_r)
-        if direct:
-            mat[:, names_r.index("direct")] = True
-        cand.compat = mat
+        restrict_pairs(cand, comp, direct)
     return cand, motors, reducers, inverters
 
 

@@ -9,7 +9,9 @@ motor's usable peak torque (a departure from the paper, which does not meet the 
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -267,6 +269,23 @@ def build_candidates(
     )
 
 
+def restrict_pairs(
+    cand: Candidates,
+    source: str | Path | Iterable[Sequence[str] | str],
+    direct_drive: bool = False,
+) -> None:
+    """Allow only the pairs of a compatibility list (a file or MGDB's rows,
+    :func:`mdsel.catalog.compat.load_compatibility`): sets ``cand.compat``. With
+    ``direct_drive`` (the candidates have its row) direct drive mounts on every motor."""
+    from mdsel.catalog.compat import load_compatibility
+
+    names_r = [n for n in cand.reducers.index]
+    mat = load_compatibility(source, list(cand.motors.index), names_r)
+    if direct_drive:
+        mat[:, names_r.index(DIRECT)] = True
+    cand.compat = mat
+
+
 __all__ = [
     "DIRECT",
     "RATING_SYMBOLS",
@@ -274,5 +293,6 @@ __all__ = [
     "Candidates",
     "attach_inverters",
     "build_candidates",
+    "restrict_pairs",
     "uses_losses",
 ]
