@@ -8,7 +8,12 @@ and order.
 
 Loaders: random bytes, random YAML mappings (and mutations of a valid case) and random CSV
 tables must raise only :class:`mdsel.exceptions.InputError` subclasses — warnings are
-errors in this suite, so a numpy RuntimeWarning is caught as a leak too.
+errors in this suite, so a numpy RuntimeWarning is caught as a leak too — or give a valid
+result: a profile, case or pair with finite numbers (a NaN or an infinity in what a loader
+returns is a leak as well). Covered: catalogs (with the gearbox rating columns), sidecars,
+cases, every load type (the named mechanisms with their friction and process keys, modes),
+CSV profiles, the YAML limits of ``mdsel/keys.py`` (aliases, nesting, duplicate keys),
+extreme numbers in load specs, and the API's arguments.
 """
 
 import copy
@@ -343,10 +348,27 @@ VALUES = st.recursive(
 
 
 def expect_input_error_only(fn, *args, **kwargs):
+    """Run ``fn``: an InputError is fine; a result must be valid (:func:`check_valid`)."""
     try:
-        fn(*args, **kwargs)
+        result = fn(*args, **kwargs)
     except InputError:
-        pass
+        return None
+    check_valid(result)
+    return result
+
+
+def check_valid(result) -> None:
+    """What a loader returns holds no NaN or infinity: a profile's samples and cycle
+    values, every axis profile of a case."""
+    if isinstance(result, Profile):
+        values = [result.L_rms, result.omega_l_rms, result.E_m, result.t_c]
+        assert np.isfinite(values).all(), (result.name, values)
+        assert result.t_c > 0
+        if result.J_l is not None:
+            assert math.isfinite(result.J_l) and result.J_l >= 0
+    elif hasattr(result, "axes") and hasattr(result, "candidates"):  # a Case
+        for axis in result.axes:
+            check_valid(axis.profile)
 
 
 @pytest.fixture(scope="module")
@@ -444,7 +466,17 @@ CAT_COLUMNS = [
     "k_i2_WA2",
     "M_out_max_Nm",
     "n_in_max_rpm",
+    "M_out_cont_Nm",
+    "M_out_em_Nm",
+    "n_in_n_rpm",
+    "M_idle_Nm",
+    "n_idle_rpm",
+    "flipped",
+    "Rth_KW",
+    "V_n_V",
+    "I_inv_max_A",
     "R_ohm.prov",
+    "mas_kg",
     "J_m",
     "R_ohms",
     "M_n_rpm",
@@ -634,6 +666,35 @@ def test_fuzz_case_random_bytes(fuzz_dir, data):
     expect_input_error_only(load_case, fuzz_dir / "x.yaml")
 
 
+MECHANISM_KEYS = (
+    "profile_csv",
+    "index",
+    "angle_deg",
+    "mu",
+    "F_coulomb_N",
+    "c_viscous_Ns_m",
+    "inertia_through_eta",
+    "m_carriage_kg",
+    "m_counterweight_kg",
+    "lead_m",
+    "J_screw_kgm2",
+    "d_screw_m",
+    "L_screw_m",
+    "M_preload_Nm",
+    "r_pulley_m",
+    "J_pulley_kgm2",
+    "m_belt_kg",
+    "r_pinion_m",
+    "m_load_kg",
+    "r_roll_m",
+    "r_core_m",
+    "L_roll_m",
+    "web_tension_N",
+    "d_table_m",
+    "J_table_kgm2",
+    "mu_support",
+    "ratio",
+)
 LOAD_KEYS = sorted(
     {
         *builders.WINCH_KEYS,
@@ -656,6 +717,8 @@ LOAD_KEYS = sorted(
         "J_harmonics",
         "samples",
         "source",
+        "modes",
+        *MECHANISM_KEYS,
     }
 )
 
@@ -739,13 +802,48 @@ BASE_LOADS = [
 ]
 
 
+TRAPEZOID = [
+    {"kind": "move", "duration_s": 0.3, "stroke_m": 0.2, "law": "const_accel",
+     "cruise_fraction": 0.4, "F_process_N": 50.0},
+    {"kind": "dwell", "duration_s": 0.2},
+    {"kind": "move", "duration_s": 0.3, "stroke_m": -0.2, "law": "poly345"},
+]  # fmt: skip
+INDEX = [
+    {"kind": "move", "duration_s": 0.4, "stroke_deg": 90.0, "index": True},
+    {"kind": "dwell", "duration_s": 0.6, "M_process_Nm": 5.0},
+]
+FRICTION = {"mu": 0.05, "F_coulomb_N": 3.0, "c_viscous_Ns_m": 2.0, "eta": 0.9}
+BASE_LOADS += [
+    {"type": "ball_screw", "lead_m": 0.02, "d_screw_m": 0.032, "L_screw_m": 1.2,
+     "m_carriage_kg": 60.0, "m_counterweight_kg": 40.0, "angle_deg": 90.0,
+     "M_preload_Nm": 0.15, "dt_s": 0.005, **FRICTION, "segments": TRAPEZOID},
+    {"type": "belt", "r_pulley_m": 0.04, "J_pulley_kgm2": 5e-4, "m_belt_kg": 1.2,
+     "m_carriage_kg": 15.0, **FRICTION, "segments": TRAPEZOID},
+    {"type": "rack_pinion", "r_pinion_m": 0.03, "m_carriage_kg": 8.0, "angle_deg": 30.0,
+     **FRICTION, "segments": TRAPEZOID},
+    {"type": "conveyor", "r_pulley_m": 0.03, "m_belt_kg": 1.5, "m_load_kg": 20.0,
+     "mu": 0.2, "angle_deg": 10.0, "segments": [{**TRAPEZOID[0], "index": True}, TRAPEZOID[1]]},
+    {"type": "roll_feed", "r_roll_m": 0.05, "L_roll_m": 0.3, "web_tension_N": 120.0,
+     "segments": [{**TRAPEZOID[0], "index": True}, TRAPEZOID[1]]},
+    {"type": "winder", "r_roll_m": 0.2, "r_core_m": 0.05, "L_roll_m": 0.5, "rho_roll_kgm3": 900.0,
+     "web_tension_N": 50.0, "segments": [{**TRAPEZOID[0], "index": True}, TRAPEZOID[1]]},
+    {"type": "rotary_table", "d_table_m": 0.6, "L_table_m": 0.03, "mu_support": 0.01,
+     "ratio": 4, "eta": 0.9, "segments": INDEX},
+    {"type": "modes", "modes": [
+        {"name": "run", "share": 0.7, "load": BASE_LOADS[0]},
+        {"name": "setup", "share": 0.3, "load": {"type": "belt", "r_pulley_m": 0.04,
+                                                "m_carriage_kg": 5.0, "segments": TRAPEZOID}},
+    ]},
+]  # fmt: skip
+
+
 def test_fuzz_base_loads_are_valid():
     for spec in BASE_LOADS:
         prof = builders.profile_from_spec(spec, base_dir=BAD, where="base", name="ax")
         assert prof.n >= 2
 
 
-@FUZZ
+@settings(FUZZ, max_examples=int(300 * SCALE))
 @given(base=st.sampled_from(BASE_LOADS), data=st.data())
 def test_fuzz_load_spec_mutations(base, data):
     spec = base
@@ -771,3 +869,194 @@ def test_fuzz_profile_csv(fuzz_dir, columns, data, periodic):
         rows.append(",".join(data.draw(CELLS, label="cell") for _ in columns))
     (fuzz_dir / "p.csv").write_text("\n".join(rows) + "\n")
     expect_input_error_only(read_csv_profile, fuzz_dir / "p.csv", periodic=periodic)
+
+
+# --- extreme numbers in load specs (issue 11: C_ext 1e300, eta 1e-300, duration 1e-300) ---
+
+EXTREMES = st.sampled_from(
+    [1e300, -1e300, 1e-300, -1e-300, 1e9, -1e9, 1.5e9, 1e-9, 9e-10, 5e-324, 1e154, 0.0, -0.0]
+)
+
+
+def numeric_paths(obj, path=()):
+    """Every (path, value) of a number inside nested dicts and lists."""
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            yield from numeric_paths(v, (*path, k))
+    elif isinstance(obj, list):
+        for i, v in enumerate(obj):
+            yield from numeric_paths(v, (*path, i))
+    elif isinstance(obj, int | float) and not isinstance(obj, bool):
+        yield path, obj
+
+
+def replaced(obj, path, value):
+    if not path:
+        return value
+    out = copy.copy(obj)
+    out[path[0]] = replaced(obj[path[0]], path[1:], value)
+    return out
+
+
+@settings(FUZZ, max_examples=int(200 * SCALE))
+@given(base=st.sampled_from(BASE_LOADS), data=st.data())
+def test_fuzz_extreme_load_values(base, data):
+    """One or two numbers of a valid load set to an extreme: a CaseError naming the key, or
+    a profile whose every number is finite; never a RuntimeWarning (an error here)."""
+    spec = base
+    paths = [p for p, _ in numeric_paths(base) if p[-1] != "samples"]
+    for _ in range(data.draw(st.integers(1, 2), label="changes")):
+        path = data.draw(st.sampled_from(paths), label="path")
+        spec = replaced(spec, path, data.draw(EXTREMES, label="value"))
+    expect_input_error_only(builders.profile_from_spec, spec, base_dir=BAD, where="f", name="ax")
+
+
+# --- the YAML limits of mdsel/keys.py: anchors, aliases, nesting, duplicate keys -----------
+
+
+@st.composite
+def yaml_texts(draw):
+    """YAML text with anchors and aliases (defined or not), merge keys, repeated keys, a
+    "billion laughs" chain of some width and depth, and nesting of some depth."""
+    anchors: list[str] = []
+
+    def node(depth: int) -> str:
+        kinds = ["scalar", "alias", "list", "map", "map"] if depth < 12 else ["scalar"]
+        kind = draw(st.sampled_from(kinds))
+        if kind == "alias" and anchors:
+            return "*" + draw(st.sampled_from(anchors if depth % 5 else [*anchors, "nope"]))
+        if kind in ("scalar", "alias"):
+            text = draw(st.sampled_from(["1", "1e6", "x", "~", "'a: b'", "2024-13-45", "[]"]))
+        elif kind == "list":
+            text = "[" + ", ".join(node(depth + 1) for _ in range(draw(st.integers(0, 4)))) + "]"
+        else:
+            keys = draw(st.lists(st.sampled_from(["a", "b", "<<", "name", "axes"]), max_size=4))
+            text = "{" + ", ".join(f"{k}: {node(depth + 1)}" for k in keys) + "}"
+        if draw(st.booleans()):
+            anchors.append(f"a{len(anchors)}")
+            return f"&{anchors[-1]} {text}"
+        return text
+
+    lines = [f"k{i}: {node(0)}" for i in range(draw(st.integers(1, 3)))]
+    width, levels = draw(st.integers(1, 9)), draw(st.integers(0, 6))
+    for j in range(levels):  # l{j} holds `width` copies of l{j-1}: width**levels leaves
+        item = "lol" if j == 0 else f"*l{j - 1}"
+        lines.append(f"l{j}: &l{j} [{', '.join([item] * width)}]")
+    depth = draw(st.integers(0, 14))
+    lines.append("deep: " + "[" * depth + "1" + "]" * depth)
+    if draw(st.booleans()):
+        lines.append(lines[0])  # a repeated top-level key
+    return "\n".join(lines) + "\n"
+
+
+@FUZZ
+@given(text=yaml_texts())
+def test_fuzz_yaml_anchors_and_nesting(text):
+    """With small limits (10,000 expanded characters, 8 levels) the limits are hit often:
+    the parser answers a value or one CaseError, never a raw YAML or recursion error."""
+    from unittest import mock
+
+    from mdsel import keys
+
+    with (
+        mock.patch.object(keys, "MAX_YAML_EXPANDED", 10_000),
+        mock.patch.object(keys, "MAX_YAML_DEPTH", 8),
+    ):
+        expect_input_error_only(keys.parse_yaml, text, "fuzz.yaml")
+
+
+# --- gearbox ratings: well-formed reducer tables, then one pair scored ---------------------
+
+
+RATING_COLUMNS = [
+    "M_out_cont_Nm",
+    "M_out_max_Nm",
+    "M_out_em_Nm",
+    "n_in_n_rpm",
+    "n_in_max_rpm",
+    "M_idle_Nm",
+    "n_idle_rpm",
+    "mass_kg",
+]
+
+
+@settings(FUZZ, max_examples=int(60 * SCALE))
+@given(
+    columns=st.lists(st.sampled_from(RATING_COLUMNS), max_size=6, unique=True),
+    data=st.data(),
+    cubic=st.booleans(),
+)
+def test_fuzz_gearbox_ratings_then_a_pair(fuzz_dir, columns, data, cubic):
+    """A reducer catalog with random positive ratings (some flipped rows) loads or gives
+    one CatalogError; the pair it makes with a motor is scored with finite numbers, a
+    current only where Eq. 8 defines one (else the pair fails ``torque_current``), a NaN
+    margin only for a limit the catalog lacks (the gearbox ratings in ``unchecked``, the
+    inertia ratio without a bound), and a feasible verdict only with no violation."""
+    from mdsel.select.pair import evaluate_pair
+
+    n = data.draw(st.integers(1, 3), label="rows")
+    header = ["name", "beta", "J_r_kgcm2", "eta_r", "flipped", *columns]
+    rows = [",".join(header)]
+    for i in range(n):
+        beta = data.draw(st.floats(0.2, 50.0), label="beta")
+        flipped = int(beta < 1 and data.draw(st.booleans(), label="flipped"))
+        cells = [f"G{i}", repr(beta), "0.1", "0.95", str(flipped)]
+        cells += [repr(data.draw(st.floats(1e-3, 1e5), label=c)) for c in columns]
+        rows.append(",".join(cells))
+    (fuzz_dir / "g.csv").write_text("\n".join(rows) + "\n")
+    meta = {"kind": "reducer", "sorted": False}
+    if cubic:
+        meta["ratings"] = {"rating_torque": "cubic_mean"}
+    (fuzz_dir / "g.yaml").write_text(yaml.safe_dump(meta))
+    case = {**BASE_CASE, "catalogs": {**BASE_CASE["catalogs"], "reducers": str(fuzz_dir / "g.csv")}}
+    (fuzz_dir / "gc.yaml").write_text(yaml.safe_dump(case))
+    loaded = expect_input_error_only(load_case, fuzz_dir / "gc.yaml")
+    if loaded is None:
+        return
+    res = evaluate_pair(loaded.axis_problem(), "BM2", "G0")
+    for key in ("M_rms_Nm", "M_peak_Nm", "beta", "inertia_ratio", "mass_kg"):
+        assert math.isfinite(getattr(res, key)), key
+    failed = {v.constraint for v in res.violations}
+    if not math.isfinite(res.I_peak_A):  # beyond the vertex of Eq. 8: undefined, said so
+        assert "torque_current" in failed and not res.feasible
+    for key, margin in res.margins.items():  # NaN only where a limit is unknown: unchecked
+        unknown = (key.startswith("reducer_") and res.unchecked) or (
+            key == "inertia_ratio" and res.inertia_ratio_max is None
+        )
+        assert margin is None or unknown or not math.isnan(margin), key
+    assert res.feasible == (not failed)
+    if res.feasible:
+        assert all(m is None or m >= 0 for m in res.margins.values())
+        assert math.isfinite(res.energy_J.total)
+
+
+# --- the API's arguments -----------------------------------------------------------------
+
+
+ARGUMENTS = st.one_of(
+    st.none(), st.booleans(), st.integers(-3, 3), st.floats(allow_nan=True), st.text(max_size=8),
+    st.lists(st.text(max_size=3), max_size=2), st.sampled_from(["energy", "M2", "R6", "ax", ""]),
+)  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def good_case():
+    return load_case(BAD / "case_good.yaml")
+
+
+@settings(FUZZ, max_examples=int(80 * SCALE))
+@given(motor=ARGUMENTS, reducer=ARGUMENTS, axis=ARGUMENTS, objective=ARGUMENTS)
+def test_api_bad_arguments_raise_input_errors(good_case, motor, reducer, axis, objective):
+    """evaluate_pair, and solve_axis given a bad objective, take any Python value: an
+    InputError naming it, or a result (issue 11: a raw TypeError or KeyError before). A
+    falsy objective (None, "", 0, []) means the case's own and is not drawn here."""
+    from mdsel.results import OBJECTIVES
+    from mdsel.select.axis import solve_axis
+    from mdsel.select.pair import evaluate_pair
+
+    problem = expect_input_error_only(good_case.axis_problem, axis)
+    if problem is not None:
+        expect_input_error_only(evaluate_pair, problem, motor, reducer)
+    assume(objective and not (isinstance(objective, str) and objective in OBJECTIVES))
+    with pytest.raises(InputError, match="is not one of"):
+        solve_axis(good_case.axis_problem(), objective=objective)

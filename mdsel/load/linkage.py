@@ -67,7 +67,7 @@ from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys, closest
 from mdsel.load.motion import LAWS, MIN_INTERVALS
 from mdsel.load.profile import MAX_SAMPLES, Profile
-from mdsel.load.specs import register
+from mdsel.load.specs import MAX_MAGNITUDE, register
 from mdsel.model.reducer import eta_hat
 
 TWO_PI = 2.0 * np.pi
@@ -211,6 +211,8 @@ def parse_motion(motion: Mapping, where: str = "motion") -> CycleMotion:
     h = motion["stroke_rad"]
     if isinstance(h, bool) or not isinstance(h, int | float) or not np.isfinite(h) or h == 0:
         raise CaseError(f"stroke_rad must be a nonzero number [rad], got {h!r}", where)
+    if abs(h) > MAX_MAGNITUDE:
+        raise CaseError(f"stroke_rad = {h:g} is beyond ±{MAX_MAGNITUDE:g}, the limit", where)
     h = float(h)
     rise = _fraction(motion, "rise", 0.5, where)
     dwell = _fraction(motion, "dwell_high", 0.0, where)
@@ -301,6 +303,11 @@ def _harmonics(value, where: str) -> list[tuple[float, float, int]]:
                 f"J_harmonics[{i}] must be [amplitude, phase_rad, order], got {item!r}", where
             )
         a, phi, k = item
+        if max(abs(a), abs(phi), abs(k)) > MAX_MAGNITUDE:
+            raise CaseError(
+                f"J_harmonics[{i}] = {item!r} has a value beyond ±{MAX_MAGNITUDE:g}, the limit",
+                where,
+            )
         if k != int(k) or k < 1:
             raise CaseError(
                 f"J_harmonics[{i}]: order must be an integer >= 1 "
@@ -324,6 +331,11 @@ def _positive(spec: Mapping, key: str, where: str, default=None, upper=None) -> 
         raise CaseError(f"{key} must be a positive number, got {value!r}", where)
     if upper is not None and value > upper:
         raise CaseError(f"{key} must be <= {upper:g}, got {value:g}", where)
+    if not 1 / MAX_MAGNITUDE <= value <= MAX_MAGNITUDE:  # every intermediate stays finite
+        raise CaseError(
+            f"{key} = {value:g} is outside [{1 / MAX_MAGNITUDE:g}, {MAX_MAGNITUDE:g}], the limit",
+            where,
+        )
     return float(value)
 
 

@@ -302,3 +302,19 @@ def test_a_short_rise_is_resolved_whatever_the_sample_count():
 def test_sample_count_is_bounded_before_allocating():
     with pytest.raises(CaseError, match="samples = 100,000,000,000 is beyond 1,000,000"):
         build_linkage(_spec(samples=10**11), base_dir=ROOT, where="w", name="a")
+
+
+@pytest.mark.parametrize(
+    ("kw", "message"),
+    [
+        ({"t_c_s": 1e300}, r"t_c_s = 1e\+300 is outside \[1e-09, 1e\+09\]"),
+        ({"J_kgm2": 1e-300}, r"J_kgm2 = 1e-300 is outside"),
+        ({"motion": {"law": "cycloidal", "stroke_rad": 1e300}}, r"stroke_rad = 1e\+300 is beyond"),
+        ({"J_harmonics": [[0.1, 1e300, 1]]}, r"J_harmonics\[0\] = .* beyond ±1e\+09"),
+    ],
+)
+def test_extreme_values_are_refused_naming_the_key(kw, message):
+    """Issue 11 (found by tests/test_properties.py): t_c_s = 1e300 raised a raw
+    OverflowError from θ̈ = h s''/T²."""
+    with pytest.raises(CaseError, match=message):
+        build_linkage(_spec(**kw), base_dir=ROOT, where="w", name="a")

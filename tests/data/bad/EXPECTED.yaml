@@ -658,3 +658,7 @@
   argv: [evaluate, load_modes_dt_coarse.yaml, --motor, M2, --reducer, R6]
   code: 4
   contains: [load_modes_dt_coarse.yaml, 'axes[0].load.modes[0].load: dt_s: a step of 0.6 s is longer than the shortest move, segments[0] (0.5 s)']
+- id: load_linkage_huge_cycle
+  argv: [evaluate, load_linkage_huge_cycle.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [load_linkage_huge_cycle.yaml, 'axes[0].load: t_c_s = 1e+300 is outside [1e-09, 1e+09], the limit']
