@@ -1,6 +1,6 @@
 """Every exit code of docs/errors.md, produced by the CLI as a real process (issue 11).
 
-One case per code (two for 2 and 8), each a real bad input run by ``python -m mdsel.cli``;
+One case per code (more for 2, 6 and 8), each a real bad input run by ``python -m mdsel.cli``;
 the documented table must list exactly the codes the code can return
 (``mdsel/exceptions.py``, ``mdsel/cli.py``) and every one of them must have a case here.
 
@@ -26,6 +26,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 BAD = ROOT / "tests" / "data" / "bad"
 SMALL = ROOT / "tests" / "data" / "out" / "machine_small.yaml"
+HEAVY = ROOT / "tests" / "data" / "exit" / "nothing_feasible.yaml"  # axis "heavy": no pair
 ENV = {**{k: v for k, v in os.environ.items() if k != "MDSEL_DEBUG"}, "PYTHONPATH": str(ROOT)}
 EVAL = ["--motor", "M2", "--reducer", "R6"]
 
@@ -56,7 +57,21 @@ CASES = [
     ("catalog", 3, ["catalog", "check", "cat_unknown_unit.csv"], None, "unknown unit 'kgmm2'"),
     ("case", 4, ["evaluate", "case_fs_mismatch.yaml", *EVAL], None, "f_s_Hz 10000"),
     ("profile", 5, ["evaluate", "case_profile_not_periodic.yaml", *EVAL], None, "not periodic"),
-    ("infeasible", 6, ["machine", str(SMALL), "--max-units", "0"], None, "the least possible is 1"),
+    (
+        "max_units_0",
+        6,
+        ["machine", str(SMALL), "--max-units", "0"],
+        None,
+        "the least possible is 1",
+    ),
+    (
+        "axis_nothing_feasible",
+        6,
+        ["axis", str(HEAVY), "--axis", "heavy"],
+        None,
+        "binding: inverter",
+    ),
+    ("machine_axis_undrivable", 6, ["machine", str(HEAVY)], None, "no unit can drive axis heavy"),
     ("solver", 7, ["machine", str(SMALL)], "solver", "(solver status: user_limit)"),
     ("out_under_a_file", 8, ["machine", str(SMALL), "--out", "{file}/sub"], None, "is a file"),
     (
@@ -111,9 +126,7 @@ def test_exit_code_through_the_cli(code, argv, inject, part, tmp_path):
     if code == 0:
         assert err == "" and out
         return
-    if code == 6:  # nothing feasible: the report of what was computed is still printed
-        assert "no assignment uses at most 0 distinct units" in err
-    else:
+    if code != 6:  # nothing feasible: the report of what was computed is still printed
         assert out == ""
     if code == 2 and "required" in part:  # argparse: its usage line, then the error
         assert err.splitlines()[-1].endswith(part)
