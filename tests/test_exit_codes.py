@@ -156,8 +156,9 @@ def test_signal_while_writing_out(sig, code, line, tmp_path):
 
 
 def documented_codes() -> set[int]:
-    """The codes of the table in docs/errors.md (rows ``| code | class | ...``)."""
-    text = (ROOT / "docs" / "errors.md").read_text(encoding="utf-8")
+    """The codes of the first table of docs/errors.md (rows ``| code | class | ...``,
+    before its first ``##`` section)."""
+    text = (ROOT / "docs" / "errors.md").read_text(encoding="utf-8").split("\n## ")[0]
     return {int(m) for m in re.findall(r"^\|\s*(\d+)\s*\|", text, flags=re.M)}
 
 
