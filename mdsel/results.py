@@ -74,7 +74,7 @@ class Result:
     """Base of the result dataclasses: ``to_dict``, ``to_frame`` and item access."""
 
     def _json_fields(self):
-        for f in fields(self):  # type: ignore[arg-type]
+        for f in fields(self):
             if not f.metadata.get("json", True):
                 continue
             v = getattr(self, f.name)

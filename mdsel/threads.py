@@ -25,7 +25,7 @@ def pin_blas_threads() -> None:
     for v in _VARIABLES:
         os.environ[v] = "1"
     if "numpy" in sys.modules or "scipy" in sys.modules:
-        from threadpoolctl import threadpool_limits  # type: ignore[import-untyped]
+        from threadpoolctl import threadpool_limits
 
         threadpool_limits(limits=1, user_api="blas")
 

@@ -21,7 +21,7 @@ def best_map(res: AxisResult, case: Case):
     """The map figure of the best family combination (its commercial pairs, the best one
     ringed), or None when stage 1 solved no combination."""
     o = map_optimum(res)
-    if o is None:
+    if o is None or res.pairs is None:
         return None
     pairs = family_pairs(res.pairs, o.motor_family, o.reducer_family)
     top = records_frame(res.shortlist[:1])

@@ -133,7 +133,8 @@ def run(args) -> Outcome:
         from mdsel.report.uncertainty import uncertainty_text
 
         res = with_uncertainty(res, problem, args)
-        text = text if args.json else f"{text}\n{uncertainty_text(res.uncertainty)}"
+        if not args.json and res.uncertainty is not None:
+            text = f"{text}\n{uncertainty_text(res.uncertainty)}"
     if args.out:
         write_out(res, case, args.out, getattr(args, "chart", None) or ())
     return Outcome.of(dumps(res) if args.json else text, infeasible_reason(res))

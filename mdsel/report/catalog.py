@@ -63,9 +63,9 @@ def catalog_json(cat: Catalog) -> dict:
     for name in cat.names:
         params = {}
         for c in cat.data.columns:
-            v = cat.data.at[name, c]
+            v = float(cat.data.at[name, c])  # type: ignore[arg-type]  # a float column
             if np.isfinite(v):
-                params[c] = {"value": float(v), "provenance": cat.prov.at[name, c]}
+                params[c] = {"value": v, "provenance": cat.prov.at[name, c]}
         comps.append({"name": name, "label": cat.labels.get(name, ""), "parameters": params})
     meta = {k: v for k, v in cat.meta.items() if k not in ("provenance",)}
     return {"family": cat.family, "kind": cat.kind, "meta": meta, "components": comps}

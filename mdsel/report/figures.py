@@ -70,7 +70,7 @@ def map_figure(opt, grid: dict, pairs=None, best=(), title: str = ""):
     )
 
 
-def tradeoff_figure(tradeoff: list[dict], title: str = ""):
+def tradeoff_figure(tradeoff, title: str = ""):
     from mdsel.report.charts import tradeoff_chart
 
     return (

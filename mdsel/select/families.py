@@ -52,7 +52,7 @@ def common_pairs(frames, cand, motor_family: str, reducer_family: str | None):
     feas = pd.concat([s_.set_index(keys)["feasible"] for s_ in sel], axis=1).all(axis=1)
     base["feasible"] = feas.reindex(index).to_numpy(bool)
     energy = sum(s_.set_index(keys)["energy_J"] for s_ in sel)  # Eq. 32
-    base["energy_J"] = energy.reindex(index).to_numpy()  # type: ignore[union-attr]
+    base["energy_J"] = energy.reindex(index).to_numpy()
     return base
 
 

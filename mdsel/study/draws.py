@@ -66,7 +66,7 @@ def interim_band(provenance: str) -> tuple[float, str] | None:
 def law_sigma(provenance: str) -> tuple[float, str] | None:
     """σ of a completion law's leave-one-out log error, where the rule is such a law."""
     try:
-        from mdsel.catalog import laws  # type: ignore[attr-defined]
+        from mdsel.catalog import laws
     except ImportError:  # the laws module is not in this version: interim bands only
         return None
     name = provenance[len("estimated:") :].split("(", 1)[0]
