@@ -73,4 +73,28 @@ def cycle_energy(P_el, w, regeneration="net"):
     raise ValueError(f"unknown regeneration mode {regeneration!r}")
 
 
-__all__ = ["cycle_energy", "motor_torque", "power_terms"]
+def shared_bus_energy(times, powers, t_c: float, n: int = 20000) -> dict:
+    """Energy of axes sharing one DC bus [J]: their electric powers summed instant by
+    instant, then Eq. 27 with what the sum regenerates dumped (a braking resistor on the bus).
+
+    ``times`` and ``powers`` are per axis: sample times over one common period ``t_c`` [s]
+    and P_el at them [W] (Eq. 13-14). Each is resampled linearly on ``n`` equally spaced
+    instants. Returns ``energy_J`` = ∫ max(Σ P_el, 0) dt, ``braking_J`` = ∫ max(−Σ P_el, 0)
+    dt, ``peak_power_W`` = max Σ P_el and ``peak_regenerated_W`` = max(0, −min Σ P_el).
+    """
+    t = np.linspace(0.0, t_c, n)
+    total = np.zeros(n)
+    for t_a, P_a in zip(times, powers, strict=True):
+        total += np.interp(t, t_a, P_a)
+    w = np.full(n, t_c / (n - 1))  # trapezoidal weights on the uniform grid
+    w[0] = w[-1] = w[0] / 2
+    energy, braking = cycle_energy(total, w, "none")  # Eq. 27, regeneration clipped
+    return {
+        "energy_J": float(energy),
+        "braking_J": float(braking),
+        "peak_power_W": float(total.max()),
+        "peak_regenerated_W": float(max(0.0, -total.min())),
+    }
+
+
+__all__ = ["cycle_energy", "motor_torque", "power_terms", "shared_bus_energy"]

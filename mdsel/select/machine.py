@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 from mdsel.exceptions import InfeasibleError
+from mdsel.model.axis import cycle_energy, shared_bus_energy
 from mdsel.results import (
     CommercialUnit,
     CommonUnit,
@@ -108,10 +109,8 @@ def shared_bus(
     t_c = problem.axes[0].profile.t_c
     if any(abs(a.profile.t_c - t_c) > 1e-9 * t_c for a in problem.axes):
         return Failure("axes have different cycle times; a shared bus needs one period")
-    t = np.linspace(0.0, t_c, n)
-    total = np.zeros(n)
     settings = replace(problem.settings, regeneration="net")
-    per_axis_net, per_axis_none = [], []
+    per_axis_net, per_axis_none, powers = [], [], []
     for a, u in zip(problem.axes, assignment, strict=True):
         row = units.iloc[u]
         r = evaluate_pairs(
@@ -119,17 +118,13 @@ def shared_bus(
         )
         P = r.attrs["P_el"][0]
         per_axis_net.append(float(r["energy_J"].iloc[0]))
-        per_axis_none.append(float(a.profile.integral(np.maximum(P, 0.0))))
-        total += np.interp(t, a.profile.t, P)
-    w = np.full(n, t_c / (n - 1))
-    w[0] = w[-1] = w[0] / 2
+        per_axis_none.append(float(cycle_energy(P, a.profile.w, "none")[0]))
+        powers.append(P)
+    bus = shared_bus_energy([a.profile.t for a in problem.axes], powers, t_c, n)
     return SharedBus(
-        energy_J=float(np.maximum(total, 0.0) @ w),
-        braking_J=float(np.maximum(-total, 0.0) @ w),
         net_sum_J=float(sum(per_axis_net)),
         no_regeneration_sum_J=float(sum(per_axis_none)),
-        peak_power_W=float(total.max()),
-        peak_regenerated_W=float(max(0.0, -total.min())),
+        **bus,
     )
 
 

@@ -102,3 +102,22 @@ def test_eq27_energy_of_many_pairs_at_once():
     P = np.array([[10.0, -10.0, 10.0], [1.0, 2.0, 3.0]])
     E, brake = cycle_energy(P, w, "none")
     assert E == pytest.approx([10.0, 4.0]) and brake == pytest.approx([10.0, 0.0])
+
+
+def test_shared_bus_energy_by_hand():
+    """Two axes over t_c = 1 s: P_1 = 100 − 200 t (sampled at 3 instants), P_2 = −50 + 100 t
+    (at 5). Alone, without regeneration, each spends ∫ max(P, 0): 25 J and 12.5 J; on one
+    bus the sum 50 − 100 t spends ∫_0^½ (50 − 100 t) dt = 12.5 J and the bus dumps 12.5 J;
+    peaks 50 W drawn, 50 W regenerated."""
+    from mdsel.model.axis import shared_bus_energy
+
+    t1, t2 = np.linspace(0, 1, 3), np.linspace(0, 1, 5)
+    P1, P2 = 100 - 200 * t1, -50 + 100 * t2
+    bus = shared_bus_energy([t1, t2], [P1, P2], 1.0, n=2001)  # t = ½ on the grid: exact
+    assert bus == pytest.approx(
+        {"energy_J": 12.5, "braking_J": 12.5, "peak_power_W": 50.0, "peak_regenerated_W": 50.0},
+        rel=1e-12,
+    )
+    w1 = np.array([0.25, 0.5, 0.25])
+    assert cycle_energy(P1, w1, "none")[0] == pytest.approx(25.0)  # each alone: 25 J
+    assert shared_bus_energy([t1], [P1], 1.0, n=2000)["energy_J"] == pytest.approx(25.0, rel=1e-6)
