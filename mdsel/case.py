@@ -15,11 +15,9 @@ from mdsel.continuous.segments import GAP_MODES
 from mdsel.exceptions import CaseError, CatalogError
 from mdsel.keys import check_keys, closest, number_hint, parse_yaml, read_text
 from mdsel.model.pair import REGENERATION, THERMAL, EvalSettings
+from mdsel.objectives import OBJECTIVES
 from mdsel.select.candidates import Candidates, build_candidates, restrict_pairs, uses_losses
 from mdsel.select.problem import Axis, AxisProblem, MachineProblem, OptimizerCfg
-
-OBJECTIVES = ("energy", "mass", "rms_torque", "rated_torque")
-
 
 TOP_KEYS = (
     "name",

@@ -16,6 +16,7 @@ from pathlib import Path
 
 from mdsel.commands import Outcome
 from mdsel.exceptions import MdselError
+from mdsel.objectives import OBJECTIVES
 from mdsel.outdir import Terminated
 from mdsel.threads import pin_blas_threads
 
@@ -82,7 +83,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--json", action="store_true", help="print one JSON object")
     e.set_defaults(func=_evaluate)
 
-    objectives = ["energy", "mass", "rms_torque", "rated_torque"]
+    objectives = list(OBJECTIVES)
     a = sub.add_parser("axis", help="stage 1 + 2 on a single-axis case")
     a.add_argument("case", type=Path)
     a.add_argument("--axis", help="axis name (needed when the case has several)")

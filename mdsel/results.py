@@ -30,13 +30,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-OBJECTIVES: dict[str, tuple[str, str]] = {
-    "energy": ("energy_J", "J"),  # Eq. 27 (Eq. 32 over a machine's axes)
-    "mass": ("mass_kg", "kg"),  # Eq. 28
-    "rms_torque": ("M_rms_Nm", "N m"),  # Eq. 25
-    "rated_torque": ("M_n_Nm", "N m"),  # the motor's size
-}
-"""Objective name -> (result column it minimises, unit)."""
+from mdsel.objectives import OBJECTIVES
 
 OPTIONAL = {"optional": True}
 NOT_JSON = {"json": False}

@@ -22,6 +22,7 @@ from mdsel.load.profile import Profile
 from mdsel.model.limits import scaled_margins
 from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, EvalSettings, score_pairs
 from mdsel.model.reducer import DIRECT_DRIVE
+from mdsel.objectives import OBJECTIVES
 from mdsel.results import Optimum, StartRecord
 
 APPROXIMATION_MOTOR = "constrained"
@@ -103,12 +104,7 @@ class ContinuousProblem:
             "M_rms_Nm": np.max([a["M_rms_Nm"] for a in per_axis], axis=0),
             "axes": per_axis,
         }
-        out["objective"] = {
-            "energy": energy,
-            "mass": out["mass_kg"],
-            "rms_torque": out["M_rms_Nm"],
-            "rated_torque": out["M_n_Nm"],
-        }[self.objective]
+        out["objective"] = out[OBJECTIVES[self.objective][0]]  # its result column
         margins = scaled_margins(per_axis, self.settings.thermal)  # Eq. 26, normalised
         out["margins"] = margins
         return out

@@ -9,17 +9,14 @@ from mdsel.exceptions import InputError
 from mdsel.keys import closest
 from mdsel.load.profile import Profile
 from mdsel.model.limits import violations
+from mdsel.objectives import OBJECTIVES
 from mdsel.results import PairViolations, Violation
 from mdsel.select.candidates import Candidates
 from mdsel.select.evaluate import EvalSettings
 from mdsel.select.fast import evaluate_fast
 
-OBJECTIVE_COLUMN = {
-    "energy": "energy_J",
-    "mass": "mass_kg",
-    "rms_torque": "M_rms_Nm",
-    "rated_torque": "M_n_Nm",
-}
+OBJECTIVE_COLUMN = {name: column for name, (column, _unit) in OBJECTIVES.items()}
+"""Objective name -> the result column it minimises (:data:`mdsel.results.OBJECTIVES`)."""
 
 
 def objective_column(objective: str) -> str:

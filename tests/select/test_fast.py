@@ -18,7 +18,7 @@ import pytest
 
 import mdsel.select.fast as fast
 from mdsel.case import load_case
-from mdsel.exceptions import CaseError
+from mdsel.exceptions import CaseError, CatalogError
 from mdsel.load.profile import Profile
 from mdsel.model.limits import LIMITS
 from mdsel.report.progress import make_progress
@@ -333,3 +333,65 @@ def test_idle_loss_pairs_go_exact_and_match_the_model():
     finite = np.isfinite(off["energy_J"]).to_numpy()  # inf: current beyond the vertex
     assert (ref["energy_J"][geared & finite] > off["energy_J"][geared & finite]).all()
     assert (ref["energy_J"][~geared] == off["energy_J"][~geared]).all()
+
+
+# --- every shipped catalog combination --------------------------------------------------------
+
+CATALOGS = CASES.parent / "catalogs"
+
+
+def _kind(path: Path) -> str:
+    from mdsel.catalog.io import read_sidecar
+
+    return read_sidecar(path)["kind"]
+
+
+SHIPPED_FAMILIES = sorted(CATALOGS.glob("*.csv"))
+SHIPPED_MOTORS = [p for p in SHIPPED_FAMILIES if _kind(p) == "motor"]
+SHIPPED_REDUCERS = [p for p in SHIPPED_FAMILIES if _kind(p) == "reducer"]
+SHIPPED_INVERTERS = [p for p in SHIPPED_FAMILIES if _kind(p) == "inverter"]
+
+
+def family_profile(motors: pd.DataFrame) -> Profile:
+    """The synthetic cycle scaled to a motor family: load-shaft speed peaks at a tenth of the
+    median rated speed (ratios up to about 10 stay within it), load torque at twice the median
+    rated torque (direct drive mostly fails, geared pairs mostly pass)."""
+    base = synthetic_profile()
+    s_w = float(np.median(motors["omega_n_rad_s"])) / 30.0
+    s_L = 2.0 * float(np.median(motors["M_n_Nm"])) / float(np.abs(base.L).max())
+    return Profile(base.t, s_w * base.omega_l, s_w * base.omega_l_dot, s_L * base.L)
+
+
+@pytest.mark.parametrize("motor_path", SHIPPED_MOTORS, ids=lambda p: p.stem)
+def test_every_shipped_catalog_combination_equals_the_model(motor_path):
+    """Each shipped motor family with every shipped reducer family (and direct drive), under
+    each shipped inverter family: the fast path gives what the pair model gives, on up to 300
+    pairs drawn at random, in both per-axis regeneration modes."""
+    import dataclasses
+
+    from mdsel.catalog.completion import complete_motors
+    from mdsel.catalog.io import load_catalog
+    from mdsel.select.candidates import build_candidates
+
+    raw = load_catalog(motor_path)
+    try:
+        losses, done = True, complete_motors(raw)
+    except CatalogError:  # a family without loss data: torque-only sizing
+        losses, done = False, complete_motors(raw, False)
+    motors = dataclasses.replace(done, meta={**done.meta, "completed": True})  # complete once
+    reducers = [load_catalog(p) for p in SHIPPED_REDUCERS]
+    rng = np.random.default_rng(5)
+    checked = feasible = 0
+    for inverters, mode in zip(SHIPPED_INVERTERS, itertools.cycle(["net", "none"])):
+        inv = load_catalog(inverters)
+        c = build_candidates([motors], reducers, inv, direct_drive=True, losses=losses)
+        im, ir = c.pairs()
+        pick = np.sort(rng.choice(im.size, min(300, im.size), replace=False))
+        prof = family_profile(c.motors)
+        args = (prof, c.motors, c.reducers, im[pick], ir[pick], EvalSettings(regeneration=mode))
+        ref = evaluate_pairs(*args)
+        assert_same(ref, evaluate_fast(*args))
+        checked += len(ref)
+        feasible += int(ref["feasible"].sum())
+    assert checked >= 2 * min(300, im.size)
+    assert feasible > 0  # not only pairs the fast path may prune (24-340 of 114-600 now)
