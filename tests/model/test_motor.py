@@ -57,7 +57,7 @@ def test_eq8_linear_law_and_tiny_k_t2():
 
 def test_vertex_and_nan_beyond_it():
     vertex = torque_vertex(K_T1, K_T2)
-    assert vertex == pytest.approx(K_T1**2 / (-4 * K_T2))
+    assert vertex == pytest.approx(601.6202, rel=1e-6)  # k_t1²/(4|k_t2|) = 2.647129/0.0044
     assert float(torque_from_current(K_T1 / (-2 * K_T2), K_T1, K_T2)) == pytest.approx(vertex)
     assert float(current_from_torque(vertex, K_T1, K_T2)) == pytest.approx(K_T1 / (-2 * K_T2))
     beyond = current_from_torque(np.array([1.001 * vertex, -2 * vertex]), K_T1, K_T2)
@@ -112,8 +112,10 @@ def sh100():
 
 
 def test_eq17_p_star(sh100):
-    assert sh100["P"] == pytest.approx(1.5 * 1.81 * sh100["I_0"] ** 2)
-    assert sh100["P"] == pytest.approx(103.43, abs=0.05)  # paper: 112.6 W (test_completion)
+    # by hand: Eq. 8 at M_0 = 10 N m, I_0 = (1.627 − √(1.627² − 4·1.1e-3·10))/(2·1.1e-3)
+    # = 0.013578/0.0022 = 6.1720 A; Eq. 17, P* = 1.5·1.81·6.1720² = 103.43 W
+    assert sh100["I_0"] == pytest.approx(6.1720, abs=5e-4)
+    assert sh100["P"] == pytest.approx(103.43, abs=0.01)  # paper: 112.6 W (test_completion)
 
 
 def test_eq18_solves_eq16_at_both_points(sh100):
