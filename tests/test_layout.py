@@ -38,7 +38,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1] / "mdsel"
 
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("exceptions", "units"),
+    ("exceptions", "units", "objectives"),
     ("keys", "results", "threads"),
     ("model",),
     ("load", "catalog"),
