@@ -1048,8 +1048,8 @@ def good_case():
 @given(motor=ARGUMENTS, reducer=ARGUMENTS, axis=ARGUMENTS, objective=ARGUMENTS)
 def test_api_bad_arguments_raise_input_errors(good_case, motor, reducer, axis, objective):
     """evaluate_pair, and solve_axis given a bad objective, take any Python value: an
-    InputError naming it, or a result (issue 11: a raw TypeError or KeyError before). A
-    falsy objective (None, "", 0, []) means the case's own and is not drawn here."""
+    InputError naming it, or a result (issue 11: a raw TypeError or KeyError before). Only
+    None means the case's own objective; a falsy one ("", 0, []) is refused like any other."""
     from mdsel.results import OBJECTIVES
     from mdsel.select.axis import solve_axis
     from mdsel.select.pair import evaluate_pair
@@ -1057,6 +1057,6 @@ def test_api_bad_arguments_raise_input_errors(good_case, motor, reducer, axis, o
     problem = expect_input_error_only(good_case.axis_problem, axis)
     if problem is not None:
         expect_input_error_only(evaluate_pair, problem, motor, reducer)
-    assume(objective and not (isinstance(objective, str) and objective in OBJECTIVES))
+    assume(objective is not None and not (isinstance(objective, str) and objective in OBJECTIVES))
     with pytest.raises(InputError, match="is not one of"):
         solve_axis(good_case.axis_problem(), objective=objective)

@@ -17,7 +17,7 @@ from mdsel.results import (
     StageOneFailure,
 )
 from mdsel.select.pair import axis_summary
-from mdsel.select.problem import AxisProblem, MachineProblem
+from mdsel.select.problem import AxisProblem, MachineProblem, chosen_objective, require
 from mdsel.select.stage2 import (
     binding,
     evaluate_all,
@@ -198,8 +198,9 @@ def solve_axis(
     -------
     :class:`~mdsel.results.AxisResult`
     """
+    require(problem, AxisProblem, "solve_axis")
+    objective = chosen_objective(objective, problem)
     ax = problem.axis
-    objective = objective or problem.objective
     settings = problem.settings
     cand = problem.candidates
     cand.check_losses(objective, settings.thermal)

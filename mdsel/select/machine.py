@@ -28,7 +28,7 @@ from mdsel.select.axis import best_optimum, continuous_optima, pair_records
 from mdsel.select.evaluate import EvalSettings, evaluate_pairs
 from mdsel.select.milp import fewest_units, tradeoff
 from mdsel.select.milp.parts import check_count
-from mdsel.select.problem import MachineProblem
+from mdsel.select.problem import MachineProblem, chosen_objective, require
 from mdsel.select.stage2 import binding, objective_column, pair_violations
 
 
@@ -250,7 +250,8 @@ def solve_machine(
     -------
     :class:`~mdsel.results.MachineResult` (SI)
     """
-    objective = objective or problem.objective
+    require(problem, MachineProblem, "solve_machine")
+    objective = chosen_objective(objective, problem)
     problem.candidates.check_losses(
         objective,
         problem.settings.thermal,

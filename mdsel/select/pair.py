@@ -8,7 +8,7 @@ import numpy as np
 
 from mdsel.results import AxisLoad, EnergyTerms, PairResult, Violation, py
 from mdsel.select.evaluate import evaluate_pairs, violations
-from mdsel.select.problem import AxisProblem
+from mdsel.select.problem import AxisProblem, require
 
 
 def axis_summary(profile, motors=None) -> AxisLoad:
@@ -46,6 +46,7 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
     -------
     :class:`~mdsel.results.PairResult` (SI, names as the paper's)
     """
+    require(problem, AxisProblem, "evaluate_pair")
     ax, cand, settings = problem.axis, problem.candidates, problem.settings
     im, ir = cand.motor_index(motor), cand.reducer_index(reducer)
     res = evaluate_pairs(ax.profile, cand.motors, cand.reducers, [im], [ir], settings)

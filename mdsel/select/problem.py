@@ -16,6 +16,7 @@ from mdsel.exceptions import InputError
 from mdsel.load.profile import Profile
 from mdsel.model.pair import EvalSettings
 from mdsel.select.candidates import Candidates
+from mdsel.select.stage2 import objective_column
 
 
 @dataclass(frozen=True)
@@ -135,6 +136,25 @@ class MachineProblem:
         return AxisProblem(
             self.name, ax, self.candidates, self.settings, self.objective, self.optimizer
         )
+
+
+def require(problem: object, kind: type, where: str) -> None:
+    """:class:`InputError` when ``problem`` is not a ``kind`` (the API's bad argument is
+    named with the way to build the right one, never a raw AttributeError)."""
+    if not isinstance(problem, kind):
+        how = "Case.axis_problem()" if kind is AxisProblem else "Case.machine_problem()"
+        raise InputError(
+            f"{where}: problem must be a {kind.__name__} (build one with {how} or "
+            f"{kind.__name__}(...)), got {type(problem).__name__}"
+        )
+
+
+def chosen_objective(objective: object, problem: AxisProblem | MachineProblem) -> str:
+    """``objective``, or the problem's own when it is None; any other value, even a falsy
+    one, must name an objective (:class:`InputError` with the closest one otherwise)."""
+    chosen = problem.objective if objective is None else objective
+    objective_column(chosen)  # type: ignore[arg-type]  # checks any value, raises InputError
+    return str(chosen)
 
 
 __all__ = ["Axis", "AxisProblem", "MachineProblem", "OptimizerCfg"]

@@ -53,3 +53,29 @@ def test_naming_an_axis():
     with pytest.raises(CaseError, match="choose one with --axis"):
         ima.axis_problem()
     assert isinstance(mp, MachineProblem)
+
+
+@pytest.mark.parametrize("call", ["solve_axis", "solve_machine", "evaluate_pair"])
+@pytest.mark.parametrize("bad", [None, "cases/ima.yaml", 3])
+def test_a_wrong_problem_is_an_input_error_naming_how_to_build_one(call, bad):
+    """Issue 11: the API raises the project's own errors for bad arguments (a raw
+    AttributeError before)."""
+    from mdsel.select.axis import solve_axis
+    from mdsel.select.machine import solve_machine
+
+    fn = {"solve_axis": solve_axis, "solve_machine": solve_machine, "evaluate_pair": evaluate_pair}[
+        call
+    ]
+    args = (bad, "M2", "R6") if call == "evaluate_pair" else (bad,)
+    with pytest.raises(InputError, match=rf"{call}: problem must be a \w+Problem \(build one"):
+        fn(*args)
+
+
+@pytest.mark.parametrize("falsy", [0, "", []])
+def test_a_falsy_objective_is_refused_not_taken_for_the_default(falsy):
+    """Only None means the problem's own objective; 0, "" or [] were silently the default."""
+    from mdsel.select.axis import solve_axis
+
+    problem = load_case(ROOT / "cases" / "winch_phase_2000.yaml").axis_problem()
+    with pytest.raises(InputError, match="is not one of"):
+        solve_axis(problem, objective=falsy)
