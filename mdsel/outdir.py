@@ -89,9 +89,12 @@ def check_folder(out) -> Path:
     out = Path(out)
     _usable_parent(out)
     try:
-        if out.is_symlink() or (out.exists() and not out.is_dir()):
-            raise OutputError("exists and is not a folder; give a new folder name", str(out))
-        why = _foreign(out) if out.exists() else None
+        # under the parent's lock: another run's swap (moving its old bundle aside, then
+        # renaming its new one in) is never seen half done
+        with _locked(out.absolute().parent):
+            if out.is_symlink() or (out.exists() and not out.is_dir()):
+                raise OutputError("exists and is not a folder; give a new folder name", str(out))
+            why = _foreign(out) if out.exists() else None
     except OSError as exc:
         raise OutputError(f"cannot be used ({exc.strerror})", str(out)) from None
     if why:
