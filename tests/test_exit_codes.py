@@ -41,6 +41,16 @@ INJECT = {  # code run in the process before mdsel.cli.main (the failure it inje
         "    raise TypeError('injected bug')\n"
         "c.load_case = load_case\n"
     ),
+    # the bundle stays half written for a minute, so a signal always lands mid-write
+    # (without it a small bundle could be complete before the signal arrived)
+    "slow_write": (
+        "import time\n"
+        "import mdsel.outdir as o\n"
+        "_write_folder = o.write_folder\n"
+        "def write_folder(out, fill, command=''):\n"
+        "    return _write_folder(out, lambda tmp: (fill(tmp), time.sleep(60)), command)\n"
+        "o.write_folder = write_folder\n"
+    ),
 }
 
 # (id, code, argv, injected failure or None, substring of the one stderr line)
@@ -142,7 +152,7 @@ def test_exit_code_through_the_cli(code, argv, inject, part, tmp_path):
     [(signal.SIGINT, 130, "mdsel: interrupted\n"), (signal.SIGTERM, 143, "mdsel: terminated\n")],
 )
 def test_signal_while_writing_out(sig, code, line, tmp_path):
-    p = run(["machine", str(SMALL), "--out", "bundle"], tmp_path)
+    p = run(["machine", str(SMALL), "--out", "bundle"], tmp_path, "slow_write")
     deadline = time.monotonic() + 300
     hidden = []
     while not hidden and p.poll() is None and time.monotonic() < deadline:

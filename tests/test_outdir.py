@@ -54,7 +54,22 @@ def test_out_never_touches_a_folder_mdsel_did_not_make(tmp_path):
 
 
 def test_sigterm_while_writing_leaves_nothing_behind(tmp_path):
-    p = mdsel("machine", SMALL, "--out", "bundle", cwd=tmp_path)
+    # the bundle stays half written for a minute, so the signal always lands mid-write
+    slow = (
+        "import sys, time\nimport mdsel.outdir as o\nw = o.write_folder\n"
+        "o.write_folder = lambda out, fill, command='': "
+        "w(out, lambda tmp: (fill(tmp), time.sleep(60)), command)\n"
+        "from mdsel.cli import main\n"
+        f"sys.exit(main(['machine', {str(SMALL)!r}, '--out', 'bundle']))\n"
+    )
+    p = subprocess.Popen(
+        [sys.executable, "-c", slow],
+        cwd=tmp_path,
+        env=ENV,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     deadline = time.monotonic() + 120
     while not leftovers(tmp_path) and p.poll() is None and time.monotonic() < deadline:
         time.sleep(0.005)
