@@ -32,7 +32,7 @@ def main(path="cases/winch_phase_3000.yaml", repeats=3):
         t = time.perf_counter()
         res = prob.solve(case.optimizer.n_starts, case.optimizer.seed)
         t_ms.append(time.perf_counter() - t)
-    target = res["value"]
+    target = res.value
     # the commands' default seeding: a 16² grid + the Sobol points, SLSQP from 3 valleys
     t_seeded = []
     for _ in range(repeats):
@@ -55,11 +55,11 @@ def main(path="cases/winch_phase_3000.yaml", repeats=3):
     print(f"cores: {os.cpu_count()}, peak RSS: {rss:.0f} MB")
     print(
         f"multistart ({case.optimizer.n_starts} starts): median {ms:.3f} s over {repeats} runs, "
-        f"optimum {target / 1e3:.3f} kJ at M_n {res['M_n_Nm']:.2f} N m, beta {res['beta']:.3f}"
+        f"optimum {target / 1e3:.3f} kJ at M_n {res.M_n_Nm:.2f} N m, beta {res.beta:.3f}"
     )
     print(
         f"seeded (16² grid + {case.optimizer.n_starts} Sobol, 3 SLSQP runs): median "
-        f"{statistics.median(t_seeded):.3f} s, optimum {seeded['value'] / 1e3:.3f} kJ"
+        f"{statistics.median(t_seeded):.3f} s, optimum {seeded.value / 1e3:.3f} kJ"
     )
     print(
         f"grid search {n}x{n}: {t_grid:.3f} s, best feasible {best / 1e3:.3f} kJ "

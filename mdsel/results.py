@@ -9,9 +9,6 @@ live objects (``Optimum.problem``) are documented attributes left out of ``to_di
 
 Fields marked *optional* are left out of ``to_dict()`` when they are ``None``.
 
-Item access (``res["shortlist"]``, ``"error" in res``, ``res.get(...)``) reads the fields by
-their ``to_dict()`` names; it is kept while callers move to attribute access.
-
 Who fills them: :class:`PairResult` — :func:`mdsel.select.pair.evaluate_pair`;
 :class:`Optimum` — :meth:`mdsel.continuous.problem.ContinuousProblem.solve`;
 :class:`AxisResult` — :func:`mdsel.select.axis.solve_axis`; :class:`MachineResult` —
@@ -65,7 +62,7 @@ def py(v: Any) -> Any:
 
 
 class Result:
-    """Base of the result dataclasses: ``to_dict``, ``to_frame`` and item access."""
+    """Base of the result dataclasses: ``to_dict`` and ``to_frame``."""
 
     def _json_fields(self):
         for f in fields(self):
@@ -90,58 +87,6 @@ class Result:
         """One row of the scalar entries of :meth:`to_dict`."""
         d = self.to_dict()
         return pd.DataFrame([{k: v for k, v in d.items() if not isinstance(v, dict | list)}])
-
-    # --- item access by to_dict() name (transitional) ---
-    def _lookup(self, key: str):
-        name = LEGACY.get(key, key)
-        for f in fields(self):  # type: ignore[arg-type]
-            if f.metadata.get("flatten"):
-                inner = getattr(self, f.name)
-                if key in inner:
-                    return True, inner[key]
-            elif f.name == name and (key == name or not f.metadata.get("json", True)):
-                v = getattr(self, f.name)
-                if v is None and f.metadata.get("optional"):
-                    return False, None
-                return True, v
-        if key in LEGACY and hasattr(self, name):  # e.g. AxisResult.optima
-            return True, getattr(self, name)
-        return False, None
-
-    def __getitem__(self, key: str):
-        found, v = self._lookup(key)
-        if not found:
-            raise KeyError(key)
-        return v
-
-    def __contains__(self, key: object) -> bool:
-        return isinstance(key, str) and self._lookup(key)[0]
-
-    def get(self, key: str, default=None):
-        found, v = self._lookup(key)
-        return v if found else default
-
-    def items(self):
-        """(``to_dict()`` name, value) of the fields, values as they are (not converted)."""
-        out = []
-        for f, v in self._json_fields():
-            out += list(v.items()) if f.metadata.get("flatten") else [(f.name, v)]
-        return out
-
-    def keys(self):
-        return [k for k, _ in self.items()]
-
-    def __iter__(self):
-        return iter(self.keys())
-
-
-LEGACY = {
-    "_pairs": "pairs",
-    "_frames": "frames",
-    "_units": "units",
-    "_optima": "optima",
-    "_problem": "problem",
-}
 
 
 # --- one pair ------------------------------------------------------------------------------

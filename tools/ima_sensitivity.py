@@ -19,6 +19,7 @@ import numpy as np
 
 from mdsel.case import load_case
 from mdsel.catalog.laws import fitted, scaled
+from mdsel.results import Optimum
 from mdsel.select.axis import best_optimum, continuous_optima
 from mdsel.select.machine import axes_matrix
 
@@ -32,8 +33,12 @@ def common_unit(path: Path) -> dict:
     case = load_case(path).machine_problem()
     profiles = [a.profile for a in case.axes]
     optima = continuous_optima(case, profiles, "energy")
-    free = best_optimum([o for o in optima if o.get("reducer_family") != "direct drive"])
-    direct = best_optimum([o for o in optima if o.get("reducer_family") == "direct drive"])
+    free = best_optimum(
+        [o for o in optima if isinstance(o, Optimum) and o.reducer_family != "direct drive"]
+    )
+    direct = best_optimum(
+        [o for o in optima if isinstance(o, Optimum) and o.reducer_family == "direct drive"]
+    )
     frames, units = axes_matrix(case)
     ok = np.stack([f["feasible"].to_numpy() for f in frames]).all(axis=0)
     total = np.where(ok, np.stack([f["energy_J"].to_numpy() for f in frames]).sum(0), np.inf)
@@ -48,8 +53,8 @@ def common_unit(path: Path) -> dict:
 
 def row(label: str, r: dict) -> str:
     f, d = r["free"], r["direct"]
-    free = f"{f['M_n_Nm']:.2f} N m, β {f['beta']:.2f}, {f['energy_J']:.1f} J" if f else "none"
-    dd = f"{d['M_n_Nm']:.2f} N m, {d['energy_J']:.1f} J" if d else "none"
+    free = f"{f.M_n_Nm:.2f} N m, β {f.beta:.2f}, {f.energy_J:.1f} J" if f else "none"
+    dd = f"{d.M_n_Nm:.2f} N m, {d.energy_J:.1f} J" if d else "none"
     return f"| {label} | {free} | {dd} | {r['unit']}, {r['E_unit']:.1f} J |"
 
 

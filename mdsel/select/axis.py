@@ -138,7 +138,7 @@ def sensitivity(
     other = "approximation" if cfg.fit == "interpolation" else "interpolation"
     red = None if opt.reducer_family == "direct drive" else opt.reducer_family
     try:
-        br = opt.get("beta_range")
+        br = opt.beta_range
         prob = build_problem(
             problem.candidates, opt.motor_family, red, profiles, problem.settings, objective,
             other, beta_range=tuple(br) if br else None,

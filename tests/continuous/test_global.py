@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from mdsel.case import load_case
+from mdsel.results import Optimum
 from mdsel.select.axis import continuous_optima
 
 CASES = sorted((Path(__file__).resolve().parents[2] / "cases").glob("*.yaml"))
@@ -30,18 +31,20 @@ def _case(path):
 def test_reported_optimum_is_no_worse_than_a_dense_grid(path):
     case = _case(path)
     profiles = [a.profile for a in case.axes]
-    optima = [o for o in continuous_optima(case, profiles, case.objective) if "error" not in o]
+    optima = [
+        o for o in continuous_optima(case, profiles, case.objective) if isinstance(o, Optimum)
+    ]
     if not optima:
         pytest.skip(f"{path.name}: no continuous family (stage 2 only)")
     for o in optima:
-        g = o["_problem"].grid(DENSE)
+        g = o.problem.grid(DENSE)
         ok = np.all([m >= 0 for m in g["margins"].values()], axis=0)
         f = np.where(ok & np.isfinite(g["objective"]), g["objective"], np.inf)
         best = float(f.min())
-        where = f"{path.name}: {o['motor_family']} + {o['reducer_family']}"
+        where = f"{path.name}: {o.motor_family} + {o.reducer_family}"
         if not np.isfinite(best):
             continue  # no feasible grid point: nothing to beat
-        assert o["feasible"], f"{where}: the grid has a feasible point, the optimum is not"
-        assert o["value"] <= best * (1 + 1e-9) + 1e-12, (
-            f"{where}: optimum {o['value']:.6g} worse than the dense grid's {best:.6g}"
+        assert o.feasible, f"{where}: the grid has a feasible point, the optimum is not"
+        assert o.value <= best * (1 + 1e-9) + 1e-12, (
+            f"{where}: optimum {o.value:.6g} worse than the dense grid's {best:.6g}"
         )

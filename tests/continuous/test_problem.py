@@ -46,10 +46,10 @@ def test_ideal_drive_stage1_equals_unlimited_inverter():
     big = float(case.candidates.motors["I_max_A"].max()) * 1e3
     data = ideal.data.assign(I_max_A=big)
     _, o_big, _ = _optimum(case, dataclasses.replace(ideal, family="big", data=data))
-    assert o_ideal["feasible"] and o_big["feasible"]
-    assert math.isfinite(o_ideal["value"]) and o_ideal["value"] > 0
-    assert o_ideal["value"] == pytest.approx(o_big["value"], rel=1e-6)
-    assert o_ideal["alpha"] == pytest.approx(o_big["alpha"], rel=1e-6)
+    assert o_ideal.feasible and o_big.feasible
+    assert math.isfinite(o_ideal.value) and o_ideal.value > 0
+    assert o_ideal.value == pytest.approx(o_big.value, rel=1e-6)
+    assert o_ideal.alpha == pytest.approx(o_big.alpha, rel=1e-6)
     # the peak-torque cap of stage 1 is the motor's own M_max (Sec. 3.1, ideal inverter)
     m = cand.motors
     assert np.array_equal(m["M_max_eff_Nm"].to_numpy(), m["M_max_Nm"].to_numpy())

@@ -26,7 +26,7 @@ def test_torque_speed_chart(curves, tmp_path):
     fig = torque_speed_chart(curves)
     labels = " | ".join(_legend(fig))
     s = curves.summary
-    m_rms = (s["M_lim_Nm"] - s["M_rms_Nm"]) / s["M_lim_Nm"] * 100
+    m_rms = (s.M_lim_Nm - s.M_rms_Nm) / s.M_lim_Nm * 100
     assert f"margin {m_rms:.2f} % to M_lim" in labels  # 24.07 % for M2+R6
     assert "M_max(ω)" in labels and "M_lim(ω)" in labels and "cycle" in labels
     assert "peak point" in labels and "to M_max" in labels

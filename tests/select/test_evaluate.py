@@ -68,15 +68,15 @@ def energy_kJ(case, motor, reducer, regeneration, profile=None):
 
 def test_winch_phase_2000_u307f30_r6_load_figures(cases):
     res = evaluate_pair(cases["winch_phase_2000"], "U307F30", "R6")
-    assert res["cycle_time_s"] == pytest.approx(WINCH_SEC41_LOAD["t_c"], abs=0.01)
-    assert res["beta_speed_limit"] == pytest.approx(WINCH_SEC41_LOAD["beta_lim_2000"], abs=0.02)
-    assert res["motor"] == "U307F30" and res["reducer"] == "GFL06-i8.400"
-    assert res["beta"] == 8.4 and res["inverter"] == "8BVI0220HxS"
+    assert res.load.cycle_time_s == pytest.approx(WINCH_SEC41_LOAD["t_c"], abs=0.01)
+    assert res.load.beta_speed_limit == pytest.approx(WINCH_SEC41_LOAD["beta_lim_2000"], abs=0.02)
+    assert res.motor == "U307F30" and res.reducer == "GFL06-i8.400"
+    assert res.beta == 8.4 and res.inverter == "8BVI0220HxS"
 
 
 def test_winch_phase_3000_speed_limit(cases):
     res = evaluate_pair(cases["winch_phase_3000"], "M2", "R9")
-    assert res["beta_speed_limit"] == pytest.approx(WINCH_SEC41_LOAD["beta_lim_3000"], abs=0.02)
+    assert res.load.beta_speed_limit == pytest.approx(WINCH_SEC41_LOAD["beta_lim_3000"], abs=0.02)
 
 
 @pytest.mark.parametrize("pair", WINCH_SEC41_PAIRS, ids=list(WINCH_SEC41_PAIRS))
@@ -102,8 +102,8 @@ def test_pair_energies_against_the_paper(cases, pair):
 def test_case_files_count_in_the_mode_they_declare(cases):
     for stem, motor, reducer, _, ours_none, ours_net in WINCH_SEC41_PAIRS.values():
         res = evaluate_pair(cases[stem], motor, reducer)
-        expected = {"none": ours_none, "net": ours_net}[res["regeneration"]]
-        assert res["energy_J"]["total"] / 1e3 == pytest.approx(expected, rel=0.02)
+        expected = {"none": ours_none, "net": ours_net}[res.regeneration]
+        assert res.energy_J.total / 1e3 == pytest.approx(expected, rel=0.02)
 
 
 def test_pair_differences_under_both_modes(cases):
@@ -195,32 +195,32 @@ def test_winch_load_energy_is_the_design_estimate(cases):
     ../shared/DESIGN.md, from Table 1 and the rebuilt motion law); the inertia term is zero
     over a rest-to-rest cycle with d_m = 0 (the kinetic energy returns): every energy term
     against hand values is tests/model/test_pair.py::test_energy_terms_of_a_steady_hoist_by_hand."""
-    e = evaluate_pair(cases["winch_phase_2000"], "U307F30", "R6")["energy_J"]
-    assert e["load"] / 1e3 == pytest.approx(529, abs=0.5)
-    assert abs(e["inertia_damping"]) < 1.0
+    e = evaluate_pair(cases["winch_phase_2000"], "U307F30", "R6").energy_J
+    assert e.load / 1e3 == pytest.approx(529, abs=0.5)
+    assert abs(e.inertia_damping) < 1.0
 
 
 def test_violations_of_an_infeasible_pair(cases):
     """The smallest motor with the smallest ratio: overloaded, over its peak and inverter."""
     res = evaluate_pair(cases["winch_phase_2000"], "M1", "R1")
-    assert res["feasible"] is False
-    names = [v["constraint"] for v in res["violations"]]
+    assert res.feasible is False
+    names = [v.constraint for v in res.violations]
     assert {"thermal", "peak_torque", "inverter"} <= set(names)
-    for v in res["violations"]:
-        assert v["constraint"] in CONSTRAINTS
-        assert v["value"] > v["limit"] and v["margin"] < 0
+    for v in res.violations:
+        assert v.constraint in CONSTRAINTS
+        assert v.value > v.limit and v.margin < 0
     no_nan(dumps(res))  # values, limits and margins by hand: tests/model/test_pair.py
 
 
 def test_speed_violations_beyond_the_rated_speed(cases):
     res = evaluate_pair(cases["winch_phase_2000"], "M2", "R7")  # β 9.463 > β_lim 8.57
-    names = {v["constraint"] for v in res["violations"]}
+    names = {v.constraint for v in res.violations}
     assert names == {"rms_speed"}
-    assert res["omega_m_rms_rad_s"] > 2000 * math.pi / 30
+    assert res.omega_m_rms_rad_s > 2000 * math.pi / 30
 
 
 def test_estimated_list_names_the_rules(cases):
-    est = evaluate_pair(cases["winch_phase_2000"], "U307F30", "R6")["estimated"]
+    est = evaluate_pair(cases["winch_phase_2000"], "U307F30", "R6").estimated
     assert est
     assert all(": " in e and e.startswith(("U307F30.", "GFL06-i8.400.")) for e in est)
     assert any(e.startswith("U307F30.R_ohm: phase_u3(") for e in est)
@@ -286,4 +286,4 @@ def test_winch_peak_torque_is_the_exact_one_sided_value():
     res = evaluate_pair(
         load_case(root / "cases" / "winch_phase_2000.yaml").axis_problem(), "M2", "R6"
     )
-    assert res["M_peak_Nm"] == pytest.approx(53.92, abs=0.005)
+    assert res.M_peak_Nm == pytest.approx(53.92, abs=0.005)

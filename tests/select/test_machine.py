@@ -26,34 +26,34 @@ def direct(ima):
 
 
 def test_direct_drive_common_unit_near_the_paper(direct):
-    c = direct["common_unit"]["continuous_direct"]
-    assert c["M_n_Nm"] == pytest.approx(SEC42_DIRECT["M_n_Nm"], rel=0.05)
-    assert c["energy_J"] == pytest.approx(SEC42_DIRECT["energy_J"], rel=0.06)
+    c = direct.common_unit.continuous_direct
+    assert c.M_n_Nm == pytest.approx(SEC42_DIRECT["M_n_Nm"], rel=0.05)
+    assert c.energy_J == pytest.approx(SEC42_DIRECT["energy_J"], rel=0.06)
 
 
 def test_direct_drive_commercial_answer_is_the_machine_as_built(direct):
-    assert direct["common_unit"]["commercial"]["motor"] == "SH-10030100"
-    fu = direct["fewest_units"]
-    assert fu["count"] == 1 and fu["optimal"]
-    assert set(fu["assignment"].values()) == {"SH-10030100+direct"}
-    assert all(s.endswith("optimal") for s in fu["solver_status"])
+    assert direct.common_unit.commercial.motor == "SH-10030100"
+    fu = direct.fewest_units
+    assert fu.count == 1 and fu.optimal
+    assert set(fu.assignment.values()) == {"SH-10030100+direct"}
+    assert all(s.endswith("optimal") for s in fu.solver_status)
 
 
 def test_tradeoff_is_monotone_and_ends_at_the_per_axis_optimum(direct):
-    tr = direct["tradeoff"]
-    e = [p["energy_J"] for p in tr]
+    tr = direct.tradeoff
+    e = [p.energy_J for p in tr]
     assert all(a >= b - 1e-9 for a, b in itertools.pairwise(e))
-    best_each = sum(a["best_pair"]["energy_J"] for a in direct["axes"])
+    best_each = sum(a.best_pair.energy_J for a in direct.axes)
     assert e[-1] == pytest.approx(best_each, rel=1e-9)
-    assert e[0] == pytest.approx(direct["fewest_units"]["energy_J"], rel=1e-9)
+    assert e[0] == pytest.approx(direct.fewest_units.energy_J, rel=1e-9)
 
 
 def test_shared_bus_accounting(direct):
-    sb = direct["shared_bus"]
-    assert sb["net_sum_J"] == pytest.approx(direct["fewest_units"]["energy_J"], rel=1e-6)
+    sb = direct.shared_bus
+    assert sb.net_sum_J == pytest.approx(direct.fewest_units.energy_J, rel=1e-6)
     # summing before clipping can only lose less than clipping each axis
-    assert sb["net_sum_J"] - 1e-6 <= sb["energy_J"] <= sb["no_regeneration_sum_J"] + 1e-6
-    assert sb["energy_J"] - sb["braking_J"] == pytest.approx(sb["net_sum_J"], rel=2e-3)
+    assert sb.net_sum_J - 1e-6 <= sb.energy_J <= sb.no_regeneration_sum_J + 1e-6
+    assert sb.energy_J - sb.braking_J == pytest.approx(sb.net_sum_J, rel=2e-3)
 
 
 def test_axes_summaries_match_table3(direct):
@@ -62,13 +62,13 @@ def test_axes_summaries_match_table3(direct):
         "A3": (6.2316, 55.48, 2.97),
         "A7": (0.45676, 60.81, 0.28),
     }
-    by_name = {a["name"]: a for a in direct["axes"]}
+    by_name = {a.name: a for a in direct.axes}
     for name, (L, w, E) in table3.items():
         a = by_name[name]
-        assert a["L_rms_Nm"] == pytest.approx(L, rel=0.01)
-        assert a["omega_l_rms_rad_s"] == pytest.approx(w, rel=0.01)
-        assert a["E_m_J"] == pytest.approx(E, rel=0.01)
-        assert a["best_pair"] is not None and a["continuous_optimum"] is not None
+        assert a.L_rms_Nm == pytest.approx(L, rel=0.01)
+        assert a.omega_l_rms_rad_s == pytest.approx(w, rel=0.01)
+        assert a.E_m_J == pytest.approx(E, rel=0.01)
+        assert a.best_pair is not None and a.continuous_optimum is not None
 
 
 def test_an_axis_no_unit_can_drive_is_reported_not_a_crash(ima):
@@ -80,10 +80,10 @@ def test_an_axis_no_unit_can_drive_is_reported_not_a_crash(ima):
     heavy = Profile(p.t, p.omega_l, p.omega_l_dot, 1e4 * p.L, name="heavy")
     axes = (*ima.axes[:2], replace(ima.axes[2], name="heavy", profile=heavy))
     res = solve_machine(replace(ima, axes=axes), direct_only=True)
-    assert res["fewest_units"] is None
-    (u,) = res["uncovered_axes"]
-    assert u["axis"] == "heavy" and u["binding_constraints"]
-    assert np.isfinite([a["L_rms_Nm"] for a in res["axes"]]).all()
+    assert res.fewest_units is None
+    (u,) = res.uncovered_axes
+    assert u.axis == "heavy" and u.binding_constraints
+    assert np.isfinite([a.L_rms_Nm for a in res.axes]).all()
 
 
 def test_pool_for_two_machines_from_their_cases(ima):

@@ -29,9 +29,9 @@ def machine(ima):
 
 def test_nominal_answer_is_the_machine_commands(ima, spec, machine):
     res = machine
-    c = res["common_unit"]["commercial"]
-    assert spec.shortlist[0] == f"{c['motor']}+{c['reducer']}"
-    assert list(spec.assignment) == list(res["fewest_units"]["assignment"].values())
+    c = res.common_unit.commercial
+    assert spec.shortlist[0] == f"{c.motor}+{c.reducer}"
+    assert list(spec.assignment) == list(res.fewest_units.assignment.values())
 
 
 def test_without_scatter_every_sample_is_the_nominal_answer(ima, spec, machine, monkeypatch):
@@ -40,7 +40,7 @@ def test_without_scatter_every_sample_is_the_nominal_answer(ima, spec, machine, 
     s = summarise(spec, [score_sample(ima, spec, 0, k) for k in range(2)], 0)
     top = s["shortlist"][0]
     assert top["p_feasible"] == 1 and top["p_best"] == 1
-    e = machine["common_unit"]["commercial"]["energy_J"]
+    e = machine.common_unit.commercial.energy_J
     assert top["energy_J"]["p5"] == pytest.approx(e, rel=1e-12)
     assert top["energy_J"]["p95"] == pytest.approx(e, rel=1e-12)
     f = s["fewest_units"]
