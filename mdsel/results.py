@@ -182,7 +182,15 @@ class Violation(Result):
 
 @dataclass(frozen=True)
 class PairViolations(Result):
-    """The checks one catalog pair fails (the record of a selection where none passes)."""
+    """The checks one catalog pair fails (the record of a selection where none passes).
+
+    Attributes
+    ----------
+    motor, reducer : str
+        Catalog names (``direct``: direct drive).
+    violations : tuple of Violation
+        Every check the pair fails.
+    """
 
     motor: str
     reducer: str
@@ -191,8 +199,15 @@ class PairViolations(Result):
 
 @dataclass(frozen=True)
 class Infeasible(Result):
-    """Why no pair is feasible: per check, how many pairs fail it (``binding_constraints``),
-    and every pair's failed checks (``pairs``)."""
+    """Why no pair is feasible.
+
+    Attributes
+    ----------
+    binding_constraints : dict
+        Check name -> how many pairs fail it.
+    pairs : tuple of PairViolations
+        Every pair's failed checks.
+    """
 
     binding_constraints: dict[str, int]
     pairs: tuple[PairViolations, ...]
@@ -650,8 +665,17 @@ class MachineAxis(Result):
 
 @dataclass(frozen=True)
 class UncoveredAxis(Result):
-    """An axis of a machine no candidate unit can drive: per check, how many units fail it,
-    and every unit's failed checks on that axis."""
+    """An axis of a machine no candidate unit can drive.
+
+    Attributes
+    ----------
+    axis : str
+        Name of the axis.
+    binding_constraints : dict
+        Check name -> how many units fail it on this axis.
+    pairs : tuple of PairViolations
+        Every unit's failed checks on this axis.
+    """
 
     axis: str
     binding_constraints: dict[str, int]
