@@ -141,7 +141,7 @@ def sensitivity(
         br = opt.beta_range
         prob = build_problem(
             problem.candidates, opt.motor_family, red, profiles, problem.settings, objective,
-            other, beta_range=tuple(br) if br else None,
+            other, beta_range=br,
         )  # fmt: skip
         r = prob.solve(cfg.n_starts, cfg.seed, cfg.seed_grid)
     except InputError as exc:
