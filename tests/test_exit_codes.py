@@ -152,7 +152,14 @@ def test_exit_code_through_the_cli(code, argv, inject, part, tmp_path):
     [(signal.SIGINT, 130, "mdsel: interrupted\n"), (signal.SIGTERM, 143, "mdsel: terminated\n")],
 )
 def test_signal_while_writing_out(sig, code, line, tmp_path):
-    p = run(["machine", str(SMALL), "--out", "bundle"], tmp_path, "slow_write")
+    # a shell without job control starts background jobs with SIGINT ignored, and Python
+    # then keeps it ignored: give the child the default disposition, as a terminal would
+    p = run(
+        ["machine", str(SMALL), "--out", "bundle"],
+        tmp_path,
+        "slow_write",
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
     deadline = time.monotonic() + 300
     hidden = []
     while not hidden and p.poll() is None and time.monotonic() < deadline:
