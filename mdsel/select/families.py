@@ -51,8 +51,8 @@ def common_pairs(frames, cand, motor_family: str, reducer_family: str | None):
     index = pd.MultiIndex.from_frame(base[keys])
     feas = pd.concat([s_.set_index(keys)["feasible"] for s_ in sel], axis=1).all(axis=1)
     base["feasible"] = feas.reindex(index).to_numpy(bool)
-    energy = sum(s_.set_index(keys)["energy_J"] for s_ in sel)  # Eq. 32
-    base["energy_J"] = energy.reindex(index).to_numpy()
+    energy = pd.concat([s_.set_index(keys)["energy_J"] for s_ in sel], axis=1)
+    base["energy_J"] = energy.sum(axis=1, min_count=len(sel)).reindex(index).to_numpy()  # Eq. 32
     return base
 
 
