@@ -7,7 +7,7 @@
     python benchmarks/bench_milp.py --baseline        # + HiGHS on the full model
 
 The presolve line times the sort-based dominance against the quadratic all-pairs check it
-replaced (tests/select/milp/test_presolve.py), on the same columns, as a ratio. The sweep
+replaced (tests/assign/milp/test_presolve.py), on the same columns, as a ratio. The sweep
 runs with ``--sweep-gap`` and ``--workers``; ``--sweep-check`` re-solves the listed K with
 the default gap (1e-7) and prints the relative energy error of the sweep at those K.
 
@@ -35,10 +35,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from mdsel.select import milp
-from mdsel.select.milp import assign, energy, fewest_units, tradeoff
-from mdsel.select.milp.parts import structure_for
-from mdsel.select.milp.presolve import dominated_columns
+from mdsel.assign import milp
+from mdsel.assign.milp import assign, energy, fewest_units, tradeoff
+from mdsel.assign.milp.parts import structure_for
+from mdsel.assign.milp.presolve import dominated_columns
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "select" / "milp"))
 from test_presolve import quadratic_dominated_columns  # the reference: the replaced presolve

@@ -24,7 +24,7 @@ import numpy as np
 
 from mdsel.case import load_case
 from mdsel.load.profile import Profile
-from mdsel.select.fast import evaluate_fast
+from mdsel.pairs.fast import evaluate_fast
 
 
 def resample(p: Profile, n: int) -> Profile:

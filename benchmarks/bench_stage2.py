@@ -5,7 +5,7 @@ Run: python benchmarks/bench_stage2.py [case.yaml] [--runs N] [--loop-pairs N]
 
 All ratios come from one run of this script, on one machine state:
 
-* ``evaluate_all`` (mdsel/select/fast.py: closed-form constraints, per-sample work only on
+* ``evaluate_all`` (mdsel/pairs/fast.py: closed-form constraints, per-sample work only on
   the pairs not proven infeasible) on all pairs, ``--runs`` times: median wall and CPU time;
 * **the plain numpy loop** (the honest baseline): the model itself,
   ``mdsel.model.pair.score_pairs``, called one pair at a time on numpy arrays gathered once
@@ -37,9 +37,9 @@ import numpy as np
 
 from mdsel.case import load_case
 from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, score_pairs
-from mdsel.select.evaluate import evaluate_pairs
-from mdsel.select.fast import evaluate_fast
-from mdsel.select.stage2 import evaluate_all
+from mdsel.pairs.evaluate import evaluate_pairs
+from mdsel.pairs.fast import evaluate_fast
+from mdsel.pairs.stage2 import evaluate_all
 from mdsel.threads import pin_blas_threads
 
 

@@ -16,7 +16,7 @@ from mdsel.exceptions import CaseError, CatalogError
 from mdsel.keys import check_keys, closest, number_hint, parse_yaml, read_text
 from mdsel.model.pair import REGENERATION, THERMAL, EvalSettings
 from mdsel.objectives import OBJECTIVES
-from mdsel.select.candidates import Candidates, build_candidates, restrict_pairs, uses_losses
+from mdsel.pairs.candidates import Candidates, build_candidates, restrict_pairs, uses_losses
 from mdsel.select.problem import Axis, AxisProblem, MachineProblem, OptimizerCfg
 
 TOP_KEYS = (

@@ -132,31 +132,31 @@ class EnergyTerms(Result):
 
     Attributes
     ----------
-    total : float
+    total_J : float
         Electric energy per cycle in the case's regeneration mode (Eq. 27) [J].
-    load : float
+    load_J : float
         Work done on the load [J].
-    reducer : float
+    reducer_J : float
         Reducer losses (efficiency by power direction) [J].
-    inertia_damping : float
+    inertia_damping_J : float
         The motor-shaft work ∫ M ω_m dt less the load and reducer terms: the net work on
         the rotor and reducer inertias (and the gearbox idle drag when it is on) [J].
-    copper, iron : float
+    copper_J, iron_J : float
         Motor copper and iron losses (Eqs 9-10) [J].
-    inverter : float
+    inverter_J : float
         Inverter losses (Eq. 12) [J].
-    braking : float
+    braking_J : float
         ∫ max(−P_el, 0) dt, the energy returned to the bus [J].
     """
 
-    total: float
-    load: float
-    reducer: float
-    inertia_damping: float
-    copper: float
-    iron: float
-    inverter: float
-    braking: float
+    total_J: float
+    load_J: float
+    reducer_J: float
+    inertia_damping_J: float
+    copper_J: float
+    iron_J: float
+    inverter_J: float
+    braking_J: float
 
 
 @dataclass(frozen=True)
@@ -254,7 +254,7 @@ class PairResult(Result):
         The case's bound on ``inertia_ratio`` (None: reported, not checked) [-].
     regeneration, thermal : str
         Regeneration mode of Eq. 27 and thermal criterion.
-    energy_J : EnergyTerms
+    energy : EnergyTerms
         Energy per cycle by where it goes [J].
     feasible : bool
         Every active check passes.
@@ -303,7 +303,7 @@ class PairResult(Result):
     inertia_ratio_max: float | None  # the case's bound (None: unchecked)
     regeneration: str
     thermal: str
-    energy_J: EnergyTerms
+    energy: EnergyTerms
     feasible: bool
     margins: dict[str, float]
     violations: tuple[Violation, ...]

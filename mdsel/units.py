@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import math
 
-RPM = math.pi / 30.0  # 1 rpm in rad/s
+RAD_S_PER_RPM = math.pi / 30.0  # 1 rpm in rad/s
 
 # unit suffix in a file -> (canonical SI suffix, factor to SI). Longest match wins.
 UNITS: dict[str, tuple[str, float]] = {
     "Nm": ("Nm", 1.0),
     "mNm": ("Nm", 1e-3),
-    "rpm": ("rad_s", RPM),
+    "rpm": ("rad_s", RAD_S_PER_RPM),
     "rad_s": ("rad_s", 1.0),
     "kgcm2": ("kgm2", 1e-4),
     "gcm2": ("kgm2", 1e-7),
@@ -34,10 +34,10 @@ UNITS: dict[str, tuple[str, float]] = {
     "kW": ("W", 1e3),
     "WA": ("WA", 1.0),
     "WA2": ("WA2", 1.0),
-    # iron-loss coefficients: P = k_f1 |n| with n in rpm  ->  k_f1 [W s/rad] = k_f1 [W/rpm] / RPM
-    "Wrpm": ("Ws_rad", 1.0 / RPM),
+    # iron losses P = k_f1 |n|, n in rpm: k_f1 [W s/rad] = k_f1 [W/rpm] / RAD_S_PER_RPM
+    "Wrpm": ("Ws_rad", 1.0 / RAD_S_PER_RPM),
     "Ws_rad": ("Ws_rad", 1.0),
-    "Wrpm2": ("Ws2_rad2", 1.0 / RPM**2),
+    "Wrpm2": ("Ws2_rad2", 1.0 / RAD_S_PER_RPM**2),
     "Ws2_rad2": ("Ws2_rad2", 1.0),
     "Nms_rad": ("Nms_rad", 1.0),
     "V": ("V", 1.0),
@@ -90,4 +90,4 @@ def to_si(column: str) -> tuple[str, float]:
     return BARE.get(name, name), factor
 
 
-__all__ = ["BARE", "DIMENSIONLESS", "RPM", "UNITS", "split_unit", "to_si"]
+__all__ = ["BARE", "DIMENSIONLESS", "RAD_S_PER_RPM", "UNITS", "split_unit", "to_si"]

@@ -32,7 +32,7 @@ EVAL = ["--motor", "M2", "--reducer", "R6"]
 
 INJECT = {  # code run in the process before mdsel.cli.main (the failure it injects)
     "solver": (
-        "import mdsel.select.milp.exact as x\n"
+        "import mdsel.assign.milp.exact as x\n"
         "x.run_highs = lambda *a, **k: x.Solve('user_limit', None)\n"
     ),
     "bug": (

@@ -7,10 +7,10 @@ own layer. The layers, lowest first::
 
     0  exceptions, units            errors; unit conversions at the catalog edge
     1  keys, results, threads       YAML keys and limits; typed results; BLAS threads
-    2  model                        the physics (Eqs. 1-28)
+    2  model | assign               the physics (Eqs. 1-28) | units to axes (MILP, pools)
     3  load | catalog               load profiles | component catalogs
-    4  continuous                   stage 1: continuous catalogs, multistart
-    5  select                       stage 2, machines, pools (takes problems, not cases)
+    4  continuous | pairs           stage 1: continuous catalogs, multistart | stage 2 pairs
+    5  select                       the stage runners: axes, machines (takes problems)
     6  study                        the uncertainty study over select
     7  case                         case files (YAML) -> problems
     8  outdir                       the one output writer
@@ -22,10 +22,10 @@ own layer. The layers, lowest first::
 A new top-level module or package must be placed in :data:`LAYERS` (and in the docs).
 
 Within a package, modules must not import each other in a loop; checked for the packages
-in :data:`ACYCLIC`. In :data:`SHORT` (select/, continuous/, case.py) a function's code, after
-its signature and docstring, stays within :data:`MAX_BODY` lines unless its docstring says
-why (``Long because ...``). Loops left elsewhere (outside the reach of this change): catalog
-(checks <-> io), study (cluster <-> uncertainty, both lazy).
+in :data:`ACYCLIC`. In :data:`SHORT` (select/, pairs/, assign/, continuous/, case.py) a
+function's code, after its signature and docstring, stays within :data:`MAX_BODY` lines
+unless its docstring says why (``Long because ...``). Loops left elsewhere (outside the
+reach of this change): catalog (checks <-> io), study (cluster <-> uncertainty, both lazy).
 """
 
 from __future__ import annotations
@@ -40,9 +40,9 @@ ROOT = Path(__file__).resolve().parents[1] / "mdsel"
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("exceptions", "units", "objectives"),
     ("keys", "results", "threads"),
-    ("model",),
+    ("model", "assign"),
     ("load", "catalog"),
-    ("continuous",),
+    ("continuous", "pairs"),
     ("select",),
     ("study",),
     ("case",),
@@ -53,8 +53,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("mdsel",),
 )
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}
-ACYCLIC = ("model", "load", "continuous", "select", "report", "commands")
-SHORT = ("select", "continuous", "case")
+ACYCLIC = ("model", "assign", "load", "continuous", "pairs", "select", "report", "commands")
+SHORT = ("select", "pairs", "assign", "continuous", "case")
 MAX_BODY = 80
 
 

@@ -26,9 +26,9 @@ def test_every_objective_is_a_result_column_of_a_scored_pair():
 
 def test_every_reader_follows_the_list():
     from mdsel.cli import build_parser
+    from mdsel.pairs.stage2 import OBJECTIVE_COLUMN
     from mdsel.report import glossary
     from mdsel.report.numbers import OBJECTIVE_SHOWN
-    from mdsel.select.stage2 import OBJECTIVE_COLUMN
 
     assert OBJECTIVE_COLUMN == {k: col for k, (col, _) in OBJECTIVES.items()}
     assert set(OBJECTIVE_SHOWN) == set(OBJECTIVES)  # how the reports show each

@@ -47,7 +47,7 @@ from mdsel.model.motor import (
     torque_vertex,
 )
 from mdsel.model.reducer import reflected_load
-from mdsel.select.evaluate import EvalSettings, score
+from mdsel.pairs.evaluate import EvalSettings, score
 
 ROOT = Path(__file__).resolve().parents[1]
 BAD = ROOT / "tests" / "data" / "bad"
@@ -1027,7 +1027,7 @@ def test_fuzz_gearbox_ratings_then_a_pair(fuzz_dir, columns, data, cubic):
     assert res.feasible == (not failed)
     if res.feasible:
         assert all(m is None or m >= 0 for m in res.margins.values())
-        assert math.isfinite(res.energy_J.total)
+        assert math.isfinite(res.energy.total_J)
 
 
 # --- the API's arguments -----------------------------------------------------------------

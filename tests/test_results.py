@@ -35,7 +35,7 @@ def infeasible():
 
 def test_pair_result_is_typed_and_frozen(infeasible):
     r = infeasible
-    assert isinstance(r, PairResult) and isinstance(r.energy_J, EnergyTerms)
+    assert isinstance(r, PairResult) and isinstance(r.energy, EnergyTerms)
     assert all(isinstance(v, Violation) for v in r.violations)
     with pytest.raises(dataclasses.FrozenInstanceError):
         r.feasible = True  # type: ignore[misc]

@@ -44,8 +44,8 @@ WINCH_PAIRS = [
     ("fig9_M1_R9", "winch_phase_3000", "M1", "R9"),
 ]
 STAGE1_CASES = ("winch_phase_3000", "winch_phase_2000", "winch_elau_forced")
-ENERGY_TERMS = ("total", "load", "reducer", "inertia_damping", "copper", "iron", "inverter",
-                "braking")  # fmt: skip
+ENERGY_TERMS = ("total_J", "load_J", "reducer_J", "inertia_damping_J", "copper_J", "iron_J",
+                "inverter_J", "braking_J")  # fmt: skip
 
 
 def run_json(*argv: str) -> Any:
@@ -110,11 +110,11 @@ def section_pairs(tmp: Path) -> None:
                 case = variant(stem, tmp, regen, drag)
                 r = run_json("evaluate", case, "--motor", motor, "--reducer", reducer)
                 key = f"pair.{label}.{drag}.{regen}"
-                e = r["energy_J"]
-                show(f"{key}.E_kJ", e["total"] / 1e3, ".5g")
+                e = r["energy"]
+                show(f"{key}.E_kJ", e["total_J"] / 1e3, ".5g")
                 show(f"{key}.feasible", r["feasible"])
                 if regen == "none":
-                    show(f"{key}.E_braking_kJ", e["braking"] / 1e3, ".4g")
+                    show(f"{key}.E_braking_kJ", e["braking_J"] / 1e3, ".4g")
                     show(f"{key}.M_rms_Nm", r["M_rms_Nm"], ".5g")
                     show(f"{key}.M_lim_Nm", r["M_lim_Nm"], ".5g")
                     show(f"{key}.M_peak_Nm", r["M_peak_Nm"], ".5g")
@@ -129,7 +129,7 @@ def section_forced(tmp: Path) -> None:
             case = variant("winch_elau_forced", tmp, regen)
             r = run_json("evaluate", case, "--motor", motor, "--reducer", "R9")
             key = f"forced.{motor}_R9.{regen}"
-            show(f"{key}.E_kJ", r["energy_J"]["total"] / 1e3, ".5g")
+            show(f"{key}.E_kJ", r["energy"]["total_J"] / 1e3, ".5g")
             show(f"{key}.feasible", r["feasible"])
             if regen == "net":
                 show(f"{key}.motor", r["motor"])
@@ -163,16 +163,16 @@ def section_sh100(tmp: Path) -> None:
     from mdsel.catalog.completion import RULES
     from mdsel.catalog.io import load_catalog
     from mdsel.model.motor import current_from_torque, fit_iron_loss, p_star
-    from mdsel.units import RPM
+    from mdsel.units import RAD_S_PER_RPM
 
     R, d_r, k1, k2 = 1.81, 1.5, 1.627, -1.1e-3  # Sec. 2.3 R; Table 6 law of SH100/30
     I = {k: float(current_from_torque(M, k1, k2)) for k, M in (("0", 10.0), ("n", 7.9), ("2", 9.0))}
     show("sh100.currents_A (I_0, I_n, I_2)", ", ".join(f"{I[k]:.4g}" for k in ("0", "n", "2")))
     P = float(p_star(R, I["0"], d_r))
-    kf1, kf2 = fit_iron_loss(P, R, d_r, [I["n"], I["2"]], [3000 * RPM, 2000 * RPM])
+    kf1, kf2 = fit_iron_loss(P, R, d_r, [I["n"], I["2"]], [3000 * RAD_S_PER_RPM, 2000 * RAD_S_PER_RPM])
     show("sh100.P_star_W", P, ".4g")
-    show("sh100.k_f1_W_per_rpm", float(kf1) * RPM, ".4g")
-    show("sh100.k_f2_W_per_rpm2", float(kf2) * RPM**2, ".4g")
+    show("sh100.k_f1_W_per_rpm", float(kf1) * RAD_S_PER_RPM, ".4g")
+    show("sh100.k_f2_W_per_rpm2", float(kf2) * RAD_S_PER_RPM**2, ".4g")
     cat = load_catalog(ROOT / "catalogs" / "elau_sh_selfcooled.csv")
     for col in ("R_ohm", "M_0_Nm", "omega_max_rad_s", "M_2_Nm", "omega_2_rad_s"):
         cat.data.loc["SH-10030100", col] = np.nan
@@ -181,7 +181,7 @@ def section_sh100(tmp: Path) -> None:
     r = cat.data.loc["SH-10030100"]
     show("sh100.laws.R_ohm", float(r["R_ohm"]), ".4g")
     show("sh100.laws.M_0_Nm", float(r["M_0_Nm"]), ".4g")
-    show("sh100.laws.n_max_rpm", float(r["omega_max_rad_s"]) / RPM, ".4g")
+    show("sh100.laws.n_max_rpm", float(r["omega_max_rad_s"]) / RAD_S_PER_RPM, ".4g")
 
 
 def section_laws(tmp: Path) -> None:

@@ -39,7 +39,7 @@ from mdsel.catalog.laws import DATASHEET_FAMILIES
 ROOT = Path(__file__).resolve().parents[1]
 CATALOGS = ROOT / "catalogs"
 RAW = ROOT.parent / "shared" / "data" / "datasheets"
-RPM = math.pi / 30.0  # 1 rpm in rad/s
+RAD_S_PER_RPM = math.pi / 30.0  # 1 rpm in rad/s
 
 # one list of the real datasheet families: the one the completion laws are fitted on
 FAMILIES = list(DATASHEET_FAMILIES)
@@ -134,7 +134,7 @@ def fmt(x, spec=".3g", width=9):
 # ---------------------------------------------------------------------------- per motor
 def derive(m: dict) -> dict:
     d = dict(m)
-    d["w_n"] = m["n_n_rpm"] * RPM if have(m, "n_n_rpm") else None
+    d["w_n"] = m["n_n_rpm"] * RAD_S_PER_RPM if have(m, "n_n_rpm") else None
     d["M0_Mn"] = m["M_0_Nm"] / m["M_n_Nm"] if have(m, "M_0_Nm", "M_n_Nm") else None
     d["Mmax_Mn"] = m["M_max_Nm"] / m["M_n_Nm"] if have(m, "M_max_Nm", "M_n_Nm") else None
     d["Imax_In"] = m["I_max_A"] / m["I_n_A"] if have(m, "I_max_A", "I_n_A") else None
@@ -209,7 +209,7 @@ def main() -> int:
             f"{fmt(None if m['Pcu_Pn'] is None else 100 * m['Pcu_Pn'], '.2f', 8)}"
             f"{fmt(m['P_star'], '.1f', 7)}{fmt(m['k_m'], '.3f', 7)}  {m['kt_kind'] or '-':<8}"
             f"{fmt(m['k_t1'], '.4f', 7)}{fmt(m['k_t2'], '.3e', 10)}{fmt(m['k_f1'], '.4f', 8)}"
-            f"{fmt(None if m['k_f1'] is None else m['k_f1'] * RPM, '.2e', 9)}"
+            f"{fmt(None if m['k_f1'] is None else m['k_f1'] * RAD_S_PER_RPM, '.2e', 9)}"
         )
 
     print(
@@ -303,11 +303,11 @@ def main() -> int:
         if m["k_f1"] is None:
             continue
         print(
-            f"  {m['name']}: datasheet currents  k_f1 = {m['k_f1']:.4f} W s/rad = {m['k_f1'] * RPM:.3e} W/rpm"
+            f"  {m['name']}: datasheet currents  k_f1 = {m['k_f1']:.4f} W s/rad = {m['k_f1'] * RAD_S_PER_RPM:.3e} W/rpm"
             f"  (P_Fe at n_n = {m['k_f1'] * m['w_n']:.1f} W = {100 * m['k_f1'] * m['w_n'] / m['P_star']:.0f} % of P*)"
         )
         print(
-            f"  {m['name']}: I = g^-1(M), 3pt fit  k_f1 = {m['k_f1_g']:.4f} W s/rad = {m['k_f1_g'] * RPM:.3e} W/rpm"
+            f"  {m['name']}: I = g^-1(M), 3pt fit  k_f1 = {m['k_f1_g']:.4f} W s/rad = {m['k_f1_g'] * RAD_S_PER_RPM:.3e} W/rpm"
         )
     print(
         "  Not computable elsewhere: TECO and Yaskawa have no stall point, premo no rated point,"

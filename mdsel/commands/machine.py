@@ -10,6 +10,7 @@ from mdsel.case import Case, load_case
 from mdsel.commands import Outcome
 from mdsel.commands.axis import chart_figures
 from mdsel.outdir import check_folder, write_folder
+from mdsel.pairs.stage2 import pareto
 from mdsel.report.csvout import spread_lists, write_csv
 from mdsel.report.figures import map_figure, pareto_figure, split_pair, tradeoff_figure
 from mdsel.report.jsonout import dumps
@@ -21,7 +22,6 @@ from mdsel.select.curves import map_grid
 from mdsel.select.families import common_pairs
 from mdsel.select.machine import solve_machine
 from mdsel.select.problem import MachineProblem
-from mdsel.select.stage2 import pareto
 
 
 def map_figures(res: MachineResult, case: Case, folder: Path) -> list:

@@ -290,7 +290,7 @@ def build_problem(
     Parameters
     ----------
     candidates : Candidates
-        The case's motors and reducers (:func:`mdsel.select.candidates.build_candidates`).
+        The case's motors and reducers (:func:`mdsel.pairs.candidates.build_candidates`).
     family : str
         Motor family, fitted over α = M_n / M_ref (Eq. 21).
     reducer_family : str or None

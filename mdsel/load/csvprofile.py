@@ -36,7 +36,7 @@ import numpy as np
 from mdsel.exceptions import ProfileError
 from mdsel.keys import closest, read_text, separator_hint
 from mdsel.load.profile import MAX_SAMPLES, Profile
-from mdsel.units import RPM
+from mdsel.units import RAD_S_PER_RPM
 
 TIME, SPEED, SPEED_RPM, ACCEL, TORQUE = (
     "t_s",
@@ -162,7 +162,7 @@ def read_csv_profile(
     if t[0] != 0.0:
         notes.append(f"time shifted by {-t[0]:g} s to start at 0")
         t = t - t[0]
-    omega = data[SPEED] if SPEED in data else data[SPEED_RPM] * RPM
+    omega = data[SPEED] if SPEED in data else data[SPEED_RPM] * RAD_S_PER_RPM
     if SPEED_RPM in data:
         notes.append("speed from n_l_rpm")
     scale = float(np.max(np.abs(omega)))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from mdsel.report.numbers import OBJECTIVE_SHOWN, fmt, fmt_energy, fmt_pct
 from mdsel.report.text import (
+    PAIR_TABLE_COLUMNS,
     family_label,
     glossary_table,
     no_component_lines,
@@ -44,22 +45,9 @@ def beta_lim_text(res: AxisResult) -> str:
     return fmt(b)
 
 
-PAIR_COLUMNS = (
-    "motor",
-    "reducer",
-    "M_n_Nm",
-    "beta",
-    "energy_J",
-    "mass_kg",
-    "M_rms_Nm",
-    "inertia_ratio",
-    "gap_pct",
-)
-
-
 def pairs_table(records) -> str:
     """A table of pair records (shortlist, nearest) with glossary headers."""
-    return glossary_table(records_frame(records), PAIR_COLUMNS)
+    return glossary_table(records_frame(records), PAIR_TABLE_COLUMNS)
 
 
 def sensitivity_line(s: Sensitivity) -> str:

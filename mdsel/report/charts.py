@@ -4,8 +4,6 @@ of a machine (units-vs-energy trade-off, Pareto fronts). They draw computed arra
 
 from __future__ import annotations
 
-import math
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -14,8 +12,7 @@ import numpy as np
 
 from mdsel.report.glossary import header
 from mdsel.report.numbers import energy_scale, fmt, fmt_energy
-
-RPM = 30 / math.pi  # rad/s -> rpm, for the secondary axis only
+from mdsel.units import RAD_S_PER_RPM
 
 
 def _margin_pct(value: float, limit: float) -> str:
@@ -25,7 +22,8 @@ def _margin_pct(value: float, limit: float) -> str:
 
 
 def _rpm_axis(ax) -> None:
-    top = ax.secondary_xaxis("top", functions=(lambda w: w * RPM, lambda n: n / RPM))
+    to_rpm, to_rad_s = (lambda w: w / RAD_S_PER_RPM), (lambda n: n * RAD_S_PER_RPM)
+    top = ax.secondary_xaxis("top", functions=(to_rpm, to_rad_s))
     top.set_xlabel("motor speed [rpm]", fontsize=8)
 
 
@@ -100,9 +98,9 @@ def cycle_chart(curves, path=None, title: str | None = None):
     P = c["P_el"] / k
     ax.plot(t, P, color="darkgreen", lw=1.2)
     ax.fill_between(t, P, 0, where=P < 0, color="crimson", alpha=0.35, lw=0,
-                    label=f"braking: {fmt_energy(s.energy_J.braking)} per cycle")  # fmt: skip
+                    label=f"braking: {fmt_energy(s.energy.braking_J)} per cycle")  # fmt: skip
     ax.fill_between(t, P, 0, where=P >= 0, color="darkgreen", alpha=0.12, lw=0,
-                    label=f"drawing power; E = {fmt_energy(s.energy_J.total)} per cycle "
+                    label=f"drawing power; E = {fmt_energy(s.energy.total_J)} per cycle "
                     f"({s.regeneration} regeneration)")  # fmt: skip
     ax.axhline(0, color="k", lw=0.6)
     ax.set_ylabel(f"electric power P_el [{unit}]", fontsize=8)

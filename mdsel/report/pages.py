@@ -14,7 +14,13 @@ from mdsel.report.machine import (
     common_unit_lines,
 )
 from mdsel.report.numbers import fmt, fmt_energy, fmt_unit
-from mdsel.report.text import family_label, no_component_lines, records_frame, unchecked_text
+from mdsel.report.text import (
+    PAIR_TABLE_COLUMNS,
+    family_label,
+    no_component_lines,
+    records_frame,
+    unchecked_text,
+)
 from mdsel.report.words import estimated_sentences, infeasible_sentences
 from mdsel.results import (
     AxisResult,
@@ -34,7 +40,6 @@ OPTIMA_COLUMNS = (
     "opt_energy_J",
     "active",
 )
-PAIR_COLUMNS = ("motor", "reducer", "M_n_Nm", "beta", "energy_J", "mass_kg", "M_rms_Nm", "gap_pct")
 
 
 def _optima_frame(optima) -> pd.DataFrame:
@@ -93,10 +98,10 @@ def axis_body(res: AxisResult, figs=()) -> str:
             f"{h.esc(fmt_unit(s.shift_value_pct, '%'))}.</p>"
         )
     parts += ["<h3>Shortlist (best feasible commercial pairs)</h3>"]
-    parts.append(h.table(records_frame(res.shortlist), PAIR_COLUMNS))
+    parts.append(h.table(records_frame(res.shortlist), PAIR_TABLE_COLUMNS))
     if res.nearest:
         parts += ["<h3>Pairs nearest the optimum</h3>"]
-        parts.append(h.table(records_frame(res.nearest), PAIR_COLUMNS))
+        parts.append(h.table(records_frame(res.nearest), PAIR_TABLE_COLUMNS))
     if res.infeasible:
         lines = infeasible_sentences(res.infeasible.binding_constraints, res.pairs_total)
         parts.append(h.paragraphs(lines, "bad"))

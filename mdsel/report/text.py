@@ -12,6 +12,19 @@ from mdsel.report.numbers import energy_scale, fmt
 from mdsel.report.words import estimated_sentences
 from mdsel.results import PairResult
 
+# the columns of a table of pair records (shortlist, nearest), in text and HTML
+PAIR_TABLE_COLUMNS = (
+    "motor",
+    "reducer",
+    "M_n_Nm",
+    "beta",
+    "energy_J",
+    "mass_kg",
+    "M_rms_Nm",
+    "inertia_ratio",
+    "gap_pct",
+)
+
 
 def records_frame(records) -> pd.DataFrame:
     """A table of result records (typed results or dicts), one row each."""
@@ -78,10 +91,10 @@ def glossary_table(df: pd.DataFrame, keys, indent: str = "  ") -> str:
 def pair_summary(r: PairResult) -> str:
     """The terminal report of ``mdsel evaluate``: every check and the energy split."""
     # J for small machines, kJ for large ones; round-off residues (1e-13 of the total) as 0
-    total = abs(r.energy_J.total or 0.0)
+    total = abs(r.energy.total_J or 0.0)
     e = {
         key: (v if v is None or abs(v) > 1e-9 * total else 0.0)
-        for key, v in asdict(r.energy_J).items()
+        for key, v in asdict(r.energy).items()
     }
     k, unit = energy_unit(total)
     ld = r.load
@@ -103,11 +116,11 @@ def pair_summary(r: PairResult) -> str:
             else " (no limit set: inertia_ratio_max)"
         ),
         *gearbox_lines(r),
-        f"  energy ({r.regeneration} regeneration): total {fmt(e['total'] / k)} {unit} = "
-        f"load {fmt(e['load'] / k)} + reducer {fmt(e['reducer'] / k)} + copper "
-        f"{fmt(e['copper'] / k)} + iron {fmt(e['iron'] / k)} + inverter "
-        f"{fmt(e['inverter'] / k)} + inertia {fmt(e['inertia_damping'] / k)} {unit}; "
-        f"braking {fmt(e['braking'] / k)} {unit}",
+        f"  energy ({r.regeneration} regeneration): total {fmt(e['total_J'] / k)} {unit} = "
+        f"load {fmt(e['load_J'] / k)} + reducer {fmt(e['reducer_J'] / k)} + copper "
+        f"{fmt(e['copper_J'] / k)} + iron {fmt(e['iron_J'] / k)} + inverter "
+        f"{fmt(e['inverter_J'] / k)} + inertia {fmt(e['inertia_damping_J'] / k)} {unit}; "
+        f"braking {fmt(e['braking_J'] / k)} {unit}",
         f"  feasible: {'yes' if r.feasible else 'NO'}",
     ]
     for v in r.violations:

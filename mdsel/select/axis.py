@@ -8,6 +8,15 @@ from dataclasses import replace
 from mdsel.continuous.problem import build_problem
 from mdsel.continuous.segments import Segment, gap_note, segments
 from mdsel.exceptions import InputError
+from mdsel.pairs.stage2 import (
+    binding,
+    evaluate_all,
+    nearest,
+    objective_column,
+    pair_violations,
+    pareto,
+    shortlist,
+)
 from mdsel.results import (
     AxisResult,
     Infeasible,
@@ -18,15 +27,6 @@ from mdsel.results import (
 )
 from mdsel.select.pair import axis_summary
 from mdsel.select.problem import AxisProblem, MachineProblem, chosen_objective, require
-from mdsel.select.stage2 import (
-    binding,
-    evaluate_all,
-    nearest,
-    objective_column,
-    pair_violations,
-    pareto,
-    shortlist,
-)
 
 
 def combinations(problem: AxisProblem | MachineProblem, direct_only: bool = False) -> list[tuple]:

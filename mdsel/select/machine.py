@@ -8,8 +8,12 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
+from mdsel.assign.milp import fewest_units, tradeoff
+from mdsel.assign.milp.parts import check_count
 from mdsel.exceptions import InfeasibleError
 from mdsel.model.axis import cycle_energy, shared_bus_energy
+from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
+from mdsel.pairs.stage2 import binding, objective_column, pair_violations
 from mdsel.results import (
     CommercialUnit,
     CommonUnit,
@@ -25,11 +29,7 @@ from mdsel.results import (
     py,
 )
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
-from mdsel.select.evaluate import EvalSettings, evaluate_pairs
-from mdsel.select.milp import fewest_units, tradeoff
-from mdsel.select.milp.parts import check_count
 from mdsel.select.problem import MachineProblem, chosen_objective, require
-from mdsel.select.stage2 import binding, objective_column, pair_violations
 
 
 def axes_matrix(
@@ -62,8 +62,8 @@ def axes_matrix(
 
 
 def machine_demand(problem: MachineProblem, weight: float = 1.0, direct_only: bool = False):
-    """A machine as a :class:`mdsel.select.pool.MachineDemand` (every axis × every allowed
-    unit scored exactly), for :func:`mdsel.select.pool.design_pool`.
+    """A machine as a :class:`mdsel.assign.pool.MachineDemand` (every axis × every allowed
+    unit scored exactly), for :func:`mdsel.assign.pool.design_pool`.
 
     Parameters
     ----------
@@ -80,13 +80,13 @@ def machine_demand(problem: MachineProblem, weight: float = 1.0, direct_only: bo
         Feasibility and energy per cycle [J] of every unit on every axis.
 
     >>> from mdsel.case import load_case                      # doctest: +SKIP
-    >>> from mdsel.select.pool import design_pool              # doctest: +SKIP
+    >>> from mdsel.assign.pool import design_pool              # doctest: +SKIP
     >>> ima = load_case("cases/ima.yaml").machine_problem()    # doctest: +SKIP
     >>> br = load_case("cases/ima_br.yaml").machine_problem()  # doctest: +SKIP
     >>> pool = design_pool([machine_demand(ima, 1000), machine_demand(br, 200)],
     ...                    max_parts=3)                         # doctest: +SKIP
     """
-    from mdsel.select.pool import MachineDemand
+    from mdsel.assign.pool import MachineDemand
 
     frames, units = axes_matrix(problem, direct_only=direct_only)
     return MachineDemand(

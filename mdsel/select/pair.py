@@ -6,8 +6,8 @@ from dataclasses import replace
 
 import numpy as np
 
+from mdsel.pairs.evaluate import evaluate_pairs, violations
 from mdsel.results import AxisLoad, EnergyTerms, PairResult, Violation, py
-from mdsel.select.evaluate import evaluate_pairs, violations
 from mdsel.select.problem import AxisProblem, require
 
 
@@ -63,19 +63,19 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
         inverter=str(mrow["inverter"]),
         reducer=str(cand.reducers.index[ir]),
         M_n_Nm=float(mrow["M_n_Nm"]),
-        **{k: r[k] for k in PAIR_COLUMNS},
+        **{k: r[k] for k in PAIR_RESULT_COLUMNS},
         inertia_ratio_max=settings.inertia_ratio_max,
         regeneration=settings.regeneration,
         thermal=settings.thermal,
-        energy_J=EnergyTerms(
-            total=r["energy_J"],
-            load=r["E_load"],
-            reducer=r["E_reducer"],
-            inertia_damping=r["E_inertia"],
-            copper=r["E_copper"],
-            iron=r["E_iron"],
-            inverter=r["E_inverter"],
-            braking=r["E_braking"],
+        energy=EnergyTerms(
+            total_J=r["energy_J"],
+            load_J=r["E_load"],
+            reducer_J=r["E_reducer"],
+            inertia_damping_J=r["E_inertia"],
+            copper_J=r["E_copper"],
+            iron_J=r["E_iron"],
+            inverter_J=r["E_inverter"],
+            braking_J=r["E_braking"],
         ),
         feasible=bool(r["feasible"]),
         margins={k[len("margin_") :]: v for k, v in r.items() if k.startswith("margin_")},
@@ -103,7 +103,7 @@ def cycle_rate_note(cand, ir: int, t_c: float) -> str | None:
 
 
 # result columns of the pair model a PairResult carries under the same name
-PAIR_COLUMNS = (
+PAIR_RESULT_COLUMNS = (
     "beta", "M_rms_Nm", "omega_m_rms_rad_s", "M_lim_Nm", "M_peak_Nm", "M_max_capped_Nm",
     "I_peak_A", "omega_m_peak_rad_s", "omega_m_max_rad_s", "P_loss_mean_W", "P_star_W",
     "mass_kg", "inertia_ratio", "L_peak_Nm", "M_out_peak_lim_Nm", "L_rating_Nm",

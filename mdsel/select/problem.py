@@ -15,8 +15,8 @@ from mdsel.catalog.io import Catalog
 from mdsel.exceptions import InputError
 from mdsel.load.profile import Profile
 from mdsel.model.pair import EvalSettings
-from mdsel.select.candidates import Candidates
-from mdsel.select.stage2 import objective_column
+from mdsel.pairs.candidates import Candidates
+from mdsel.pairs.stage2 import objective_column
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,7 @@
 Each sample draws every estimated catalog value from its completion law's error
 distribution (:mod:`mdsel.study.draws`), re-completes the catalogs, re-scores every axis ×
 every unit exactly (stage 2, :func:`mdsel.select.machine.axes_matrix`) and re-solves the
-fewest-units assignment (:func:`mdsel.select.milp.fewest_units`). Against the nominal answer
+fewest-units assignment (:func:`mdsel.assign.milp.fewest_units`). Against the nominal answer
 (no draw) it reports, over the samples:
 
 * per unit of the nominal common-unit shortlist: the probability that it drives every axis
@@ -26,12 +26,12 @@ from typing import Literal
 
 import numpy as np
 
+from mdsel.assign.milp import fewest_units
 from mdsel.exceptions import CatalogError, InfeasibleError
-from mdsel.select.candidates import build_candidates
+from mdsel.pairs.candidates import build_candidates
+from mdsel.pairs.stage2 import OBJECTIVE_COLUMN
 from mdsel.select.machine import axes_matrix
-from mdsel.select.milp import fewest_units
 from mdsel.select.problem import MachineProblem
-from mdsel.select.stage2 import OBJECTIVE_COLUMN
 from mdsel.study.draws import Draw, drawn_estimates
 
 PERCENTILES = (5.0, 50.0, 95.0)

@@ -31,7 +31,7 @@ from mdsel.model.motor import (
     torque_from_current,
     torque_vertex,
 )
-from mdsel.units import RPM
+from mdsel.units import RAD_S_PER_RPM
 
 CATALOGS = Path(__file__).resolve().parents[2] / "catalogs"
 
@@ -220,7 +220,7 @@ def test_laws_recover_sh100_resistance_stall_point_and_speed(raw):
     assert p["omega_max_rad_s"].startswith("estimated:nmax_voltage(")
     assert r["R_ohm"] / SH100_SEC23["R"] - 1 == pytest.approx(0.058, abs=0.01)
     assert r["M_0_Nm"] / SH100_SEC23["M_0"] - 1 == pytest.approx(-0.020, abs=0.01)
-    assert r["omega_max_rad_s"] / (SH100_SEC23["n_max"] * RPM) - 1 == pytest.approx(
+    assert r["omega_max_rad_s"] / (SH100_SEC23["n_max"] * RAD_S_PER_RPM) - 1 == pytest.approx(
         -0.090, abs=0.01
     )
     # the rated point lies on the limit curve: Eq. 16 holds at ω_n with the Table 6 k_f1
@@ -253,8 +253,8 @@ def test_sh100_sec23_iron_loss_coefficients(sh100_currents):
     s = SH100_SEC23
     P = p_star(s["R"], sh100_currents["M_0"], D_R)
     I = [sh100_currents["M_n"], sh100_currents["M_2"]]
-    k1, k2 = fit_iron_loss(P, s["R"], D_R, I, [s["n_n"] * RPM, s["n_2"] * RPM])
-    k1_Wrpm, k2_Wrpm2 = float(k1) * RPM, float(k2) * RPM**2
+    k1, k2 = fit_iron_loss(P, s["R"], D_R, I, [s["n_n"] * RAD_S_PER_RPM, s["n_2"] * RAD_S_PER_RPM])
+    k1_Wrpm, k2_Wrpm2 = float(k1) * RAD_S_PER_RPM, float(k2) * RAD_S_PER_RPM**2
     assert k1_Wrpm == pytest.approx(3.588e-3, rel=2e-3)
     assert k2_Wrpm2 == pytest.approx(3.137e-6, rel=2e-3)
     assert k1_Wrpm / s["k_f1_Wrpm"] - 1 == pytest.approx(-0.166, abs=0.005)
@@ -273,12 +273,12 @@ def test_derive_applies_eq18_where_a_second_point_is_given(raw, sh100_currents):
     r, p = cat.data.iloc[0], cat.prov.iloc[0]
     assert p["P_star_W"] == "derived:Eq.17" and p["k_f1"] == p["k_f2"] == "derived:Eq.18"
     assert r["P_star_W"] == pytest.approx(103.43, abs=0.05)
-    assert r["k_f1"] * RPM == pytest.approx(3.588e-3, rel=2e-3)
-    assert r["k_f2"] * RPM**2 == pytest.approx(3.137e-6, rel=2e-3)
+    assert r["k_f1"] * RAD_S_PER_RPM == pytest.approx(3.588e-3, rel=2e-3)
+    assert r["k_f2"] * RAD_S_PER_RPM**2 == pytest.approx(3.137e-6, rel=2e-3)
     # the limit curve then passes through all three points (Eq. 19-20)
     args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], r["k_t1"], r["k_t2"])
     for M, n in ((10.0, 0.0), (7.9, 3000.0), (9.0, 2000.0)):
-        assert float(limit_torque(n * RPM, *args)) == pytest.approx(M, rel=1e-9)
+        assert float(limit_torque(n * RAD_S_PER_RPM, *args)) == pytest.approx(M, rel=1e-9)
 
 
 def test_table6_torque_current_law_round_trip(done):
@@ -328,11 +328,12 @@ def test_siemens_footnote5_iron_loss(done):
     assert c.prov.iloc[0]["k_f1"] == "derived:footnote 5"
     assert r["P_star_W"] == pytest.approx(3 * 0.61 * I_0**2, rel=1e-9)
     assert r["P_star_W"] == pytest.approx(61.75, abs=0.01)
-    assert r["k_f1"] == pytest.approx(3 * 0.61 * (I_0**2 - I_n**2) / (6000 * RPM), rel=1e-9)
+    k_f1 = 3 * 0.61 * (I_0**2 - I_n**2) / (6000 * RAD_S_PER_RPM)
+    assert r["k_f1"] == pytest.approx(k_f1, rel=1e-9)
     assert r["k_f1"] == pytest.approx(0.0830, abs=1e-4) and r["k_f2"] == 0.0
     args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], k1, k2)
     assert float(limit_torque(0.0, *args)) == pytest.approx(5.0, rel=1e-9)
-    assert float(limit_torque(6000 * RPM, *args)) == pytest.approx(2.0, rel=1e-9)
+    assert float(limit_torque(6000 * RAD_S_PER_RPM, *args)) == pytest.approx(2.0, rel=1e-9)
 
 
 # --- the other rules -----------------------------------------------------------------------
@@ -395,7 +396,7 @@ def test_convex_fit_line_reaches_the_stall_point_and_limit_curve(tmp_path):
     I_0, I_n = 1.2 / 1.1546875, 1.0 / 1.1546875
     assert r["I_0_A"] == pytest.approx(I_0, rel=1e-12) and r["I_n_A"] == 1.0  # the sheet's
     assert r["P_star_W"] == pytest.approx(1.62004, abs=1e-5)
-    w_n = 3000 * RPM
+    w_n = 3000 * RAD_S_PER_RPM
     assert r["k_f1"] == pytest.approx(1.5 * (I_0**2 - I_n**2) / w_n, rel=1e-9)
     args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], r["k_t1"], r["k_t2"])
     assert float(limit_torque(0.0, *args)) == pytest.approx(1.2, rel=1e-9)

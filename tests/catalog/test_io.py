@@ -15,7 +15,7 @@ from mdsel.catalog.completion import complete_motors
 from mdsel.catalog.io import PROVENANCE, load_catalog
 from mdsel.exceptions import CatalogError
 from mdsel.model.motor import iron_loss
-from mdsel.units import RPM
+from mdsel.units import RAD_S_PER_RPM
 
 ROOT = Path(__file__).resolve().parents[2]
 CATALOGS = ROOT / "catalogs"
@@ -71,7 +71,8 @@ def test_converted_iron_loss_equals_the_catalog_formula(tmp_path):
     d = load_catalog(write_family(tmp_path, SH100)).data.loc["SH100"]
     n = np.array([0.0, 1000.0, 3000.0, -6000.0])
     catalog_formula = 0.0043 * np.abs(n) + 3.44e-6 * n**2  # W
-    assert iron_loss(n * RPM, d["k_f1"], d["k_f2"]) == pytest.approx(catalog_formula, rel=1e-12)
+    P_iron = iron_loss(n * RAD_S_PER_RPM, d["k_f1"], d["k_f2"])
+    assert P_iron == pytest.approx(catalog_formula, rel=1e-12)
 
 
 def test_only_si_columns_in_memory():
@@ -88,7 +89,7 @@ def test_conversion_happens_once_not_again_in_completion():
     raw = load_catalog(CATALOGS / "elau_sh_selfcooled.csv")
     done = complete_motors(raw)
     assert raw.data.at["SH-10030100", "J_m_kgm2"] == pytest.approx(4.22e-4, rel=1e-12)
-    assert raw.data.at["SH-10030100", "k_f1"] == pytest.approx(12.3e-3 / RPM, rel=1e-12)
+    assert raw.data.at["SH-10030100", "k_f1"] == pytest.approx(12.3e-3 / RAD_S_PER_RPM, rel=1e-12)
     for col in raw.data.columns:  # every given value is kept as loaded
         given = raw.data[col].notna()
         assert np.array_equal(raw.data.loc[given, col], done.data.loc[given, col]), col

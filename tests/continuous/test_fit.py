@@ -17,7 +17,7 @@ from mdsel.continuous.fit import (
 )
 from mdsel.exceptions import CatalogError, InputError
 
-RPM = math.pi / 30
+RAD_S_PER_RPM = math.pi / 30
 
 # Table 6 of the paper (ELAU SH self-cooled), in canonical SI columns.
 ELAU = pd.DataFrame(
@@ -26,7 +26,7 @@ ELAU = pd.DataFrame(
         "M_n_Nm": [0.48, 0.72, 1.05, 1.3, 1.9, 2.3, 2.7, 4.6, 5.7, 7.9, 9.2, 12.3, 12.9,
                    16.1, 17.5, 38.1, 50.7],
         "omega_n_rad_s": np.array([8000, 8000, 8000, 6000, 6000, 6000, 5000, 4000, 4000, 3000,
-                                   3000, 3000, 3000, 3000, 3000, 2000, 2000]) * RPM,
+                                   3000, 3000, 3000, 3000, 3000, 2000, 2000]) * RAD_S_PER_RPM,
         "J_m_kgm2": np.array([0.059, 0.096, 0.134, 0.25, 0.41, 0.58, 1.4, 2.31, 3.22, 4.22,
                               7.41, 12.68, 17.94, 23.7, 71.4, 129, 190]) * 1e-4,
         "k_t1": [0.787, 0.705, 0.797, 0.870, 0.777, 0.786, 1.007, 1.257, 1.245, 1.627, 1.442,
@@ -34,7 +34,7 @@ ELAU = pd.DataFrame(
         "k_t2": np.array([-93.0, -38.5, -39.8, -45.0, -11.3, -7.2, -17.3, -10.9, -8.7, -1.1,
                           -6.9, -2.5, -1.7, -2.1, -6.3, -1.6, -2.91]) * 1e-3,
         "k_f1": np.array([0.3, 0.3, 0.8, 1.3, 1.2, 2.4, 5.2, 4.8, 8.0, 12.3, 14.6, 33.5, 50.5,
-                          51.2, 57.8, 110.8, 130.2]) * 1e-3 / RPM,
+                          51.2, 57.8, 110.8, 130.2]) * 1e-3 / RAD_S_PER_RPM,
         "d_r": 1.5,
     },
     index=pd.Index(
@@ -234,7 +234,7 @@ def _physics_data():
     M_n = np.array([2.0, 3.5, 6, 9, 14, 20, 28, 40])
     k_t1 = np.array([0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0])
     k_t2 = np.array([-0.09, -0.04, -0.02, -0.008, -0.004, -0.002, -0.001, -0.0005])
-    w_max = np.array([8000, 7000, 6000, 5000, 4500, 4000, 3500, 3000]) * RPM
+    w_max = np.array([8000, 7000, 6000, 5000, 4500, 4000, 3500, 3000]) * RAD_S_PER_RPM
     P = np.array([30, 50, 80, 120, 180, 260, 380, 500.0])
     return pd.DataFrame(
         {
@@ -290,7 +290,7 @@ def test_strict_interpolation_can_break_eq19_between_points():
     M_n = np.array([2.0, 3.5, 6, 9, 14, 20, 28, 40])
     a = M_n / 40
     P = 500 * a**0.8 * np.exp(-0.1 * np.log(a) ** 2)
-    w = 3000 * RPM * a**-0.3 * np.exp(0.2 * np.log(a) ** 2)
+    w = 3000 * RAD_S_PER_RPM * a**-0.3 * np.exp(0.2 * np.log(a) ** 2)
     df = pd.DataFrame(
         {"M_n_Nm": M_n, "omega_max_rad_s": w, "P_star_W": P, "k_f1": 0.97 * P / w},
         index=[f"M{i}" for i in range(8)],

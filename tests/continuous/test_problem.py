@@ -12,7 +12,7 @@ import pytest
 from mdsel.case import ideal_inverters, load_case
 from mdsel.continuous.fit import fit_family
 from mdsel.continuous.problem import build_problem
-from mdsel.select.candidates import build_candidates
+from mdsel.pairs.candidates import build_candidates
 
 CASE = Path(__file__).resolve().parents[2] / "cases" / "yaskawa_ballscrew_feed.yaml"
 

@@ -8,7 +8,7 @@ import pytest
 from mdsel.exceptions import ProfileError
 from mdsel.load import motion as mo
 from mdsel.load import winch as wi
-from mdsel.units import RPM
+from mdsel.units import RAD_S_PER_RPM
 
 P = wi.WinchParams()
 
@@ -36,8 +36,8 @@ def test_cycle_time_and_rms_speed(profiles):
     p = profiles["opposing"]
     assert p.t_c == pytest.approx(141.32, abs=0.01)
     assert p.omega_l_rms == pytest.approx(24.43, abs=0.02)
-    assert 2000 * RPM / p.omega_l_rms == pytest.approx(8.57, abs=0.02)  # paper: 8.58
-    assert 3000 * RPM / p.omega_l_rms == pytest.approx(12.86, abs=0.02)  # paper: 12.87
+    assert 2000 * RAD_S_PER_RPM / p.omega_l_rms == pytest.approx(8.57, abs=0.02)  # paper: 8.58
+    assert 3000 * RAD_S_PER_RPM / p.omega_l_rms == pytest.approx(12.86, abs=0.02)  # paper: 12.87
     assert p.t[0] == 0 and np.all(np.diff(p.t) <= 0.01 + 1e-12)
 
 

@@ -29,8 +29,8 @@ from mdsel.model.motor import (
     torque_from_current,
     torque_vertex,
 )
+from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs, score, violations
 from mdsel.report.jsonout import dumps
-from mdsel.select.evaluate import EvalSettings, evaluate_pairs, score, violations
 
 ROOT = Path(__file__).resolve().parents[2]  # the shipped catalogs are in ROOT/catalogs
 
@@ -199,11 +199,11 @@ def test_cli_json_of_a_standing_load_has_no_nan(tmp_path, capsys, C):
     assert err == ""
     data = strict_json(out)
     assert data["beta_speed_limit"] is None  # ω_l ≡ 0: no speed limit on β
-    assert data["energy_J"]["iron"] == 0.0 and data["energy_J"]["load"] == 0.0
-    assert data["energy_J"]["total"] > 0 and data["feasible"]
+    assert data["energy"]["iron_J"] == 0.0 and data["energy"]["load_J"] == 0.0
+    assert data["energy"]["total_J"] > 0 and data["feasible"]
     if C == 0.0:
-        assert data["energy_J"]["total"] == pytest.approx(data["energy_J"]["inverter"])
-        assert data["energy_J"]["copper"] == 0.0
+        assert data["energy"]["total_J"] == pytest.approx(data["energy"]["inverter_J"])
+        assert data["energy"]["copper_J"] == 0.0
 
 
 # --- every pair infeasible -----------------------------------------------------------------
@@ -247,7 +247,7 @@ def test_every_pair_infeasible_names_its_failing_constraints(tmp_path, capsys):
     assert data["feasible"] is False
     got = {v["constraint"] for v in data["violations"]}
     assert {"thermal", "peak_torque", "torque_current"} <= got
-    assert data["energy_J"]["total"] is None  # no current gives the torque: undefined
+    assert data["energy"]["total_J"] is None  # no current gives the torque: undefined
     assert main(argv) == 0
     text, err = capsys.readouterr()
     assert "feasible: NO" in text and "violated torque_current" in text and "nan" not in text

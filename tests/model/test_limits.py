@@ -12,7 +12,7 @@ import pytest
 from mdsel.load.profile import Profile
 from mdsel.model.limits import violations
 from mdsel.model.pair import EvalSettings, score_pairs
-from mdsel.select.fast import evaluate_fast
+from mdsel.pairs.fast import evaluate_fast
 
 # k_t1 = 1 N·m/A, k_t2 = -0.1 N·m/A² (vertex at 5 A, 2.5 N·m); no iron loss, so at any
 # speed I_lim = √(P*/(d_r R)) = √(6/1.5) = 2 A (Eq. 19), M_lim = 2 − 0.1·4 = 1.6 N·m (Eq. 20)
@@ -106,8 +106,8 @@ def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
     from pathlib import Path
 
     from mdsel.case import load_case
-    from mdsel.select.evaluate import evaluate_pairs
-    from mdsel.select.stage2 import evaluate_all
+    from mdsel.pairs.evaluate import evaluate_pairs
+    from mdsel.pairs.stage2 import evaluate_all
 
     case = Path(__file__).resolve().parents[2] / "cases" / "ima.yaml"
     prob = load_case(case).machine_problem()

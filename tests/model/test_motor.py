@@ -16,13 +16,13 @@ from mdsel.model.motor import (
     torque_from_current,
     torque_vertex,
 )
-from mdsel.units import RPM
+from mdsel.units import RAD_S_PER_RPM
 
 # ELAU SH100/30: Table 6 law, Sec. 2.3 points and resistance
 K_T1, K_T2 = 1.627, -1.1e-3
 R, D_R = 1.81, 1.5
 M_0, M_N, M_2 = 10.0, 7.9, 9.0
-W_N, W_2 = 3000 * RPM, 2000 * RPM
+W_N, W_2 = 3000 * RAD_S_PER_RPM, 2000 * RAD_S_PER_RPM
 
 
 def eq8_as_printed(M, k_t1, k_t2):
@@ -122,8 +122,9 @@ def test_eq18_solves_eq16_at_both_points(sh100):
     s = sh100
     for I, w in ((s["I_n"], W_N), (s["I_2"], W_2)):
         assert D_R * R * I**2 + iron_loss(w, s["k_f1"], s["k_f2"]) == pytest.approx(s["P"])
-    assert s["k_f1"] * RPM == pytest.approx(3.588e-3, rel=2e-3)  # paper: 4.3e-3 W/rpm
-    assert s["k_f2"] * RPM**2 == pytest.approx(3.137e-6, rel=2e-3)  # paper: 3.44e-6 W/rpm²
+    assert s["k_f1"] * RAD_S_PER_RPM == pytest.approx(3.588e-3, rel=2e-3)  # paper: 4.3e-3 W/rpm
+    # paper: 3.44e-6 W/rpm²
+    assert s["k_f2"] * RAD_S_PER_RPM**2 == pytest.approx(3.137e-6, rel=2e-3)
 
 
 def test_eq18_footnote5_linear(sh100):
@@ -151,7 +152,7 @@ def test_limit_torque_zero_where_radicand_negative(sh100):
     beyond, Eq. 19's radicand is negative and no continuous torque remains (M_lim = 0)."""
     s = sh100
     args = (s["P"], R, D_R, s["k_f1"], s["k_f2"])
-    w = np.array([5000.0, 6000.0, 8000.0]) * RPM  # n_max = 6000 rpm
+    w = np.array([5000.0, 6000.0, 8000.0]) * RAD_S_PER_RPM  # n_max = 6000 rpm
     rad = limit_radicand(w, *args)
     assert rad[0] > 0 and (rad[1:] < 0).all()
     assert (limit_current(w[1:], *args) == 0).all()

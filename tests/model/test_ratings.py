@@ -9,7 +9,7 @@ import pytest
 from mdsel.catalog.io import load_catalog
 from mdsel.exceptions import CatalogError
 from mdsel.model.ratings import cubic_mean_torque, idle_torque, mean_speed, mounted_ratings
-from mdsel.units import RPM
+from mdsel.units import RAD_S_PER_RPM
 
 CATALOGS = Path(__file__).resolve().parents[2] / "catalogs"
 
@@ -46,18 +46,18 @@ def test_flipped_ratings_swap_sides_by_hand():
     r = {
         "M_out_max_Nm": np.array([61.0, 61.0]),
         "M_out_cont_Nm": np.array([38.0, 38.0]),
-        "omega_in_max_rad_s": np.array([13000.0, 13000.0]) * RPM,
-        "omega_in_n_rad_s": np.array([4500.0, 4500.0]) * RPM,
+        "omega_in_max_rad_s": np.array([13000.0, 13000.0]) * RAD_S_PER_RPM,
+        "omega_in_n_rad_s": np.array([4500.0, 4500.0]) * RAD_S_PER_RPM,
         "M_idle_Nm": np.array([0.15, 0.15]),
-        "omega_idle_rad_s": np.array([3000.0, 3000.0]) * RPM,
+        "omega_idle_rad_s": np.array([3000.0, 3000.0]) * RAD_S_PER_RPM,
     }
     out = mounted_ratings(r, [0.25, 4.0], [0.96, 0.96], [1, 0])
     assert out["M_out_max_Nm"] == pytest.approx([0.25 * 0.96 * 61, 61])  # 14.64 N m at the load
     assert out["M_out_cont_Nm"] == pytest.approx([9.12, 38])
-    assert out["omega_in_max_rad_s"] / RPM == pytest.approx([3250, 13000])  # at the motor
-    assert out["omega_in_n_rad_s"] / RPM == pytest.approx([1125, 4500])
+    assert out["omega_in_max_rad_s"] / RAD_S_PER_RPM == pytest.approx([3250, 13000])  # at the motor
+    assert out["omega_in_n_rad_s"] / RAD_S_PER_RPM == pytest.approx([1125, 4500])
     assert out["M_idle_Nm"] == pytest.approx([0.6, 0.15])
-    assert out["omega_idle_rad_s"] / RPM == pytest.approx([750, 3000])
+    assert out["omega_idle_rad_s"] / RAD_S_PER_RPM == pytest.approx([750, 3000])
 
 
 def test_flipped_torque_limit_is_the_sheet_rating_at_the_motor_side():
@@ -81,10 +81,11 @@ def test_8gp40_carries_ple60_ratings_mounted():
     # unflipped ratio 8: the PLE060 sheet, unchanged
     assert d.loc["8GP40-060hh008", "M_out_max_Nm"] == 29.0
     assert d.loc["8GP40-060hh008", "M_out_cont_Nm"] == 18.0
-    assert d.loc["8GP40-060hh008", "omega_in_max_rad_s"] == pytest.approx(13000 * RPM)
+    assert d.loc["8GP40-060hh008", "omega_in_max_rad_s"] == pytest.approx(13000 * RAD_S_PER_RPM)
     # flipped ratio 4 (beta 1/4): T2B 61 N m on the motor side -> 0.25·0.96·61 at the load
     assert d.loc["8GP40-060hh004 (flipped)", "M_out_max_Nm"] == pytest.approx(14.64)
-    assert d.loc["8GP40-060hh004 (flipped)", "omega_in_max_rad_s"] == pytest.approx(3250 * RPM)
+    n1max = d.loc["8GP40-060hh004 (flipped)", "omega_in_max_rad_s"]
+    assert n1max == pytest.approx(3250 * RAD_S_PER_RPM)
     for col in ("M_out_max_Nm", "M_out_cont_Nm", "omega_in_n_rad_s", "mass_kg"):
         assert p.loc["8GP40-060hh008", col].startswith("estimated:PLE60-equivalent")
     assert "mounted flipped" in p.loc["8GP40-060hh004 (flipped)", "M_out_max_Nm"]

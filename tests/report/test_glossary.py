@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from mdsel.cli import main
-from mdsel.report import axis, machine
+from mdsel.report import machine, text
 from mdsel.report.glossary import GLOSSARY, header, markdown, parse_header, term
 from mdsel.report.text import glossary_table
 
@@ -40,7 +40,12 @@ def test_unknown_keys_and_units_are_refused():
 
 @pytest.mark.parametrize(
     "columns",
-    [axis.PAIR_COLUMNS, machine.AXIS_COLUMNS, machine.SHORTLIST_COLUMNS, machine.TRADEOFF_COLUMNS],
+    [
+        text.PAIR_TABLE_COLUMNS,
+        machine.AXIS_COLUMNS,
+        machine.SHORTLIST_COLUMNS,
+        machine.TRADEOFF_COLUMNS,
+    ],
 )
 def test_report_columns_are_glossary_keys(columns):
     for key in columns:

@@ -28,8 +28,8 @@ def test_cycle_reproduces_the_checked_figures(winch):
     assert np.abs(cyc["M"]).max() == pytest.approx(s.M_peak_Nm, rel=1e-9)
     assert abs(c.peak_point[1]) == pytest.approx(s.M_peak_Nm, rel=1e-9)
     P = cyc["P_el"]
-    assert np.trapezoid(P, t) == pytest.approx(s.energy_J.total, rel=1e-9)  # net mode
-    assert np.trapezoid(np.maximum(-P, 0), t) == pytest.approx(s.energy_J.braking, rel=1e-9)
+    assert np.trapezoid(P, t) == pytest.approx(s.energy.total_J, rel=1e-9)  # net mode
+    assert np.trapezoid(np.maximum(-P, 0), t) == pytest.approx(s.energy.braking_J, rel=1e-9)
     # position: the winch goes down 244 m and comes back: θ_l closes over the cycle
     assert abs(cyc["theta_l"][-1]) < 1e-6 * np.abs(cyc["theta_l"]).max()
 

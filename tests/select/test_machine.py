@@ -89,8 +89,8 @@ def test_an_axis_no_unit_can_drive_is_reported_not_a_crash(ima):
 def test_pool_for_two_machines_from_their_cases(ima):
     """Procurement: the ELAU and the B&R machine share the 8GP40 reducers; a pool of at
     most 3 parts covers both, and its weighted energy is what the assignment costs."""
+    from mdsel.assign.pool import design_pool
     from mdsel.select.machine import machine_demand
-    from mdsel.select.pool import design_pool
 
     br = load_case(CASES / "ima_br.yaml").machine_problem()
     demands = [machine_demand(ima, 1000.0), machine_demand(br, 200.0)]

@@ -8,7 +8,7 @@ import pytest
 
 from mdsel.case import load_case
 from mdsel.exceptions import CaseError, InputError
-from mdsel.select.candidates import build_candidates
+from mdsel.pairs.candidates import build_candidates
 from mdsel.select.pair import evaluate_pair
 from mdsel.select.problem import Axis, AxisProblem, MachineProblem
 

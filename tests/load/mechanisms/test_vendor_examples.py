@@ -27,7 +27,7 @@ import pytest
 from mdsel.load.builders import profile_from_spec
 from mdsel.model.axis import motor_torque
 
-RPM = math.pi / 30
+RAD_S_PER_RPM = math.pi / 30
 
 
 def build(spec):
@@ -74,7 +74,7 @@ YASKAWA_SPEED = {  # Sec. 2.1.1: 250 kg on a 10 mm lead screw, gear 1/2
 def test_yaskawa_speed_control_example():
     p = build(YASKAWA_SPEED)
     beta, J_G = 2.0, 0.40e-4  # gear ratio R = 2; gear + coupling inertia at the motor
-    assert cruise_value(p, beta * p.omega_l) / RPM == pytest.approx(3000, rel=1e-9)  # n_M
+    assert cruise_value(p, beta * p.omega_l) / RAD_S_PER_RPM == pytest.approx(3000, rel=1e-9)  # n_M
     T_L = cruise_value(p, p.L) / beta  # at the motor shaft, gear lossless (η in the screw)
     J_L = p.J_l / beta**2 + J_G
     assert round(T_L, 2) == 0.43  # printed: T_L = 0.43 N·m
@@ -118,7 +118,7 @@ YASKAWA_POSITION = {  # Sec. 2.1.2: 80 kg on a 5 mm lead screw, direct coupling
 
 def test_yaskawa_position_control_example():
     p = build(YASKAWA_POSITION)
-    assert cruise_value(p, p.omega_l) / RPM == pytest.approx(3000, rel=1e-9)
+    assert cruise_value(p, p.omega_l) / RAD_S_PER_RPM == pytest.approx(3000, rel=1e-9)
     T_L = cruise_value(p, p.L)
     assert round(T_L, 3) == 0.139  # printed: T_L = 0.139 N·m
     tau = 0.005 / (2 * math.pi)
@@ -126,11 +126,11 @@ def test_yaskawa_position_control_example():
     assert round(p.J_l * 1e4, 2) == 1.25  # printed: J_L = J_L1 + J_B + J_C = 1.25e-4
     J_M, M_n, M_max = 0.0659e-4, 0.318, 1.11  # the SGM7J-01A Yaskawa selects
     M = motor_torque(1.0, J_M, 0.0, 0.0, p.omega_l, p.omega_l_dot, p.L)
-    P_o = T_L * 3000 * RPM
+    P_o = T_L * 3000 * RAD_S_PER_RPM
     # printed: load moving power P_O = 43.7 W, from T_L rounded to 0.139 (ours 0.1386)
     assert P_o == pytest.approx(43.7, abs=0.2)
-    alpha = 3000 * RPM / 0.1
-    P_a = p.J_l * alpha * 3000 * RPM  # printed 123.4 W, from J_L rounded to 1.25e-4
+    alpha = 3000 * RAD_S_PER_RPM / 0.1
+    P_a = p.J_l * alpha * 3000 * RAD_S_PER_RPM  # printed 123.4 W, from J_L rounded to 1.25e-4
     assert P_a == pytest.approx(123.4 * p.J_l / 1.25e-4, rel=5e-4)
     assert M.max() < M_max and float(p.rms(M)) < M_n  # SGM7J-01A is applicable
     M_a5a = motor_torque(1.0, 0.0395e-4, 0.0, 0.0, p.omega_l, p.omega_l_dot, p.L)
@@ -161,7 +161,7 @@ def test_yaskawa_position_case_selects_the_vendors_motor():
     """cases/yaskawa_ballscrew_feed.yaml on the shipped SGM7J catalog: the smallest
     feasible motor is Yaskawa's selection, SGM7J-01A, at Yaskawa's inertia ratio."""
     from mdsel.case import load_case
-    from mdsel.select.stage2 import evaluate_all
+    from mdsel.pairs.stage2 import evaluate_all
 
     root = Path(__file__).resolve().parents[3]
     case = load_case(root / "cases" / "yaskawa_ballscrew_feed.yaml")

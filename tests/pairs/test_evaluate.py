@@ -1,4 +1,4 @@
-"""Exact pair evaluation (mdsel/select/evaluate.py, pair.py) on the sonar winch of Sec. 4.1.
+"""Exact pair evaluation (mdsel/pairs/evaluate.py, pair.py) on the sonar winch of Sec. 4.1.
 
 The paper's figures rest on its unavailable dataset [32]; our Phase U3 motors are completed
 by the rule ``phase_u3`` (R and k_f1 estimated), so we land near, not on, the published
@@ -16,8 +16,8 @@ import pytest
 
 from mdsel.case import load_case
 from mdsel.load.winch import winch_profile
+from mdsel.pairs.evaluate import CONSTRAINTS, EvalSettings, evaluate_pairs
 from mdsel.report.jsonout import dumps
-from mdsel.select.evaluate import CONSTRAINTS, EvalSettings, evaluate_pairs
 from mdsel.select.pair import evaluate_pair
 
 CASES = Path(__file__).resolve().parents[2] / "cases"
@@ -103,7 +103,7 @@ def test_case_files_count_in_the_mode_they_declare(cases):
     for stem, motor, reducer, _, ours_none, ours_net in WINCH_SEC41_PAIRS.values():
         res = evaluate_pair(cases[stem], motor, reducer)
         expected = {"none": ours_none, "net": ours_net}[res.regeneration]
-        assert res.energy_J.total / 1e3 == pytest.approx(expected, rel=0.02)
+        assert res.energy.total_J / 1e3 == pytest.approx(expected, rel=0.02)
 
 
 def test_pair_differences_under_both_modes(cases):
@@ -165,11 +165,11 @@ RESULT_KEYS = {
     "L_peak_Nm", "E_m_J", "samples", "source", "beta_speed_limit", "motor", "motor_family",
     "inverter", "reducer", "M_n_Nm", "beta", "M_rms_Nm", "omega_m_rms_rad_s", "M_lim_Nm",
     "M_peak_Nm", "M_max_capped_Nm", "I_peak_A", "omega_m_peak_rad_s", "omega_m_max_rad_s",
-    "P_loss_mean_W", "P_star_W", "mass_kg", "regeneration", "thermal", "energy_J",
+    "P_loss_mean_W", "P_star_W", "mass_kg", "regeneration", "thermal", "energy",
     "feasible", "violations", "estimated",
 }  # fmt: skip
-ENERGY_KEYS = {"total", "load", "reducer", "inertia_damping", "copper", "iron", "inverter",
-               "braking"}  # fmt: skip
+ENERGY_KEYS = {"total_J", "load_J", "reducer_J", "inertia_damping_J", "copper_J", "iron_J",
+               "inverter_J", "braking_J"}  # fmt: skip
 
 
 def no_nan(text):
@@ -183,7 +183,7 @@ def test_json_keys_present_and_no_nan(cases):
     res = evaluate_pair(cases["winch_phase_2000"], "U307F30", "R6")
     out = no_nan(dumps(res))
     assert RESULT_KEYS <= set(out)
-    assert ENERGY_KEYS == set(out["energy_J"])
+    assert ENERGY_KEYS == set(out["energy"])
     for key, value in out.items():
         if isinstance(value, float):
             assert math.isfinite(value), key
@@ -195,9 +195,9 @@ def test_winch_load_energy_is_the_design_estimate(cases):
     ../shared/DESIGN.md, from Table 1 and the rebuilt motion law); the inertia term is zero
     over a rest-to-rest cycle with d_m = 0 (the kinetic energy returns): every energy term
     against hand values is tests/model/test_pair.py::test_energy_terms_of_a_steady_hoist_by_hand."""
-    e = evaluate_pair(cases["winch_phase_2000"], "U307F30", "R6").energy_J
-    assert e.load / 1e3 == pytest.approx(529, abs=0.5)
-    assert abs(e.inertia_damping) < 1.0
+    e = evaluate_pair(cases["winch_phase_2000"], "U307F30", "R6").energy
+    assert e.load_J / 1e3 == pytest.approx(529, abs=0.5)
+    assert abs(e.inertia_damping_J) < 1.0
 
 
 def test_violations_of_an_infeasible_pair(cases):

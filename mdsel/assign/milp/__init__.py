@@ -67,7 +67,7 @@ and gap. The fixing itself is exact (it only removes what provably cannot beat U
 
 Layout
 ------
-``parts``         input checks, columns, the part indexing shared with :mod:`mdsel.select.pool`
+``parts``         input checks, columns, the part indexing shared with :mod:`mdsel.assign.pool`
 ``presolve``      exact dominance reductions
 ``local_search``  the upper bound (a swap search over part sets)
 ``bounds``        the Lagrangian lower bound and exact fixing
@@ -77,18 +77,18 @@ Layout
 ``sweep``         :func:`tradeoff`
 """
 
-from mdsel.select.milp.assign import fewest_units
-from mdsel.select.milp.exact import DEFAULT_MIP_REL_GAP
-from mdsel.select.milp.parts import COUNTS, Count
-from mdsel.select.milp.results import AssignmentResult, TradeoffPoint
-from mdsel.select.milp.sweep import tradeoff
+from mdsel.assign.milp.assign import fewest_units
+from mdsel.assign.milp.exact import DEFAULT_MIP_REL_GAP
+from mdsel.assign.milp.parts import COUNTS, Count
+from mdsel.assign.milp.results import AssignmentResult, SweepPoint
+from mdsel.assign.milp.sweep import tradeoff
 
 __all__ = [
     "COUNTS",
     "DEFAULT_MIP_REL_GAP",
     "AssignmentResult",
     "Count",
-    "TradeoffPoint",
+    "SweepPoint",
     "fewest_units",
     "tradeoff",
 ]

@@ -7,8 +7,8 @@ import itertools
 import numpy as np
 import pytest
 
+from mdsel.assign.milp import tradeoff
 from mdsel.exceptions import InputError
-from mdsel.select.milp import tradeoff
 
 
 def machine(seed=5, n_axes=24, n_units=60):

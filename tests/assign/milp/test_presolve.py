@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from mdsel.select.milp.presolve import dominated_columns
+from mdsel.assign.milp.presolve import dominated_columns
 
 
 def quadratic_dominated_columns(e_col, cost, block=512, probe=16):

@@ -48,7 +48,7 @@ def evaluate_pairs(
     profile : Profile
         Load at the reducer output over one cycle.
     motors, reducers : DataFrame
-        Candidate tables in SI (:class:`mdsel.select.candidates.Candidates`).
+        Candidate tables in SI (:class:`mdsel.pairs.candidates.Candidates`).
     im, ir : array_like of int
         Row positions of the pairs' motors and reducers (same length n).
     settings : EvalSettings

@@ -58,7 +58,7 @@ class AssignmentResult:
 
 
 @dataclass
-class TradeoffPoint:
+class SweepPoint:
     """Least machine energy with at most ``max_units`` distinct parts.
 
     ``units`` and ``assignment`` realise it (``count`` distinct, ``count <= max_units``);

@@ -6,7 +6,7 @@ import time
 
 import numpy as np
 
-from mdsel.select.milp.parts import Structure
+from mdsel.assign.milp.parts import Structure
 
 
 def dominated_columns(e_col: np.ndarray, cost: np.ndarray) -> np.ndarray:
@@ -36,7 +36,7 @@ def dominated_columns(e_col: np.ndarray, cost: np.ndarray) -> np.ndarray:
     the energies a few axes at a time. The work beyond the sort is the number of such
     candidates, small on catalog-like data (benchmarks/bench_milp.py); it is quadratic only
     in the worst case, as general dominance in A dimensions is. The result is the same set
-    as checking every earlier column (tests/select/milp/test_presolve.py).
+    as checking every earlier column (tests/assign/milp/test_presolve.py).
     """
     n_axes, n_col = e_col.shape
     finite = np.isfinite(e_col)

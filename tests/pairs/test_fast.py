@@ -1,7 +1,7 @@
-"""Stage 2 at catalog scale (mdsel/select/fast.py) against the plain model (evaluate_pairs).
+"""Stage 2 at catalog scale (mdsel/pairs/fast.py) against the plain model (evaluate_pairs).
 
 The fast path must give the same columns, the same ``feasible`` and the same values (to
-rounding) as :func:`mdsel.select.evaluate.evaluate_pairs`; only energy columns that need
+rounding) as :func:`mdsel.pairs.evaluate.evaluate_pairs`; only energy columns that need
 the samples may be NaN ("not computed"), and only on infeasible pairs. Checked on a few
 hundred random pairs of the MGDB robot case (skipped without MGDB) and on a synthetic
 catalog that walks every branch: d_m = 0 and ≠ 0, k_t2 < 0, inverter and iron losses,
@@ -16,17 +16,17 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import mdsel.select.fast as fast
+import mdsel.pairs.fast as fast
 from mdsel.case import load_case
 from mdsel.exceptions import CaseError, CatalogError
 from mdsel.load.profile import Profile
 from mdsel.model.limits import LIMITS
+from mdsel.pairs.candidates import Candidates
+from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
+from mdsel.pairs.fast import evaluate_fast, fill_exact
+from mdsel.pairs.stage2 import evaluate_all, nearest, pareto, shortlist
 from mdsel.report.progress import make_progress
 from mdsel.report.text import table
-from mdsel.select.candidates import Candidates
-from mdsel.select.evaluate import EvalSettings, evaluate_pairs
-from mdsel.select.fast import evaluate_fast, fill_exact
-from mdsel.select.stage2 import evaluate_all, nearest, pareto, shortlist
 
 CASES = Path(__file__).resolve().parents[2] / "cases"
 ENERGY = ("energy_J", "E_load", "E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter",
@@ -371,7 +371,7 @@ def test_every_shipped_catalog_combination_equals_the_model(motor_path):
 
     from mdsel.catalog.completion import complete_motors
     from mdsel.catalog.io import load_catalog
-    from mdsel.select.candidates import build_candidates
+    from mdsel.pairs.candidates import build_candidates
 
     raw = load_catalog(motor_path)
     try:

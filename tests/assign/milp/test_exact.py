@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parents[3]
 
 SOLVE = """
 import numpy as np
-from mdsel.select.milp import fewest_units, tradeoff
+from mdsel.assign.milp import fewest_units, tradeoff
 feasible = np.array([[1, 1, 0], [0, 1, 1], [1, 0, 1]], bool)
 energy = np.array([[1.0, 2.0, 0.0], [0.0, 2.0, 1.0], [1.0, 0.0, 3.0]])
 r = fewest_units(feasible, energy, ["M1", "M2", "M3"], [None, None, "G1"], verbose={v})

@@ -8,11 +8,11 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 
 import numpy as np
 
+from mdsel.assign.milp.assign import Machine, deadline_of, free_solution
+from mdsel.assign.milp.exact import DEFAULT_MIP_REL_GAP
+from mdsel.assign.milp.parts import Count, check_cap
+from mdsel.assign.milp.results import AssignmentResult, SweepPoint
 from mdsel.exceptions import InputError
-from mdsel.select.milp.assign import Machine, deadline_of, free_solution
-from mdsel.select.milp.exact import DEFAULT_MIP_REL_GAP
-from mdsel.select.milp.parts import Count, check_cap
-from mdsel.select.milp.results import AssignmentResult, TradeoffPoint
 
 
 def tradeoff(
@@ -32,7 +32,7 @@ def tradeoff(
     presolve: bool = True,
     verbose: bool = False,
     progress: Callable[[int, int], object] | None = None,
-) -> list[TradeoffPoint]:
+) -> list[SweepPoint]:
     """The curve "at most K distinct parts → least machine energy".
 
     ``counts`` are the caps K to evaluate (default: K_min … max(A, K_free), where K_min is the
@@ -91,17 +91,17 @@ def tradeoff(
     gaps = {K: (min(mip_rel_gap, DEFAULT_MIP_REL_GAP) if K in exact else mip_rel_gap) for K in ks}
     to_solve = [K for K in ks if k_min <= K < k_free]
     solved = _solve_all(m, to_solve, s1.open_groups, deadline, gaps, verbose, workers, progress)
-    points: list[TradeoffPoint] = []
-    prev: TradeoffPoint | None = None
+    points: list[SweepPoint] = []
+    prev: SweepPoint | None = None
     for K in ks:
         if K < k_min:
-            points.append(TradeoffPoint(K, float("nan"), [], "infeasible"))
+            points.append(SweepPoint(K, float("nan"), [], "infeasible"))
             continue
         pt = solved[K] if K < k_free else _point(K, free, free.solver_status[-1])
         if prev is not None and pt.energy_J > prev.energy_J:
             # the smaller K's solution is feasible for K: keep it (a stopped solve, or one
             # within its gap of the optimum)
-            pt = TradeoffPoint(
+            pt = SweepPoint(
                 K, prev.energy_J, prev.units, pt.status, prev.count, prev.assignment, pt.mip_gap
             )
         points.append(pt)
@@ -109,15 +109,15 @@ def tradeoff(
     return points
 
 
-def _point(K: int, r: AssignmentResult, status: str) -> TradeoffPoint:
-    return TradeoffPoint(K, r.energy_J, r.units, status, r.count, r.assignment, r.mip_gap)
+def _point(K: int, r: AssignmentResult, status: str) -> SweepPoint:
+    return SweepPoint(K, r.energy_J, r.units, status, r.count, r.assignment, r.mip_gap)
 
 
 def _solve_chain(
     m: Machine, ks: list[int], start: np.ndarray, deadline, gaps: dict, verbose: bool, progress
-) -> dict[int, TradeoffPoint]:
+) -> dict[int, SweepPoint]:
     """Solve the caps ``ks`` in increasing order, each started from the one before."""
-    out: dict[int, TradeoffPoint] = {}
+    out: dict[int, SweepPoint] = {}
     lam = None
     for K in ks:
         e = m.min_energy(K, start, deadline, gaps[K], verbose, lam)
@@ -139,7 +139,7 @@ def _solve_all(m, ks, start, deadline, gaps, verbose, workers, progress):
         tick = (lambda K: progress(next(done), total)) if progress is not None else None
         return _solve_chain(m, ks, start, deadline, gaps, verbose, tick)
     chains = [ks[i::workers] for i in range(workers)]
-    solved: dict[int, TradeoffPoint] = {}
+    solved: dict[int, SweepPoint] = {}
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
         futures = [

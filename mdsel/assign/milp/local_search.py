@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from mdsel.select.milp.parts import MOTOR, REDUCER, Structure
+from mdsel.assign.milp.parts import MOTOR, REDUCER, Structure
 
 
 def caps_ok(kind_count: np.ndarray, total: int, caps: dict) -> bool:

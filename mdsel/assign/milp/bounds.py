@@ -8,7 +8,7 @@ import time
 import numpy as np
 import scipy.sparse as sp
 
-from mdsel.select.milp.parts import MOTOR, REDUCER
+from mdsel.assign.milp.parts import MOTOR, REDUCER
 
 
 def greedy(values: np.ndarray, kinds: np.ndarray, caps: dict, total_less=0, kind_less=None):

@@ -34,7 +34,7 @@ Pairs inside the band of a closed-form constraint, and pairs the closed forms ca
 treat (non-finite or non-positive parameters, ``∫ M²`` lost to cancellation), go to the
 plain :func:`~mdsel.model.pair.score_pairs` — so ``feasible`` is decided exactly as there.
 
-Result: the frame of :func:`~mdsel.select.evaluate.evaluate_pairs` (same columns, order,
+Result: the frame of :func:`~mdsel.pairs.evaluate.evaluate_pairs` (same columns, order,
 values to rounding), except that **for pairs proven infeasible, the columns that would need
 per-sample work are NaN ("not computed")**: always ``E_braking``; ``energy_J`` with
 regeneration "none"; ``energy_J`` and ``E_inverter`` where k_i1 ≠ 0; ``energy_J``,
@@ -71,7 +71,7 @@ from mdsel.model.pair import (
     limit_columns,
     score_pairs,
 )
-from mdsel.select.evaluate import evaluate_pairs, gather
+from mdsel.pairs.evaluate import evaluate_pairs, gather
 
 DEFAULT_SETTINGS = EvalSettings()
 CACHE_VALUES = 1 << 16  # values per intermediate array in the loops: stays in CPU cache
@@ -147,7 +147,7 @@ def evaluate_fast(
     stats: dict | None = None,
 ) -> pd.DataFrame:
     """Score pairs (motors.iloc[im], reducers.iloc[ir]) like
-    :func:`~mdsel.select.evaluate.evaluate_pairs`, pruning infeasible pairs in closed form
+    :func:`~mdsel.pairs.evaluate.evaluate_pairs`, pruning infeasible pairs in closed form
     (module docstring). ``progress(done, total)`` is called as pairs are settled;
     ``stats`` (a dict) receives counts and timings."""
     tic = time.perf_counter()
@@ -496,7 +496,7 @@ def fill_exact(
     settings: EvalSettings = DEFAULT_SETTINGS,
 ) -> pd.DataFrame:
     """``res`` with the rows ``rows`` (index labels) re-scored by the plain
-    :func:`~mdsel.select.evaluate.evaluate_pairs`: every column computed, also the energy of
+    :func:`~mdsel.pairs.evaluate.evaluate_pairs`: every column computed, also the energy of
     infeasible pairs. Motor and reducer names are looked up in ``motors`` / ``reducers``."""
     rows = list(rows)
     if not rows:

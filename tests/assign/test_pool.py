@@ -7,8 +7,8 @@ import itertools
 import numpy as np
 import pytest
 
+from mdsel.assign.pool import MachineDemand, design_pool
 from mdsel.exceptions import InfeasibleError, InputError
-from mdsel.select.pool import MachineDemand, design_pool
 
 
 def random_machine(rng, name, n_axes, n_units, motors, reducers):

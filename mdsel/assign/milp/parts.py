@@ -3,7 +3,7 @@
 A *column* is a group of candidate units merged by what is counted; a *part* (group ``g``)
 is what is stocked: a unit, a motor or a reducer. Every column needs at most two parts,
 ``p1`` and ``p2`` (-1: none). :func:`part_index` numbers motors then reducers the same way
-for :mod:`mdsel.select.milp` and :mod:`mdsel.select.pool`.
+for :mod:`mdsel.assign.milp` and :mod:`mdsel.assign.pool`.
 """
 
 from __future__ import annotations

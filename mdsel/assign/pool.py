@@ -3,11 +3,11 @@
 Procurement's question (design brief): "which small set of motors and reducers should we
 stock so that all axes of these machines are covered?" — and, within a given pool size, which
 set costs the least energy over what is built. Each machine brings its own candidate units
-(an axes × units feasibility and energy matrix, as for :func:`mdsel.select.milp.fewest_units`)
+(an axes × units feasibility and energy matrix, as for :func:`mdsel.assign.milp.fewest_units`)
 and its production volume; units are identified across machines by their (motor, reducer)
 names, so the same part number stocked once serves every machine that can use it.
 
-The MILP is the energy stage of :mod:`mdsel.select.milp` over all axes of all machines:
+The MILP is the energy stage of :mod:`mdsel.assign.milp` over all axes of all machines:
 binary ``z_g`` per stocked part, every axis assigned one unit whose motor and reducer are
 both stocked, minimising Σ_machines weight × Σ_axes energy, with caps on the number of parts,
 motors and reducers. The same exact presolve, local search and Lagrangian fixing apply.
@@ -20,11 +20,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from mdsel.exceptions import InfeasibleError, InputError, SolverError
-from mdsel.select.milp.assign import deadline_of, is_optimal
-from mdsel.select.milp.energy import min_energy
-from mdsel.select.milp.exact import DEFAULT_MIP_REL_GAP, min_parts
-from mdsel.select.milp.parts import (
+from mdsel.assign.milp.assign import deadline_of, is_optimal
+from mdsel.assign.milp.energy import min_energy
+from mdsel.assign.milp.exact import DEFAULT_MIP_REL_GAP, min_parts
+from mdsel.assign.milp.parts import (
     MOTOR,
     REDUCER,
     Structure,
@@ -33,7 +32,8 @@ from mdsel.select.milp.parts import (
     collapse,
     part_index,
 )
-from mdsel.select.milp.presolve import presolve
+from mdsel.assign.milp.presolve import presolve
+from mdsel.exceptions import InfeasibleError, InputError, SolverError
 
 
 @dataclass
@@ -221,7 +221,7 @@ def design_pool(
     axis of both, but the high-volume machine's first axis spends less with M2:
 
     >>> import numpy as np
-    >>> from mdsel.select.pool import MachineDemand, design_pool
+    >>> from mdsel.assign.pool import MachineDemand, design_pool
     >>> packer = MachineDemand(
     ...     name="packer", weight=1000,
     ...     feasible=np.array([[True, True], [True, False]]),

@@ -7,10 +7,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from mdsel.exceptions import InfeasibleError, SolverError
-from mdsel.select.milp.energy import EnergyOut, min_energy
-from mdsel.select.milp.exact import DEFAULT_MIP_REL_GAP, Solve, min_parts
-from mdsel.select.milp.parts import (
+from mdsel.assign.milp.energy import EnergyOut, min_energy
+from mdsel.assign.milp.exact import DEFAULT_MIP_REL_GAP, Solve, min_parts
+from mdsel.assign.milp.parts import (
     Count,
     Structure,
     check_cap,
@@ -18,8 +17,9 @@ from mdsel.select.milp.parts import (
     check_matrices,
     structure_for,
 )
-from mdsel.select.milp.presolve import presolve as run_presolve
-from mdsel.select.milp.results import AssignmentResult
+from mdsel.assign.milp.presolve import presolve as run_presolve
+from mdsel.assign.milp.results import AssignmentResult
+from mdsel.exceptions import InfeasibleError, SolverError
 
 
 class Machine:

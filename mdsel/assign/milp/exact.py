@@ -11,7 +11,7 @@ import cvxpy as cp
 import numpy as np
 import scipy.sparse as sp
 
-from mdsel.select.milp.parts import MOTOR, REDUCER, Structure
+from mdsel.assign.milp.parts import MOTOR, REDUCER, Structure
 
 #: HiGHS's default stopping gap is 1e-4; machine energies are compared closer than that.
 DEFAULT_MIP_REL_GAP = 1e-7
@@ -66,7 +66,7 @@ def quiet_highs_banner() -> None:
     HiGHS ...") when a solver instance first registers its callbacks, before any option can
     be set. An instance set up here with ``log_to_console`` off first marks the banner as
     written without printing it; the solves' own logs still follow ``verbose``. Should
-    highspy's core class move, nothing is done (tests/select/milp/test_exact.py then fails).
+    highspy's core class move, nothing is done (tests/assign/milp/test_exact.py then fails).
     """
     global _banner_consumed
     if _banner_consumed:

@@ -7,9 +7,9 @@ import itertools
 import numpy as np
 import pytest
 
+from mdsel.assign.milp import COUNTS, assign, exact, fewest_units, presolve, tradeoff
+from mdsel.assign.milp import energy as energy_stage
 from mdsel.exceptions import InfeasibleError, InputError, SolverError
-from mdsel.select.milp import COUNTS, assign, exact, fewest_units, presolve, tradeoff
-from mdsel.select.milp import energy as energy_stage
 
 REL = 1e-6  # the energy stage is optimal within 1e-7 of the total energy
 

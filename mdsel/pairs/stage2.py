@@ -10,10 +10,10 @@ from mdsel.keys import closest
 from mdsel.load.profile import Profile
 from mdsel.model.limits import violations
 from mdsel.objectives import OBJECTIVES
+from mdsel.pairs.candidates import Candidates
+from mdsel.pairs.evaluate import EvalSettings
+from mdsel.pairs.fast import evaluate_fast
 from mdsel.results import PairViolations, Violation
-from mdsel.select.candidates import Candidates
-from mdsel.select.evaluate import EvalSettings
-from mdsel.select.fast import evaluate_fast
 
 OBJECTIVE_COLUMN = {name: column for name, (column, _unit) in OBJECTIVES.items()}
 """Objective name -> the result column it minimises (:data:`mdsel.results.OBJECTIVES`)."""
@@ -37,8 +37,8 @@ def evaluate_all(
 ) -> pd.DataFrame:
     """Every allowed pair (motor × reducer, direct drive included) scored exactly.
 
-    The columns of :func:`~mdsel.select.evaluate.evaluate_pairs`, computed by
-    :func:`mdsel.select.fast.evaluate_fast`: constraints in closed form, per-sample work only
+    The columns of :func:`~mdsel.pairs.evaluate.evaluate_pairs`, computed by
+    :func:`mdsel.pairs.fast.evaluate_fast`: constraints in closed form, per-sample work only
     for pairs not proven infeasible. For pairs proven infeasible the energy columns that
     need the samples (``E_braking``; ``energy_J`` with regeneration "none", …) are NaN,
     "not computed"; margins and ``feasible`` are always computed.

@@ -8,11 +8,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mdsel.assign.milp.bounds import Lagrangian
+from mdsel.assign.milp.exact import Solve, solve_energy_milp
+from mdsel.assign.milp.local_search import local_search
+from mdsel.assign.milp.parts import Structure
 from mdsel.exceptions import SolverError
-from mdsel.select.milp.bounds import Lagrangian
-from mdsel.select.milp.exact import Solve, solve_energy_milp
-from mdsel.select.milp.local_search import local_search
-from mdsel.select.milp.parts import Structure
 
 
 @dataclass
