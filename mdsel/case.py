@@ -55,7 +55,7 @@ class Case:
     settings : EvalSettings
         Regeneration mode, thermal criterion, inertia-ratio bound.
     objective : str
-        A key of :data:`mdsel.results.OBJECTIVES`.
+        A key of :data:`mdsel.objectives.OBJECTIVES`.
     bus : dict
         The DC-bus settings as given (V_DC_V, f_s_Hz, regeneration).
     optimizer : OptimizerCfg

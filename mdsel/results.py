@@ -119,10 +119,9 @@ class AxisLoad(Result):
     omega_l_peak_rad_s: float
     L_rms_Nm: float
     L_peak_Nm: float
-    E_m_J: float  # ∫ L ω_l dt, net mechanical energy at the load shaft
+    E_m_J: float
     samples: int
     source: str
-    # β_lim = ω_m,n / ω_l,RMS per rated speed of the candidate motors (Sec. 4.1) [-]
     beta_speed_limit: float | tuple[float, ...] | None = field(default=None, metadata=OPTIONAL)
 
 
@@ -299,8 +298,8 @@ class PairResult(Result):
     P_loss_mean_W: float
     P_star_W: float
     mass_kg: float
-    inertia_ratio: float  # (J_r + J_l/β²)/J_m [-]
-    inertia_ratio_max: float | None  # the case's bound (None: unchecked)
+    inertia_ratio: float
+    inertia_ratio_max: float | None
     regeneration: str
     thermal: str
     energy: EnergyTerms
@@ -308,17 +307,15 @@ class PairResult(Result):
     margins: dict[str, float]
     violations: tuple[Violation, ...]
     estimated: tuple[str, ...]
-    # gearbox ratings lacking, so the gearbox checks are unchecked (sheet symbols)
     unchecked: tuple[str, ...] = ()
-    # in words, when the axis cycles faster than the rate the gearbox's T2B is rated for
     cycle_rate_note: str | None = None
-    L_peak_Nm: float | None = None  # peak output torque, checked against T2B
-    M_out_peak_lim_Nm: float | None = None  # T2B (or the emergency torque)
-    L_rating_Nm: float | None = None  # the sheet's rating torque, checked against T2N
-    M_out_cont_Nm: float | None = None  # T2N
-    omega_in_max_rad_s: float | None = None  # n1max
-    omega_m_mean_rad_s: float | None = None  # mean input speed, checked against n1N
-    omega_in_n_rad_s: float | None = None  # n1N
+    L_peak_Nm: float | None = None
+    M_out_peak_lim_Nm: float | None = None
+    L_rating_Nm: float | None = None
+    M_out_cont_Nm: float | None = None
+    omega_in_max_rad_s: float | None = None
+    omega_m_mean_rad_s: float | None = None
+    omega_in_n_rad_s: float | None = None
 
 
 @dataclass(frozen=True)
@@ -360,8 +357,8 @@ class PairRecord(Result):
     M_rms_Nm: float | None = field(default=None, metadata=OPTIONAL)
     inertia_ratio: float | None = field(default=None, metadata=OPTIONAL)
     feasible: bool | None = field(default=None, metadata=OPTIONAL)
-    gap_pct: float | None = field(default=None, metadata=OPTIONAL)  # to the optimum's value
-    distance: float | None = field(default=None, metadata=OPTIONAL)  # in (log M_n, log β)
+    gap_pct: float | None = field(default=None, metadata=OPTIONAL)
+    distance: float | None = field(default=None, metadata=OPTIONAL)
     estimated: tuple[str, ...] | None = field(default=None, metadata=OPTIONAL)
     unchecked: tuple[str, ...] | None = field(default=None, metadata=OPTIONAL)
 
@@ -407,7 +404,6 @@ class StartRecord(Result):
     success: bool
     skipped: bool
     message: str
-    # the objective at x0 when the start is a scored seed point (grid or Sobol)
     seed_value: float | None = field(default=None, metadata=OPTIONAL)
 
 
@@ -487,10 +483,7 @@ class Optimum(Result):
     motor_family: str
     reducer_family: str
     M_ref_Nm: float
-    # how the starts were seeded: grid size, Sobol points, whether a seed was feasible
     seeding: dict | None = None
-    # the reducer segment (reduction, multiplication, direct) and, where an interpolated
-    # catalog has a gap, whether β* lies where no gearbox exists (in words)
     segment: str | None = None
     beta_range: tuple[float, float] | None = None
     no_component: str | None = None
@@ -521,8 +514,6 @@ class StageOneFailure(Result):
     motor_family: str
     reducer_family: str | None
     error: str
-    # the reducer segment (reduction, multiplication, direct) and, where an interpolated
-    # catalog has a gap, whether β* lies where no gearbox exists (in words)
     segment: str | None = None
     beta_range: tuple[float, float] | None = None
     no_component: str | None = None
@@ -709,7 +700,7 @@ class CommercialUnit(Result):
     energy_J: float
     energy_axes_J: tuple[float, ...]
     estimated: tuple[str, ...]
-    unchecked: tuple[str, ...] = ()  # gearbox ratings lacking
+    unchecked: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -884,7 +875,6 @@ class MachineResult(Result):
     fewest_units: FewestUnits | Failure | None
     tradeoff: tuple[TradeoffPoint, ...]
     shared_bus: SharedBus | Failure | None = field(default=None, metadata=OPTIONAL)
-    # the uncertainty study (mdsel.study.uncertainty), when asked for
     uncertainty: dict | None = field(default=None, metadata=OPTIONAL)
     frames: tuple[pd.DataFrame, ...] = field(
         default=(), repr=False, compare=False, metadata=NOT_JSON

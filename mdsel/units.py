@@ -58,6 +58,23 @@ BARE = {
     "d_m_Nms_rad": "d_m",
 }
 
+# how reports and violations spell a unit suffix: the one spelling of each unit shown
+SHOWN: dict[str, str] = {
+    "Nm": "N m",
+    "rad_s": "rad/s",
+    "rad_s2": "rad/s²",
+    "A": "A",
+    "W": "W",
+    "J": "J",
+    "kJ": "kJ",
+    "kg": "kg",
+    "kgm2": "kg m²",
+    "V": "V",
+    "ohm": "Ω",
+    "s": "s",
+    "": "-",
+}
+
 DIMENSIONLESS = {"beta", "eta_dir", "eta_inv", "eta_r", "d_r", "stages", "flipped"}
 
 _SUFFIXES = sorted(UNITS, key=len, reverse=True)
@@ -90,4 +107,4 @@ def to_si(column: str) -> tuple[str, float]:
     return BARE.get(name, name), factor
 
 
-__all__ = ["BARE", "DIMENSIONLESS", "RAD_S_PER_RPM", "UNITS", "split_unit", "to_si"]
+__all__ = ["BARE", "DIMENSIONLESS", "RAD_S_PER_RPM", "SHOWN", "UNITS", "split_unit", "to_si"]

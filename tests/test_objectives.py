@@ -20,8 +20,9 @@ def test_every_objective_is_a_result_column_of_a_scored_pair():
     res = score_pairs(prof, m, r)
     hand = {"energy": 6.0, "mass": 5.0, "rms_torque": 2.0, "rated_torque": 3.0}
     assert set(OBJECTIVES) == set(hand)
-    for name, (column, _unit) in OBJECTIVES.items():
-        assert np.isclose(res[column][0], hand[name], rtol=1e-12), name
+    for name, o in OBJECTIVES.items():
+        assert np.isclose(res[o.column][0], hand[name], rtol=1e-12), name
+        assert o.column.endswith("_" + o.unit), name  # the unit is the column's own
 
 
 def test_every_reader_follows_the_list():
@@ -30,8 +31,11 @@ def test_every_reader_follows_the_list():
     from mdsel.report import glossary
     from mdsel.report.numbers import OBJECTIVE_SHOWN
 
-    assert OBJECTIVE_COLUMN == {k: col for k, (col, _) in OBJECTIVES.items()}
-    assert set(OBJECTIVE_SHOWN) == set(OBJECTIVES)  # how the reports show each
+    assert OBJECTIVE_COLUMN["energy"] == "energy_J" and OBJECTIVE_COLUMN["mass"] == "mass_kg"
+    # how the reports show each: derived from the list, spelled by mdsel.units.SHOWN
+    assert OBJECTIVE_SHOWN["energy"] == ("energy", 1e-3, "kJ")
+    assert OBJECTIVE_SHOWN["rms_torque"] == ("RMS torque", 1.0, "N m")
+    assert "Eq. 28" in glossary.term("mass").meaning
     for name in OBJECTIVES:
         glossary.term(name)  # described in the glossary
     axis = next(a for a in build_parser()._subparsers._group_actions[0].choices.values()

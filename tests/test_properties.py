@@ -46,8 +46,9 @@ from mdsel.model.motor import (
     torque_from_current,
     torque_vertex,
 )
+from mdsel.model.pair import score_pairs
 from mdsel.model.reducer import reflected_load
-from mdsel.pairs.evaluate import EvalSettings, score
+from mdsel.pairs.evaluate import EvalSettings
 
 ROOT = Path(__file__).resolve().parents[1]
 BAD = ROOT / "tests" / "data" / "bad"
@@ -185,7 +186,7 @@ def test_loss_terms_are_even_and_of_their_order(m, x):
 @MODEL
 @given(motors(), reducers(), profiles(), st.sampled_from(["net", "none", "shared_bus"]))
 def test_cycle_losses_never_negative(m, r, prof, regeneration):
-    res = score(prof, as_arrays(m), as_arrays(r), EvalSettings(regeneration=regeneration))
+    res = score_pairs(prof, as_arrays(m), as_arrays(r), EvalSettings(regeneration=regeneration))
     for key in ("E_copper", "E_iron", "E_inverter", "E_braking", "P_loss_mean_W"):
         v = res[key][0]
         assert not np.isnan(v) and v >= 0, key  # +inf where no current gives the torque
@@ -198,7 +199,7 @@ def test_cycle_losses_never_negative(m, r, prof, regeneration):
 @given(motors(), reducers(), consuming_profiles())
 def test_energy_covers_the_load_without_regeneration(m, r, prof):
     assert np.all(prof.L * prof.omega_l >= 0)
-    res = score(prof, as_arrays(m), as_arrays(r), EvalSettings(regeneration="none"))
+    res = score_pairs(prof, as_arrays(m), as_arrays(r), EvalSettings(regeneration="none"))
     E, E_load = res["energy_J"][0], res["E_load"][0]
     assert E_load >= 0
     beta, J = r["beta"], m["J_m_kgm2"] + r["J_r_kgm2"]
@@ -229,7 +230,7 @@ def test_torque_law_inverts_on_zero_to_vertex(k_t1, k_t2, u):
 def test_rms_torque_equals_closed_form_from_moments(m, r, prof):
     """d_m = 0: M = a ω̇ + b L̂ with a = β(J_m + J_r), b = 1/β, L̂ = L/η̂ (Eq. 1-2), so
     M_RMS² = a²⟨ω̇²⟩ + 2ab⟨ω̇ L̂⟩ + b²⟨L̂²⟩ (DESIGN.md, performance notes)."""
-    res = score(prof, as_arrays(m), as_arrays(r))
+    res = score_pairs(prof, as_arrays(m), as_arrays(r))
     a = r["beta"] * (m["J_m_kgm2"] + r["J_r_kgm2"])
     b = 1.0 / r["beta"]
     L_hat = reflected_load(prof.L, prof.omega_l, r["eta_dir"], r["eta_inv"])
@@ -295,11 +296,11 @@ def test_evaluation_is_deterministic_and_chunk_independent(pairs, prof, regen, t
     m = {k: np.array([p[0][k] for p in pairs]) for k in pairs[0][0]}
     r = {k: np.array([p[1][k] for p in pairs]) for k in pairs[0][1]}
     s = EvalSettings(regeneration=regen, thermal=thermal)
-    a = score(prof, m, r, s)
-    b = score(prof, m, r, s)
-    c = score(prof, m, r, EvalSettings(regeneration=regen, thermal=thermal, chunk_values=1))
+    a = score_pairs(prof, m, r, s)
+    b = score_pairs(prof, m, r, s)
+    c = score_pairs(prof, m, r, EvalSettings(regeneration=regen, thermal=thermal, chunk_values=1))
     rev = slice(None, None, -1)
-    d = score(prof, {k: v[rev] for k, v in m.items()}, {k: v[rev] for k, v in r.items()}, s)
+    d = score_pairs(prof, {k: v[rev] for k, v in m.items()}, {k: v[rev] for k, v in r.items()}, s)
     # another chunking or order changes the shapes BLAS sums over: round-off only, on the
     # scale of the largest term (E_inertia is a difference of such terms)
     terms = np.concatenate([np.ravel(v) for k, v in a.items() if k.startswith(("E_", "energy"))])

@@ -1,6 +1,5 @@
 """Typed results (mdsel/results.py): frozen, JSON-safe ``to_dict``, ``to_frame``."""
 
-import dataclasses
 import json
 from pathlib import Path
 
@@ -33,12 +32,16 @@ def infeasible():
     return evaluate_pair(case.axis_problem(), "M1", "R1")
 
 
-def test_pair_result_is_typed_and_frozen(infeasible):
+def test_pair_result_holds_the_checks_that_fail(infeasible):
+    """M1 + R1 on the 2000 rpm winch: the smallest motor with the smallest ratio; its
+    violations are the typed records of the failed checks, each value above its limit."""
     r = infeasible
     assert isinstance(r, PairResult) and isinstance(r.energy, EnergyTerms)
-    assert all(isinstance(v, Violation) for v in r.violations)
-    with pytest.raises(dataclasses.FrozenInstanceError):
-        r.feasible = True  # type: ignore[misc]
+    assert not r.feasible and {"thermal", "peak_torque"} <= {v.constraint for v in r.violations}
+    for v in r.violations:
+        assert isinstance(v, Violation) and v.value > v.limit, v
+    assert r.margins["thermal"] == pytest.approx(r.M_lim_Nm - r.M_rms_Nm)
+    assert r.margins["thermal"] < 0
 
 
 def test_to_dict_is_plain_json(infeasible):

@@ -58,7 +58,7 @@ class ContinuousProblem:
     settings : EvalSettings
         Regeneration mode and thermal criterion.
     objective : str
-        A key of :data:`mdsel.results.OBJECTIVES`.
+        A key of :data:`mdsel.objectives.OBJECTIVES`.
     fit : str
         ``interpolation`` or ``approximation``.
     """
@@ -104,7 +104,7 @@ class ContinuousProblem:
             "M_rms_Nm": np.max([a["M_rms_Nm"] for a in per_axis], axis=0),
             "axes": per_axis,
         }
-        out["objective"] = out[OBJECTIVES[self.objective][0]]  # its result column
+        out["objective"] = out[OBJECTIVES[self.objective].column]  # its result column
         margins = scaled_margins(per_axis, self.settings.thermal)  # Eq. 26, normalised
         out["margins"] = margins
         return out

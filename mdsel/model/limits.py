@@ -1,7 +1,8 @@
 """The feasibility rule of a scored pair (Eq. 26 and the catalog's limits), in one place.
 
 Every check is a named :class:`Limit`: a result column holding the quantity checked, a
-column holding its bound, the unit, and the column that normalises the margin for stage 1.
+column holding its bound, and the column that normalises the margin for stage 1; the unit
+is the value column's own suffix (``M_rms_Nm``: N m), spelled by :data:`mdsel.units.SHOWN`.
 The margin is ``limit − value`` (≥ 0 satisfied); a NaN limit means the catalog gives no
 such bound and the check is *unchecked*, not failed. A pair is feasible when no active
 check fails and its energy is finite; a motor without loss data (a torque-only sizing,
@@ -18,9 +19,11 @@ from typing import NamedTuple
 
 import numpy as np
 
+from mdsel.units import SHOWN
+
 
 class Limit(NamedTuple):
-    """One named check: ``margin = res[limit] − res[value]`` in ``unit``.
+    """One named check: ``margin = res[limit] − res[value]`` in the value's unit.
 
     Attributes
     ----------
@@ -28,8 +31,6 @@ class Limit(NamedTuple):
         Result column of the quantity checked.
     limit : str
         Result column of its bound (NaN: no such limit in the catalog).
-    unit : str
-        Unit of value, limit and margin.
     scale : str
         Result column that normalises the margin in stage 1.
     thermal : str or None
@@ -42,53 +43,57 @@ class Limit(NamedTuple):
 
     value: str  # result column of the quantity checked
     limit: str  # result column of its bound (NaN: no such limit in the catalog)
-    unit: str
     scale: str  # result column that normalises the margin in stage 1
     thermal: str | None = None  # active only under this thermal criterion (None: always)
     rounded: bool = False  # the fast path's closed form reproduces the value to rounding only
     stage1: bool = True  # also a constraint of the continuous problem (stage 1)
 
+    @property
+    def suffix(self) -> str:
+        """The unit suffix of the value column ("" for a ratio)."""
+        return next((u for u in sorted(SHOWN, key=len, reverse=True)
+                     if u and self.value.endswith("_" + u)), "")  # fmt: skip
+
+    @property
+    def unit(self) -> str:
+        """Unit of value, limit and margin, as reports spell it."""
+        return SHOWN[self.suffix]
+
 
 LIMITS: dict[str, Limit] = {
     # Sec. 3.1: the assigned inverter's current. Not a stage-1 constraint: the inverter is a
     # step function of α there, and its cap already enters through M_max (M_max_eff_Nm)
-    "inverter": Limit("I_peak_A", "I_inv_max_A", "A", "I_inv_max_A", rounded=True, stage1=False),
+    "inverter": Limit("I_peak_A", "I_inv_max_A", "I_inv_max_A", rounded=True, stage1=False),
     # Eq. 26: M_RMS ≤ M_lim(ω_m,RMS) (the paper's thermal check)
-    "thermal": Limit("M_rms_Nm", "M_lim_Nm", "N m", "M_n_Nm", "rms_torque", rounded=True),
+    "thermal": Limit("M_rms_Nm", "M_lim_Nm", "M_n_Nm", "rms_torque", rounded=True),
     # Eq. 19: I_RMS ≤ I_lim(ω_m,RMS). With a linear law (k_t2 = 0) it is Eq. 20's check
     # divided by k_t1; with k_t2 < 0 the law is concave and M_RMS ≤ g(I_lim) does not imply
     # I_RMS ≤ I_lim (the copper loss, which heats the motor, goes with I², not M²). Not a
     # stage-1 constraint (stage 1 keeps the paper's Eq. 26: a relaxation there, exact here)
     "thermal_current": Limit(
-        "I_rms_A", "I_lim_A", "A", "I_lim_A", "rms_torque", rounded=True, stage1=False
+        "I_rms_A", "I_lim_A", "I_lim_A", "rms_torque", rounded=True, stage1=False
     ),
     # mean motor losses (copper + iron) ≤ P* (Eq. 16-17): our loss-based alternative
-    "thermal_losses": Limit("P_loss_mean_W", "P_star_W", "W", "P_star_W", "losses", rounded=True),
+    "thermal_losses": Limit("P_loss_mean_W", "P_star_W", "P_star_W", "losses", rounded=True),
     # Eq. 26: max|M| ≤ M_max, the motor's peak torque capped by its inverter's current
-    "peak_torque": Limit("M_peak_Nm", "M_max_capped_Nm", "N m", "M_max_capped_Nm", rounded=True),
+    "peak_torque": Limit("M_peak_Nm", "M_max_capped_Nm", "M_max_capped_Nm", rounded=True),
     # no current gives a torque beyond the vertex of the quadratic law (Eq. 6-8)
-    "torque_current": Limit("M_peak_Nm", "M_vertex_Nm", "N m", "M_max_capped_Nm", rounded=True),
+    "torque_current": Limit("M_peak_Nm", "M_vertex_Nm", "M_max_capped_Nm", rounded=True),
     # Eq. 26: β max|ω_l| ≤ ω_m,max
-    "speed": Limit("omega_m_peak_rad_s", "omega_m_max_rad_s", "rad/s", "omega_m_max_rad_s"),
+    "speed": Limit("omega_m_peak_rad_s", "omega_m_max_rad_s", "omega_m_max_rad_s"),
     # the continuous-service curve (Eq. 19-20) is known up to the rated speed: the
     # equivalent point must lie inside it, ω_m,RMS ≤ ω_m,n (β ≤ β_lim, Sec. 4.1, Fig. 8)
-    "rms_speed": Limit("omega_m_rms_rad_s", "omega_n_rad_s", "rad/s", "omega_n_rad_s"),
-    "reducer_speed": Limit(
-        "omega_m_peak_rad_s", "omega_in_max_rad_s", "rad/s", "omega_in_max_rad_s"
-    ),
+    "rms_speed": Limit("omega_m_rms_rad_s", "omega_n_rad_s", "omega_n_rad_s"),
+    "reducer_speed": Limit("omega_m_peak_rad_s", "omega_in_max_rad_s", "omega_in_max_rad_s"),
     # gearbox ratings (docs/model.md, "Gearbox ratings"): max|L| ≤ T2B (the emergency-stop
     # torque where the sheet gives no T2B); the output torque by the sheet's definition
     # (speed-weighted cubic mean, or L_RMS) ≤ T2N; β mean|ω_l| ≤ n1N
-    "reducer_peak_torque": Limit("L_peak_Nm", "M_out_peak_lim_Nm", "N m", "M_out_peak_lim_Nm"),
-    "reducer_cont_torque": Limit("L_rating_Nm", "M_out_cont_Nm", "N m", "M_out_cont_Nm"),
-    "reducer_mean_speed": Limit(
-        "omega_m_mean_rad_s", "omega_in_n_rad_s", "rad/s", "omega_in_n_rad_s"
-    ),
+    "reducer_peak_torque": Limit("L_peak_Nm", "M_out_peak_lim_Nm", "M_out_peak_lim_Nm"),
+    "reducer_cont_torque": Limit("L_rating_Nm", "M_out_cont_Nm", "M_out_cont_Nm"),
+    "reducer_mean_speed": Limit("omega_m_mean_rad_s", "omega_in_n_rad_s", "omega_in_n_rad_s"),
     # vendors' load-to-motor inertia ratio (J_r + J_l/β²)/J_m, when the case bounds it;
     # not a stage-1 constraint (reported at every scored pair, checked in stage 2)
-    "inertia_ratio": Limit(
-        "inertia_ratio", "inertia_ratio_max", "-", "inertia_ratio_max", stage1=False
-    ),
+    "inertia_ratio": Limit("inertia_ratio", "inertia_ratio_max", "inertia_ratio_max", stage1=False),
 }
 """Every check, by name. The thermal criterion of the settings picks one of the two
 thermal checks; all others are always active (unchecked where the limit is NaN)."""

@@ -27,9 +27,10 @@ from mdsel.exceptions import CatalogError
 from mdsel.model.inverter import assign_inverter
 from mdsel.model.motor import torque_from_current
 from mdsel.model.reducer import DIRECT_DRIVE
+from mdsel.objectives import OBJECTIVES
 
 DIRECT = "direct"
-TORQUE_ONLY = ("rms_torque", "rated_torque")
+TORQUE_ONLY = tuple(name for name, o in OBJECTIVES.items() if not o.needs_losses)
 
 
 def uses_losses(objective: str, thermal: str) -> bool:

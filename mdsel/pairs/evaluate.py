@@ -7,7 +7,7 @@ import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
-from mdsel.model.limits import LIMITS, mark_feasible, violations
+from mdsel.model.limits import mark_feasible, violations
 from mdsel.model.pair import (
     MOTOR_KEYS,
     REDUCER_KEYS,
@@ -19,8 +19,6 @@ from mdsel.model.pair import (
     score_pairs,
 )
 
-CONSTRAINTS = LIMITS  # name -> Limit(value, limit, unit, ...), see mdsel.model.limits
-score = score_pairs
 DEFAULT_SETTINGS = EvalSettings()
 
 
@@ -79,7 +77,6 @@ def evaluate_pairs(
 
 
 __all__ = [
-    "CONSTRAINTS",
     "MOTOR_KEYS",
     "REDUCER_KEYS",
     "REGENERATION",
@@ -89,6 +86,5 @@ __all__ = [
     "gather",
     "limit_columns",
     "mark_feasible",
-    "score",
     "violations",
 ]

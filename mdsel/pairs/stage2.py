@@ -15,8 +15,8 @@ from mdsel.pairs.evaluate import EvalSettings
 from mdsel.pairs.fast import evaluate_fast
 from mdsel.results import PairViolations, Violation
 
-OBJECTIVE_COLUMN = {name: column for name, (column, _unit) in OBJECTIVES.items()}
-"""Objective name -> the result column it minimises (:data:`mdsel.results.OBJECTIVES`)."""
+OBJECTIVE_COLUMN = {name: o.column for name, o in OBJECTIVES.items()}
+"""Objective name -> the result column it minimises (:data:`mdsel.objectives.OBJECTIVES`)."""
 
 
 def objective_column(objective: str) -> str:

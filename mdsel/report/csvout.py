@@ -8,7 +8,6 @@ import pandas as pd
 
 from mdsel.model.limits import LIMITS
 
-UNIT_SUFFIX = {"N m": "Nm", "A": "A", "W": "W", "rad/s": "rad_s", "-": ""}
 ENERGY_TERMS = ("E_load", "E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter",
                 "E_braking")  # fmt: skip
 
@@ -18,7 +17,7 @@ def csv_name(col: str) -> str:
     if col in ENERGY_TERMS:
         return f"{col}_J"
     if col.startswith("margin_") and col[len("margin_") :] in LIMITS:
-        suffix = UNIT_SUFFIX.get(LIMITS[col[len("margin_") :]].unit, "")
+        suffix = LIMITS[col[len("margin_") :]].suffix
         return f"{col}_{suffix}" if suffix else col
     return col
 

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from mdsel.objectives import OBJECTIVES
+
 NOT_APPLICABLE = "n/a"
 """Mark of a value that has no meaning for this row (the energy of an infeasible pair)."""
 NOT_GIVEN = "—"
@@ -318,13 +320,9 @@ _TERMS = [
 ]
 
 # the objectives (``--objective``), written "objective = value" in the optimum lines
-_OBJECTIVES = {
-    "energy": "Electric energy per cycle (Eq. 27), the paper's objective.",
-    "mass": "Mass of motor + inverter + reducer (Eq. 28).",
-    "rms_torque": "RMS motor torque (Eq. 25).",
-    "rated_torque": "Rated torque of the motor: the smallest motor that works.",
-}
-_TERMS += [_t(k, k, "", f"Objective '{k}': {m}", "objectives") for k, m in _OBJECTIVES.items()]
+_TERMS += [
+    _t(k, k, "", f"Objective '{k}': {o.meaning}", "objectives") for k, o in OBJECTIVES.items()
+]
 
 # the checks (constraint names in "active: ..." and in the maps' legends)
 _CHECKS = {

@@ -7,20 +7,19 @@ import math
 
 import numpy as np
 
+from mdsel.objectives import OBJECTIVES
 from mdsel.report.glossary import NOT_APPLICABLE, NOT_GIVEN
+from mdsel.units import SHOWN
 
 DIGITS = 4
 RESIDUE = 1e-9  # relative to the figure a value belongs to (its scale)
 TINY = 1e-12  # absolute floor for values with no scale given
 
 OBJECTIVE_SHOWN: dict[str, tuple[str, float, str]] = {
-    "energy": ("energy", 1e-3, "kJ"),
-    "mass": ("mass", 1.0, "kg"),
-    "rms_torque": ("RMS torque", 1.0, "N m"),
-    "rated_torque": ("rated torque", 1.0, "N m"),
+    name: (o.words, o.shown_factor, SHOWN[o.shown_unit]) for name, o in OBJECTIVES.items()
 }
-"""Objective name -> (words, factor from SI, unit) as the reports show its value (the SI
-column and unit are :data:`mdsel.results.OBJECTIVES`)."""
+"""Objective name -> (words, factor from SI, unit) as the reports show its value, from
+:data:`mdsel.objectives.OBJECTIVES`."""
 
 
 def is_missing(x) -> bool:

@@ -1,12 +1,12 @@
 """``mdsel catalog show/list/check`` (mdsel/commands/catalog.py): every shipped family
 loads, completes and prints with provenance; a bad file is one line."""
 
-import json
 from pathlib import Path
 
 import pytest
 
-from mdsel.cli import INTERNAL_ERROR, main
+from mdsel.cli import INTERNAL_ERROR
+from tests.commands.cli_helpers import run, strict_json
 
 ROOT = Path(__file__).resolve().parents[2]
 CATALOGS = ROOT / "catalogs"
@@ -27,19 +27,6 @@ KEYS = {
     "inverter": ["k_i0", "k_i1", "k_i2"],
 }  # fmt: skip
 ALL = [(kind, stem) for kind, stems in COMPLETE.items() for stem in stems]
-
-
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def strict_json(text):
-    def refuse(const):
-        raise AssertionError(f"{const} in JSON")
-
-    return json.loads(text, parse_constant=refuse)
 
 
 @pytest.mark.parametrize("kind, stem", ALL, ids=[s for _, s in ALL])

@@ -1,27 +1,14 @@
 """``mdsel evaluate`` (mdsel/commands/evaluate.py): one pair on one axis, text and JSON."""
 
-import json
 from pathlib import Path
 
 import pytest
 
-from mdsel.cli import INTERNAL_ERROR, main
+from mdsel.cli import INTERNAL_ERROR
+from tests.commands.cli_helpers import run, strict_json
 
 ROOT = Path(__file__).resolve().parents[2]
 CATALOGS = ROOT / "catalogs"
-
-
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def strict_json(text):
-    def refuse(const):
-        raise AssertionError(f"{const} in JSON")
-
-    return json.loads(text, parse_constant=refuse)
 
 
 def test_evaluate_json(capsys):

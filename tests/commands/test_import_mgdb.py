@@ -7,16 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from mdsel.cli import main
 from mdsel.outdir import MANIFEST
+from tests.commands.cli_helpers import run
 
 SMALL = Path(__file__).resolve().parents[1] / "data" / "mgdb_small"
-
-
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def test_summary_and_files(capsys, tmp_path):

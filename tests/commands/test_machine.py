@@ -2,49 +2,16 @@
 bundle, and nothing feasible (exit 6, the report and --out still written)."""
 
 import json
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-from mdsel.cli import main
+from tests.commands.cli_helpers import one_error_line, run, run_process, strict_json
 
 ROOT = Path(__file__).resolve().parents[2]
 CASES = ROOT / "cases"
 # a 20 t carriage on a belt: no shipped motor-reducer pair drives it
 INFEASIBLE = ROOT / "tests" / "data" / "infeasible_axis.yaml"
-
-
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def run_process(*argv, cwd=ROOT):
-    """The CLI as a user runs it: a subprocess, its exit code, stdout and stderr."""
-    env = {k: v for k, v in os.environ.items() if k != "MDSEL_DEBUG"}
-    env["PYTHONPATH"] = str(ROOT)
-    return subprocess.run(
-        [sys.executable, "-m", "mdsel.cli", *map(str, argv)],
-        cwd=cwd, env=env, capture_output=True, text=True, timeout=600,
-    )  # fmt: skip
-
-
-def strict_json(text):
-    def refuse(const):
-        raise AssertionError(f"{const} in JSON")
-
-    return json.loads(text, parse_constant=refuse)
-
-
-def one_error_line(stderr: str) -> str:
-    lines = stderr.splitlines()
-    assert len(lines) == 1, stderr
-    assert lines[0].startswith("mdsel: error: ")
-    return lines[0]
 
 
 def test_machine_json_keys(capsys):

@@ -18,17 +18,14 @@ def profiles():
     return {d: wi.winch_profile(drag=d) for d in wi.DRAG_MODES}
 
 
-def test_table1_defaults_match_the_transcription():
-    import csv
-    from pathlib import Path
+# Table 1 of the paper as printed (A_sonar is printed in m³: it is an area, m²)
+TABLE1 = {"J_winch": 0.13, "r": 0.15, "m_sonar": 152.4, "m_wire": 16.5, "eta_winch": 0.95,
+          "rho_water": 1030.0, "rho_sonar": 7850.0, "A_sonar": 0.13, "V_sonar": 0.019,
+          "c_sonar": 0.96}  # fmt: skip
 
-    path = Path("/work/shared/data/paper/table1_winch.csv")
-    if not path.exists():
-        pytest.skip("paper data not on this machine")
-    rows = {
-        r["parameter"]: float(r["value"]) for r in csv.DictReader(path.read_text().splitlines())
-    }
-    for key, value in rows.items():
+
+def test_table1_defaults_are_the_printed_values():
+    for key, value in TABLE1.items():
         assert getattr(P, key) == value, key
 
 

@@ -21,6 +21,7 @@ import pytest
 
 from mdsel.cli import main
 from mdsel.load.profile import Profile
+from mdsel.model.limits import violations
 from mdsel.model.motor import (
     current_from_torque,
     limit_current,
@@ -29,7 +30,8 @@ from mdsel.model.motor import (
     torque_from_current,
     torque_vertex,
 )
-from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs, score, violations
+from mdsel.model.pair import score_pairs
+from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
 from mdsel.report.jsonout import dumps
 
 ROOT = Path(__file__).resolve().parents[2]  # the shipped catalogs are in ROOT/catalogs
@@ -73,7 +75,7 @@ def one(profile, settings=None, **changes) -> pd.Series:
     r = {k: np.array([v]) for k, v in REDUCER.items()}
     for k, v in changes.items():
         (m if k in m else r)[k] = np.array([v])
-    res = score(profile, m, r, settings)
+    res = score_pairs(profile, m, r, settings)
     return pd.Series({k: np.asarray(v)[0] for k, v in res.items()})
 
 

@@ -16,7 +16,8 @@ import pytest
 
 from mdsel.case import load_case
 from mdsel.load.winch import winch_profile
-from mdsel.pairs.evaluate import CONSTRAINTS, EvalSettings, evaluate_pairs
+from mdsel.model.limits import LIMITS
+from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
 from mdsel.report.jsonout import dumps
 from mdsel.select.pair import evaluate_pair
 
@@ -207,7 +208,7 @@ def test_violations_of_an_infeasible_pair(cases):
     names = [v.constraint for v in res.violations]
     assert {"thermal", "peak_torque", "inverter"} <= set(names)
     for v in res.violations:
-        assert v.constraint in CONSTRAINTS
+        assert v.constraint in LIMITS
         assert v.value > v.limit and v.margin < 0
     no_nan(dumps(res))  # values, limits and margins by hand: tests/model/test_pair.py
 
