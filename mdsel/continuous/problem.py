@@ -20,6 +20,7 @@ from mdsel.continuous.multistart import multistart
 from mdsel.continuous.starts import sobol
 from mdsel.load.profile import Profile
 from mdsel.model.limits import scaled_margins
+from mdsel.model.moments import ProfileMoments
 from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, EvalSettings, score_pairs
 from mdsel.model.reducer import DIRECT_DRIVE
 from mdsel.objectives import OBJECTIVES
@@ -69,6 +70,11 @@ class ContinuousProblem:
     settings: EvalSettings = field(default_factory=EvalSettings)
     objective: str = "energy"
     fit: str = "interpolation"
+    # each profile's cycle integrals, built once (mdsel.model.moments): the problem's cache
+    moments: list[ProfileMoments] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        self.moments = [ProfileMoments(p) for p in self.profiles]
 
     @property
     def alpha_bounds(self) -> tuple[float, float]:
@@ -93,7 +99,10 @@ class ContinuousProblem:
     def evaluate(self, alpha, beta) -> dict:
         """Every axis scored at (α, β) arrays; the objective and normalised margins (≥ 0 ok)."""
         m, r = self.params(alpha, beta)
-        per_axis = [score_pairs(p, m, r, self.settings) for p in self.profiles]
+        per_axis = [
+            score_pairs(p, m, r, self.settings, moments=mo)
+            for p, mo in zip(self.profiles, self.moments, strict=True)
+        ]
         energy = sum(a["energy_J"] for a in per_axis)  # Eq. 32 (Eq. 27 for one axis)
         out = {
             "alpha": np.atleast_1d(alpha).astype(float),

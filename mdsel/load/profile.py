@@ -9,7 +9,6 @@ segment boundaries integrate exactly for piecewise-linear quantities.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
 
 import numpy as np
 
@@ -38,6 +37,13 @@ class Profile:
     J_l : the load's inertia reduced to the load shaft, when the mechanism knows it
         (named mechanisms, constant chains); None otherwise (CSV torques) [kg·m²]. For
         the inertia ratio J_load/J_motor only: the torques already contain it.
+
+    Attributes
+    ----------
+    w : trapezoidal quadrature weights, ∫ x dt = w @ x [s]
+    omega_l_rms, L_rms : RMS load speed [rad/s] and load torque [N·m] (Eq. 25)
+    load_power : L·ω_l, the power the load takes from the reducer [W] (sign used by Eq. 2)
+    E_m : net mechanical energy per cycle at the load shaft, ∫ L ω_l dt [J] (Table 3)
     """
 
     t: np.ndarray
@@ -48,6 +54,12 @@ class Profile:
     source: str = ""
     J_l: float | None = None
     w: np.ndarray = field(init=False, repr=False)
+    # derived in __post_init__ (the profile's own properties, computed once: frozen means
+    # frozen, nothing is added to the object later)
+    omega_l_rms: float = field(init=False, repr=False, compare=False)
+    L_rms: float = field(init=False, repr=False, compare=False)
+    load_power: np.ndarray = field(init=False, repr=False, compare=False)
+    E_m: float = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         t = np.asarray(self.t, dtype=float)
@@ -87,6 +99,11 @@ class Profile:
         w[:-1] += dt / 2
         w[1:] += dt / 2
         object.__setattr__(self, "w", w)
+        # the derived attributes (class docstring): Eq. 25, the load power, Table 3's E_m
+        object.__setattr__(self, "omega_l_rms", float(self.rms(self.omega_l)))
+        object.__setattr__(self, "L_rms", float(self.rms(self.L)))
+        object.__setattr__(self, "load_power", self.L * self.omega_l)
+        object.__setattr__(self, "E_m", float(self.integral(self.load_power)))
 
     @property
     def t_c(self) -> float:
@@ -108,24 +125,6 @@ class Profile:
         """RMS over the cycle, Eq. 25."""
         x = np.asarray(x)
         return np.sqrt(self.mean(x * x))
-
-    @cached_property
-    def omega_l_rms(self) -> float:
-        return float(self.rms(self.omega_l))
-
-    @cached_property
-    def L_rms(self) -> float:
-        return float(self.rms(self.L))
-
-    @cached_property
-    def load_power(self) -> np.ndarray:
-        """Power the load takes from the reducer, L·ω_l [W] (sign used by Eq. 2)."""
-        return self.L * self.omega_l
-
-    @cached_property
-    def E_m(self) -> float:
-        """Net mechanical energy per cycle at the load shaft, ∫ L ω_l dt [J] (Table 3)."""
-        return float(self.integral(self.load_power))
 
 
 __all__ = ["MAX_SAMPLES", "MAX_VALUE", "Profile"]

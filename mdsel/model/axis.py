@@ -12,12 +12,57 @@ from mdsel.model.motor import copper_loss, current_from_torque, iron_loss
 from mdsel.model.ratings import idle_torque
 
 
+def torque_coefficients(beta, J_m, J_r, d_m):
+    """Eq. 22 written as M = a ω̇_l + c ω_l + b L̂, linear in the samples (ω̇_l, ω_l, L̂):
+    returns (a, c, b) = (β (J_m + J_r), β d_m, 1/β) [kg·m², N·m·s/rad, -].
+
+    The one form of Eq. 22: :func:`motor_torque` (every sample) and the closed forms below
+    (:func:`torque_square_integral`, :func:`inertia_energy`) are built from it.
+    """
+    return beta * (J_m + J_r), beta * d_m, 1.0 / beta  # Eq. 22
+
+
 def motor_torque(beta, J_m, J_r, d_m, omega_l, omega_l_dot, L_hat):
     """Eq. 1 / Eq. 22: M = β[(J_m + J_r) ω̇_l + d_m ω_l] + L/(β η̂_r) [N·m].
 
     ``L_hat`` = L/η̂_r at the reducer output (``mdsel.model.reducer.reflected_load``).
     """
-    return beta * ((J_m + J_r) * omega_l_dot + d_m * omega_l) + L_hat / beta  # Eq. 22
+    a, c, b = torque_coefficients(beta, J_m, J_r, d_m)
+    return a * omega_l_dot + c * omega_l + b * L_hat  # Eq. 22
+
+
+def torque_square_integral(a, c, b, mo, dL, wL, LL):
+    """∫ M² dt of pairs [N²·m²·s] from the profile's moments, M = a ω̇ + c ω + b L̂ (Eq. 22):
+    the quadratic form [a c b] S [a c b]ᵀ with S = ∫ (ω̇, ω, L̂)ᵀ (ω̇, ω, L̂) dt.
+
+    ``(a, c, b)`` from :func:`torque_coefficients`; ``mo`` a
+    :class:`~mdsel.model.moments.ProfileMoments` (``dd``, ``dw``, ``ww``); ``dL``, ``wL``,
+    ``LL`` the moments of each pair's L̂ (:class:`~mdsel.model.moments.ReflectedLoad`).
+    Exact algebra, but it cancels where the terms nearly balance: the caller checks the
+    conditioning (:func:`torque_square_scale`).
+    """
+    return (
+        a * a * mo.dd
+        + c * c * mo.ww
+        + b * b * LL
+        + 2 * a * c * mo.dw
+        + 2 * a * b * dL
+        + 2 * c * b * wL
+    )  # Eq. 22 squared and integrated (Eq. 25: M_RMS² t_c)
+
+
+def torque_square_scale(a, c, b, mo, LL):
+    """(Σ |coef| · rms(feature))² t_c: ∫ M² dt without cancellation between the terms, the
+    scale against which the rounding of :func:`torque_square_integral` is judged."""
+    return (np.abs(a) * np.sqrt(mo.dd) + np.abs(c) * np.sqrt(mo.ww) + np.abs(b) * np.sqrt(LL)) ** 2
+
+
+def inertia_energy(beta, a, c, mo):
+    """∫ β (J ω̇_l + d_m ω_l) · β ω_l dt [J]: the part of ∫ M ω_m dt (ω_m = β ω_l) spent on the
+    motor and reducer inertia and the motor's viscous drag, from Eq. 22's coefficients
+    (:func:`torque_coefficients`) and the profile's moments ``mo``. The rest of ∫ M ω_m dt is
+    ∫ L̂ ω_l dt (b β = 1): the load's energy and the reducer's losses."""
+    return beta * (a * mo.dw + c * mo.ww)  # ∫ (a ω̇ + c ω) β ω dt
 
 
 def power_terms(beta, m, J_r, omega_l, omega_l_dot, L_hat, M_idle=None) -> dict:
@@ -97,4 +142,13 @@ def shared_bus_energy(times, powers, t_c: float, n: int = 20000) -> dict:
     }
 
 
-__all__ = ["cycle_energy", "motor_torque", "power_terms", "shared_bus_energy"]
+__all__ = [
+    "cycle_energy",
+    "inertia_energy",
+    "motor_torque",
+    "power_terms",
+    "shared_bus_energy",
+    "torque_coefficients",
+    "torque_square_integral",
+    "torque_square_scale",
+]

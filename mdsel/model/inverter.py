@@ -18,6 +18,16 @@ def inverter_loss(I, k_i0, k_i1, k_i2):
     return k_i0 + lin + quad
 
 
+def inverter_energy(t_c, int_abs_I, int_I2, k_i0, k_i1, k_i2):
+    """Eq. 12 over the cycle: ∫ P_inv dt = k_i0 t_c + k_i1 ∫|I| dt + k_i2 ∫I² dt [J], from
+    t_c [s], ∫|I| dt [A·s] and ∫I² dt [A²·s]. A zero coefficient is no term at all (as in
+    :func:`inverter_loss`): its integral may be unknown (NaN) or infinite."""
+    with np.errstate(invalid="ignore"):
+        lin = np.where(np.equal(k_i1, 0), 0.0, k_i1 * int_abs_I)
+        quad = np.where(np.equal(k_i2, 0), 0.0, k_i2 * int_I2)
+    return k_i0 * t_c + lin + quad  # Eq. 12 integrated
+
+
 def assign_inverter(I_m_max, I_inv_max):
     """Sec. 3.1: index of the smallest inverter with I_inv,max ≥ I_m,max, −1 if none.
 
@@ -28,4 +38,4 @@ def assign_inverter(I_m_max, I_inv_max):
     return np.where(idx < I_inv_max.size, idx, -1)
 
 
-__all__ = ["assign_inverter", "inverter_loss"]
+__all__ = ["assign_inverter", "inverter_energy", "inverter_loss"]

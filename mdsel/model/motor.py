@@ -86,10 +86,22 @@ def copper_loss(I, R, d_r=1.5):
     return d_r * R * I * I
 
 
+def copper_energy(int_I2, R, d_r=1.5):
+    """Eq. 9 over the cycle: ∫ P_Cu dt = d_r R ∫ I² dt [J], from ∫ I² dt [A²·s]."""
+    return d_r * R * int_I2  # Eq. 9 integrated (d_r R does not vary over the cycle)
+
+
 def iron_loss(omega_m, k_f1, k_f2):
     """Eq. 10-11: P_Hy + P_Ed = k_f1 |ω_m| + k_f2 ω_m² [W], k_f1 in W·s/rad, k_f2 in W·s²/rad²."""
     w = np.asarray(omega_m, dtype=float)
     return k_f1 * np.abs(w) + k_f2 * w * w
+
+
+def iron_energy(beta, k_f1, k_f2, abs_w, ww):
+    """Eq. 10-11 over the cycle with ω_m = β ω_l (β > 0): ∫ P_fe dt = k_f1 β ∫|ω_l| dt +
+    k_f2 β² ∫ω_l² dt [J], from the profile's moments ``abs_w`` = ∫|ω_l| dt [rad] and
+    ``ww`` = ∫ω_l² dt [rad²/s] (:class:`~mdsel.model.moments.ProfileMoments`)."""
+    return k_f1 * beta * abs_w + k_f2 * beta * beta * ww  # Eq. 10-11 integrated
 
 
 def p_star(R, I_0, d_r=1.5):
@@ -147,10 +159,12 @@ def limit_torque(omega_m, P_star, R, d_r, k_f1, k_f2, k_t1, k_t2):
 
 __all__ = [
     "VERTEX_RTOL",
+    "copper_energy",
     "copper_loss",
     "current_from_torque",
     "fit_iron_loss",
     "fit_torque_current",
+    "iron_energy",
     "iron_loss",
     "limit_current",
     "limit_radicand",

@@ -20,19 +20,24 @@ from typing import Protocol
 
 import numpy as np
 
-from mdsel.model.axis import cycle_energy, power_terms
+from mdsel.model.axis import cycle_energy, inertia_energy, power_terms, torque_coefficients
+from mdsel.model.inverter import inverter_energy
 from mdsel.model.limits import mark_feasible
+from mdsel.model.moments import ProfileMoments, moments_of
 from mdsel.model.motor import (
+    copper_energy,
     current_from_torque,
+    iron_energy,
     limit_current,
     limit_radicand,
     limit_torque,
     torque_vertex,
 )
-from mdsel.model.ratings import cubic_mean_torque, mean_speed
-from mdsel.model.reducer import reflected_load
+from mdsel.model.ratings import idle_energy
 
 REGENERATION = ("net", "none", "shared_bus")
+ENERGY_TERMS = ("E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter")
+"""The energy terms of a result besides ``E_load`` and ``E_braking`` (:func:`energy_terms`)."""
 THERMAL = ("rms_torque", "losses")
 
 MOTOR_KEYS = (
@@ -130,6 +135,7 @@ def score_pairs(
     r: dict,
     settings: EvalSettings = EvalSettings(),
     keep_power: bool = False,
+    moments: ProfileMoments | None = None,
 ) -> dict:
     """Score n pairs exactly on ``profile``.
 
@@ -141,6 +147,8 @@ def score_pairs(
     r : reducer parameters, :data:`REDUCER_KEYS`, likewise
     settings : regeneration mode and thermal criterion
     keep_power : also return the per-sample electric power as ``P_el_samples`` (n, n_t) [W]
+    moments : the profile's :class:`~mdsel.model.moments.ProfileMoments`, to reuse over
+        calls (built here if None); the profile itself is never written
 
     Returns
     -------
@@ -148,11 +156,12 @@ def score_pairs(
     and the energy terms ``E_*`` [J], ``P_loss_mean_W``, the limit columns of
     :func:`limit_columns`, ``margin_<check>`` and ``feasible``.
     """
+    mo = moments_of(profile, moments)
     n = np.asarray(r["beta"]).size
     m = {k: _vector(m.get(k, np.nan), n) for k in MOTOR_KEYS}
     r = {k: _vector(r.get(k, np.nan), n) for k in REDUCER_KEYS}
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        return _score(profile, m, r, n, settings, keep_power)
+        return _score(profile, mo, m, r, n, settings, keep_power)
 
 
 def _vector(v, n: int) -> np.ndarray:
@@ -160,39 +169,52 @@ def _vector(v, n: int) -> np.ndarray:
     return a if a.shape == (n,) else np.broadcast_to(a, (n,))
 
 
-def _reflected(profile: ProfileLike, eta_dir: float, eta_inv: float):
-    """L/η̂ (Eq. 2) and ∫ (L/η̂ − L) ω_l dt for one efficiency pair, cached on the profile."""
-    cache = profile.__dict__.setdefault("_reflected", {})
-    key = (float(eta_dir), float(eta_inv))
-    if key not in cache:
-        L_hat = reflected_load(profile.L, profile.omega_l, *key)
-        cache[key] = (L_hat, float(L_hat @ (profile.omega_l * profile.w)) - profile.E_m)
-    return cache[key]
+def energy_terms(mo: ProfileMoments, m: dict, r: dict, refl, int_I2, int_abs_I, idle_loss=False):
+    """The energy terms of pairs over the cycle [J] from the integrals of their current,
+    ``int_I2`` = ∫ I² dt [A²·s] and ``int_abs_I`` = ∫ |I| dt [A·s] (arrays (n,)), and the
+    profile's moments ``mo``; ``refl`` the (n,) :class:`~mdsel.model.moments.ReflectedLoad`
+    moments of each pair's class (``E_reducer``, ``wL`` arrays). The one implementation of
+    these terms: :func:`score_pairs` gives it the integrals from the samples, the fast path
+    (:mod:`mdsel.pairs.fast`) from closed forms.
+
+    Returns ``E_reducer, E_inertia, E_copper, E_iron, E_inverter`` and ``E_net`` =
+    ∫ P_el dt (Eq. 27 with regeneration counted, by linearity the sum of the terms).
+    """
+    beta = r["beta"]
+    a, c, _ = torque_coefficients(beta, m["J_m_kgm2"], r["J_r_kgm2"], m["d_m"])  # Eq. 22
+    E_inertia = inertia_energy(beta, a, c, mo)
+    if idle_loss:  # departure: the gearbox's idle drag (model.ratings.idle_torque)
+        E_inertia = E_inertia + idle_energy(beta, r["M_idle_Nm"], mo.abs_w)
+    E_mech = E_inertia + refl["wL"]  # ∫ M ω_m dt = ∫ (a ω̇ + c ω) β ω dt + ∫ L̂ ω_l dt
+    E_copper = copper_energy(int_I2, m["R_ohm"], m["d_r"])  # Eq. 9
+    E_iron = iron_energy(beta, m["k_f1"], m["k_f2"], mo.abs_w, mo.ww)  # Eq. 10-11
+    E_inverter = inverter_energy(mo.t_c, int_abs_I, int_I2, m["k_i0"], m["k_i1"], m["k_i2"])
+    return {
+        "E_reducer": refl["E_reducer"],
+        "E_inertia": E_inertia,
+        "E_copper": E_copper,
+        "E_iron": E_iron,
+        "E_inverter": E_inverter,
+        "E_net": E_mech + E_copper + E_iron + E_inverter,  # Eq. 13-14, 24 integrated: Eq. 27
+    }
 
 
-def efficiency_classes(profile: ProfileLike, eta_dir, eta_inv):
-    """L/η̂ (Eq. 1-2) per distinct (η_dir, η_inv): it depends on the reducer only through
-    them. Returns (index of each pair's class (n,), L̂ per class (k, n_t) [N·m],
-    ∫ (L̂ − L) ω_l dt per class (k,) [J], the distinct pairs (k, 2))."""
-    eff = np.stack([np.asarray(eta_dir, float), np.asarray(eta_inv, float)], axis=1)
-    if eff.shape[0] == 1:
-        uniq, cls = eff, np.zeros(1, dtype=int)
-    else:
-        uniq, cls = np.unique(eff, axis=0, return_inverse=True)
-        cls = cls.ravel()
-    refl = [_reflected(profile, e_dir, e_inv) for e_dir, e_inv in uniq]
-    L_hat_u = np.stack([x[0] for x in refl]).reshape(len(uniq), profile.n)
-    E_red_u = np.array([x[1] for x in refl])
-    return cls, L_hat_u, E_red_u, uniq
+def class_moments(refl: list, cls: np.ndarray) -> dict:
+    """The moments of each pair's efficiency class, as (n,) arrays, and L̂ per class (k, n_t)."""
+    out = {k: np.array([getattr(x, k) for x in refl])[cls] for k in ("E_reducer", "dL", "wL", "LL")}
+    out["L_hat_u"] = np.stack([x.L_hat for x in refl])
+    return out
 
 
-def _score(profile, m, r, n, settings, keep_power) -> dict:
-    t_c, w = profile.t_c, profile.w
+def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
+    t_c, w = mo.t_c, profile.w
     mode = "net" if settings.regeneration == "shared_bus" else settings.regeneration
-    cls, L_hat_u, E_red_u, _ = efficiency_classes(profile, r["eta_dir"], r["eta_inv"])
+    if mode not in ("net", "none"):
+        raise ValueError(f"unknown regeneration mode {settings.regeneration!r}")
+    cls, refl, _ = mo.classes(r["eta_dir"], r["eta_inv"])
+    cm = class_moments(refl, cls)
 
-    keys: tuple[str, ...] = ("M_rms", "I_rms", "M_peak", "I_peak", "E_mech", "E_copper")
-    keys += ("E_iron", "E_inverter", "E", "E_b")
+    keys = ("M_rms", "I2", "abs_I", "M_peak", "I_peak", "E_pos", "E_b")
     out = {k: np.empty(n) for k in keys}
     P_keep = np.empty((n, profile.n)) if keep_power else None
     step = max(1, settings.chunk_values // max(profile.n, 1))
@@ -202,34 +224,27 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
         idle = r["M_idle_Nm"][s, None] if settings.idle_loss else None
         p = power_terms(
             r["beta"][s, None], col, r["J_r_kgm2"][s, None], profile.omega_l,
-            profile.omega_l_dot, L_hat_u[cls[s]], M_idle=idle,
+            profile.omega_l_dot, cm["L_hat_u"][cls[s]], M_idle=idle,
         )  # fmt: skip
         out["M_rms"][s] = np.sqrt((p["M"] * p["M"]) @ w / t_c)  # Eq. 25
-        out["I_rms"][s] = np.sqrt((p["I"] * p["I"]) @ w / t_c)  # RMS current, for Eq. 19
+        out["I2"][s] = (p["I"] * p["I"]) @ w  # ∫ I² dt: RMS current (Eq. 19), Eq. 9, 12
+        out["abs_I"][s] = p["I"] @ w  # ∫ |I| dt (I ≥ 0): Eq. 12
         out["M_peak"][s] = np.abs(p["M"]).max(axis=1)
         out["I_peak"][s] = p["I"].max(axis=1)
-        with np.errstate(invalid="ignore"):
-            out["E_mech"][s] = p["P_mech"] @ w
-            out["E_copper"][s] = p["P_cu"] @ w
-            out["E_iron"][s] = p["P_fe"] @ w
-            out["E_inverter"][s] = p["P_inv"] @ w
-            out["E"][s], out["E_b"][s] = cycle_energy(p["P_el"], w, mode)  # Eq. 27
+        out["E_pos"][s], out["E_b"][s] = cycle_energy(p["P_el"], w, "none")  # Eq. 27
         if P_keep is not None:
             P_keep[s] = p["P_el"]
 
-    res = limit_columns(profile, m, r, n, settings.inertia_ratio_max)
+    E = energy_terms(mo, m, r, cm, out["I2"], out["abs_I"], settings.idle_loss)
+    res = limit_columns(profile, m, r, n, settings.inertia_ratio_max, mo)
     res.update(
         {
             "M_rms_Nm": out["M_rms"],
-            "I_rms_A": out["I_rms"],
+            "I_rms_A": np.sqrt(out["I2"] / t_c),
             "M_peak_Nm": out["M_peak"],
             "I_peak_A": out["I_peak"],
-            "energy_J": out["E"],
-            "E_reducer": E_red_u[cls],
-            "E_inertia": out["E_mech"] - (E_red_u[cls] + profile.E_m),
-            "E_copper": out["E_copper"],
-            "E_iron": out["E_iron"],
-            "E_inverter": out["E_inverter"],
+            "energy_J": E["E_net"] if mode == "net" else out["E_pos"],  # Eq. 27
+            **{k: E[k] for k in ENERGY_TERMS},
             "E_braking": out["E_b"],
         }
     )
@@ -242,7 +257,12 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
 
 
 def limit_columns(
-    profile: ProfileLike, m: dict, r: dict, n: int, inertia_ratio_max: float | None = None
+    profile: ProfileLike,
+    m: dict,
+    r: dict,
+    n: int,
+    inertia_ratio_max: float | None = None,
+    moments: ProfileMoments | None = None,
 ) -> dict:
     """The result columns that need no per-sample work: limits (Eq. 19-20, 26), speeds,
     load figures, mass (Eq. 28), the inertia ratio. Shared by :func:`score_pairs` and the
@@ -252,9 +272,10 @@ def limit_columns(
     (J_r + J_l/β²)/J_m, with J_l the load's inertia at the load shaft when the profile
     knows it (``profile.J_l``; NaN otherwise, e.g. a CSV of torques). Vendors bound it
     (typically 5-30x for stable tuning); ``inertia_ratio_max`` (None: no bound) makes it
-    a check, ``margin_inertia_ratio``.
+    a check, ``margin_inertia_ratio``. ``moments``: as in :func:`score_pairs`.
     """
-    omega_m_rms = r["beta"] * profile.omega_l_rms  # ω_m = β ω_l
+    mo = moments_of(profile, moments)
+    omega_m_rms = r["beta"] * mo.omega_l_rms  # ω_m = β ω_l
     J_l = getattr(profile, "J_l", None)
     J_l = np.nan if J_l is None else float(J_l)
     ratio_max = np.nan if inertia_ratio_max is None else float(inertia_ratio_max)
@@ -281,17 +302,17 @@ def limit_columns(
         "M_max_capped_Nm": m["M_max_eff_Nm"],  # M_max capped by the inverter (Sec. 3.1)
         "M_vertex_Nm": torque_vertex(m["k_t1"], m["k_t2"]),
         "I_inv_max_A": m["I_inv_max_A"],
-        "omega_m_peak_rad_s": r["beta"] * np.abs(profile.omega_l).max(),
+        "omega_m_peak_rad_s": r["beta"] * mo.omega_l_peak,
         "omega_m_max_rad_s": m["omega_max_rad_s"],
         "omega_n_rad_s": m["omega_n_rad_s"],
         "omega_in_max_rad_s": r["omega_in_max_rad_s"],
-        "L_peak_Nm": np.full(n, np.abs(profile.L).max()),
-        "L_rms_Nm": np.full(n, profile.L_rms),
+        "L_peak_Nm": np.full(n, mo.L_peak),
+        "L_rms_Nm": np.full(n, mo.L_rms),
         "M_out_max_Nm": r["M_out_max_Nm"],
         "M_out_cont_Nm": r["M_out_cont_Nm"],
-        **rating_columns(profile, r, n),
+        **rating_columns(mo, r, n),
         "P_star_W": m["P_star_W"],
-        "E_load": np.full(n, profile.E_m),
+        "E_load": np.full(n, mo.E_m),
         # Eq. 28: m_mot + m_inv + m_gear (a part without a mass adds none)
         "mass_kg": m["mass_kg"] + np.nan_to_num(m["m_inv_kg"]) + np.nan_to_num(r["mass_kg"]),
         # load inertia at the motor shaft over the motor's: (J_r + J_l/β²)/J_m
@@ -300,33 +321,32 @@ def limit_columns(
     }
 
 
-def rating_columns(profile: ProfileLike, r: dict, n: int) -> dict:
+def rating_columns(mo: ProfileMoments, r: dict, n: int) -> dict:
     """The gearbox-rating figures of a result (docs/model.md, "Gearbox ratings"): the
     output torque compared with T2N by the sheet's definition (speed-weighted cubic mean
     where ``rating_cubic`` = 1, else L_RMS), the peak-torque limit (T2B, else the
-    emergency-stop torque) and the mean input speed compared with n1N."""
-    cache = profile.__dict__.setdefault("_ratings", {})
-    if not cache:
-        cache["L_cubic"] = float(cubic_mean_torque(profile.L, profile.omega_l, profile.w))
-        cache["omega_mean"] = float(mean_speed(profile.omega_l, profile.w, profile.t_c))
+    emergency-stop torque) and the mean input speed compared with n1N, from the profile's
+    moments ``mo`` (:class:`~mdsel.model.moments.ProfileMoments`)."""
     cubic = r["rating_cubic"] == 1.0
     T2B = r["M_out_max_Nm"]
     return {
-        "L_rating_Nm": np.where(cubic, cache["L_cubic"], profile.L_rms) + np.zeros(n),
+        "L_rating_Nm": np.where(cubic, mo.L_cubic, mo.L_rms) + np.zeros(n),
         "M_out_peak_lim_Nm": np.where(np.isnan(T2B), r["M_out_em_Nm"], T2B) + np.zeros(n),
-        "omega_m_mean_rad_s": r["beta"] * cache["omega_mean"],  # ω_m = β ω_l
+        "omega_m_mean_rad_s": r["beta"] * mo.omega_mean,  # ω_m = β ω_l
         "omega_in_n_rad_s": r["omega_in_n_rad_s"],
     }
 
 
 __all__ = [
+    "ENERGY_TERMS",
     "MOTOR_KEYS",
     "REDUCER_KEYS",
     "REGENERATION",
     "THERMAL",
     "EvalSettings",
     "ProfileLike",
-    "efficiency_classes",
+    "class_moments",
+    "energy_terms",
     "limit_columns",
     "rating_columns",
     "score_pairs",

@@ -97,11 +97,18 @@ def idle_torque(omega_m, M_idle):
     return np.nan_to_num(np.asarray(M_idle, dtype=float)) * np.sign(omega_m)
 
 
+def idle_energy(beta, M_idle, abs_w):
+    """∫ idle_torque(ω_m) ω_m dt [J] with ω_m = β ω_l (β > 0): M_idle β ∫|ω_l| dt, from the
+    profile's ``abs_w`` = ∫|ω_l| dt [rad] (the drag :func:`idle_torque` over the cycle)."""
+    return np.nan_to_num(np.asarray(M_idle, dtype=float)) * beta * abs_w
+
+
 __all__ = [
     "INPUT_SPEEDS",
     "OUTPUT_TORQUES",
     "RATING_COLUMNS",
     "cubic_mean_torque",
+    "idle_energy",
     "idle_torque",
     "mean_speed",
     "mounted_ratings",

@@ -12,6 +12,16 @@ def by_power_direction(load_power, taken, returned):
     return np.where(np.asarray(load_power, dtype=float) < 0, returned, taken)
 
 
+def power_sign(C, omega, omega_dot=None):
+    """Sign of the power C·ω that Eq. 2 (and Eq. 4 in a chain) reads, per sample: +1 where
+    it flows to the load, −1 where it comes back, 0 where it is zero.
+
+    ``C`` the torque [N·m] (or force [N]) and ``omega`` the speed [rad/s] (or [m/s]) at the
+    same node, ``omega_dot`` its acceleration (unused for now).
+    """
+    return np.sign(np.asarray(C, dtype=float) * np.asarray(omega, dtype=float))
+
+
 def eta_hat(load_power, eta_dir, eta_inv):
     """Eq. 2: η̂_r = η_dir where the load takes power (L ω_l > 0), 1/η_inv where it returns it.
 
@@ -20,14 +30,19 @@ def eta_hat(load_power, eta_dir, eta_inv):
     return by_power_direction(load_power, eta_dir, 1.0 / np.asarray(eta_inv, dtype=float))
 
 
-def reflected_load(L, omega_l, eta_dir, eta_inv):
-    """L / η̂_r [N·m] at the reducer output (Eq. 1 without the 1/β): L/η_dir or L·η_inv."""
+def reflected_load(L, omega_l, eta_dir, eta_inv, returned=None):
+    """L / η̂_r [N·m] at the reducer output (Eq. 1 without the 1/β): L/η_dir or L·η_inv.
+
+    ``returned`` (bool per sample, optional): where the load gives power back, if already
+    known (it does not depend on the pair); else from the sign of L ω_l.
+    """
     L = np.asarray(L, dtype=float)
-    p = L * np.asarray(omega_l, dtype=float)
-    return by_power_direction(p, L / eta_dir, L * eta_inv)  # Eq. 1-2
+    if returned is None:
+        returned = power_sign(L, omega_l) < 0
+    return np.where(returned, L * eta_inv, L / eta_dir)  # Eq. 1-2
 
 
 DIRECT_DRIVE = {"beta": 1.0, "J_r_kgm2": 0.0, "eta_dir": 1.0, "eta_inv": 1.0, "mass_kg": 0.0}
 """Direct drive: β = 1, J_r = 0, η_r = 1 (Sec. 4.2)."""
 
-__all__ = ["DIRECT_DRIVE", "by_power_direction", "eta_hat", "reflected_load"]
+__all__ = ["DIRECT_DRIVE", "by_power_direction", "eta_hat", "power_sign", "reflected_load"]

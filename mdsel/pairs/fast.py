@@ -60,14 +60,18 @@ import pandas as pd
 from scipy.spatial import ConvexHull
 
 from mdsel.load.profile import Profile
+from mdsel.model.axis import torque_coefficients, torque_square_integral, torque_square_scale
 from mdsel.model.inverter import inverter_loss
 from mdsel.model.limits import active_limits, mark_feasible
+from mdsel.model.moments import ProfileMoments, moments_of
 from mdsel.model.motor import copper_loss, current_from_torque, iron_loss
 from mdsel.model.pair import (
+    ENERGY_TERMS,
     MOTOR_KEYS,
     REDUCER_KEYS,
     EvalSettings,
-    efficiency_classes,
+    class_moments,
+    energy_terms,
     limit_columns,
     score_pairs,
 )
@@ -122,20 +126,6 @@ def _candidates(F: np.ndarray) -> np.ndarray:
     return first[np.sort(idx)]
 
 
-def _moments(profile: Profile, L_hat_u: np.ndarray) -> dict:
-    w = profile.w
-    wd, ww = profile.omega_l_dot * w, profile.omega_l * w
-    return {
-        "dd": float(profile.omega_l_dot @ wd),
-        "dw": float(profile.omega_l @ wd),
-        "ww": float(profile.omega_l @ ww),
-        "abs_w": float(np.abs(profile.omega_l) @ w),
-        "dL": L_hat_u @ wd,
-        "wL": L_hat_u @ ww,
-        "LL": (L_hat_u * L_hat_u) @ w,
-    }
-
-
 def evaluate_fast(
     profile: Profile,
     motors: pd.DataFrame,
@@ -145,12 +135,15 @@ def evaluate_fast(
     settings: EvalSettings = DEFAULT_SETTINGS,
     progress=None,
     stats: dict | None = None,
+    moments: ProfileMoments | None = None,
 ) -> pd.DataFrame:
     """Score pairs (motors.iloc[im], reducers.iloc[ir]) like
     :func:`~mdsel.pairs.evaluate.evaluate_pairs`, pruning infeasible pairs in closed form
     (module docstring). ``progress(done, total)`` is called as pairs are settled;
-    ``stats`` (a dict) receives counts and timings."""
+    ``stats`` (a dict) receives counts and timings; ``moments`` the profile's
+    :class:`~mdsel.model.moments.ProfileMoments` (built here if None)."""
     tic = time.perf_counter()
+    mo = moments_of(profile, moments)
     im = np.asarray(im, dtype=int)
     ir = np.asarray(ir, dtype=int)
     n = im.size
@@ -161,14 +154,15 @@ def evaluate_fast(
         raise ValueError(f"unknown regeneration mode {settings.regeneration!r}")
     st = stats if stats is not None else {}
     st.update(pairs=n, samples=profile.n)
-    cf = _closed_forms(profile, m, r, settings)
+    cf = _closed_forms(mo, m, r, settings)
     st["classes"] = len(cf.uniq)
     M_peak = _peak_torque(profile, cf, settings, st)
     with np.errstate(invalid="ignore"):
         I_peak = current_from_torque(M_peak, cf.k_t1, m["k_t2"])
     I_peak = np.where(np.isnan(I_peak) & cf.ok, np.inf, I_peak)
     st["t_closed_s"] = time.perf_counter() - tic
-    res = _closed_columns(profile, m, r, n, settings, cf, M_peak, I_peak, mode)
+    res = _closed_columns(profile, mo, m, r, n, settings, cf, M_peak, I_peak)
+    _energy_columns(res, mo, m, r, cf, settings, mode)
 
     pruned, exact, surv = _classify(res, settings, cf)
     st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()))
@@ -176,7 +170,8 @@ def evaluate_fast(
     if progress is not None:
         progress(done, n)
     tic2 = time.perf_counter()
-    done = _score_survivors(profile, m, cf, res, surv, settings, mode, done, progress)
+    done = _score_survivors(profile, m, cf, surv, settings, mode, done, progress)
+    _energy_columns(res, mo, m, r, cf, settings, mode)
     # the check computed from the samples when k_t2 ≠ 0 (P_loss or I_RMS): its band, now
     v_col, l_col = ("P_loss_mean_W", "P_star_W")
     if settings.thermal != "losses":
@@ -190,7 +185,7 @@ def evaluate_fast(
     st["t_samples_s"] = time.perf_counter() - tic2
 
     tic3 = time.perf_counter()
-    _score_exact(profile, m, r, res, exact, settings, done, progress, st)
+    _score_exact(profile, mo, m, r, res, exact, settings, done, progress, st)
     st["t_exact_s"] = time.perf_counter() - tic3
     mark_feasible(res, settings.thermal, n)  # exactly as score_pairs decides
     st["feasible"] = int(res["feasible"].sum())
@@ -206,77 +201,90 @@ class _ClosedForms:
 
     cls: np.ndarray  # efficiency class of each pair
     L_hat_u: np.ndarray  # L̂ = L/η̂ per class (Eq. 1-2), over the samples
-    E_red_u: np.ndarray  # reducer loss energy per class
+    cm: dict  # the moments of each pair's class (model.pair.class_moments)
     uniq: np.ndarray  # the classes' (η_dir, η_inv)
     beta: np.ndarray
-    coef: np.ndarray  # (a, c, b) of M = a ω̇ + c ω + b L̂ per pair
+    coef: np.ndarray  # (a, c, b) of M = a ω̇ + c ω + b L̂ per pair (Eq. 22)
     k_t1: np.ndarray
     Q: np.ndarray  # ∫ M² dt
     ok: np.ndarray  # treatable in closed form
     linear: np.ndarray  # k_t2 = 0
     M_rms: np.ndarray
-    E_iron: np.ndarray
-    E_inertia: np.ndarray
-    E_mech: np.ndarray
-    I2: np.ndarray  # ∫ I² dt where k_t2 = 0, else NaN
-    E_copper: np.ndarray
-    E_inverter: np.ndarray
+    loss: np.ndarray  # (c0, c1, c2): copper + inverter loss = c0 + c1 |M| + c2 M² (k_t2 = 0)
+    int_I2: np.ndarray  # ∫ I² dt: closed form where k_t2 = 0, from the samples for survivors
+    int_abs_I: np.ndarray  # ∫ |I| dt where needed (k_i1 ≠ 0): from the samples, else 0/NaN
+    E_pos: np.ndarray  # ∫ max(P_el, 0) dt (samples; NaN where not computed)
+    E_braking: np.ndarray  # ∫ max(−P_el, 0) dt (samples; NaN where not computed)
 
 
-def _closed_forms(profile: Profile, m: dict, r: dict, settings: EvalSettings) -> _ClosedForms:
-    """∫M², the RMS torque and the energy terms of every pair from the moments of the
-    profile (module docstring), and which pairs they are exact for (``ok``)."""
-    t_c = profile.t_c
+def _linear_current(x, k_t1, k_t2):
+    """Eq. 8 applied to an integral of |M|: with k_t2 = 0 the law I = g⁻¹(|M|) is homogeneous
+    of degree 1 (I = |M|/k_t1), so ∫ |I| dt = g⁻¹(∫ |M| dt) and ∫ I² dt = g⁻¹(g⁻¹(∫ M² dt))
+    (tests/model/test_motor.py checks the homogeneity)."""
+    return current_from_torque(x, k_t1, k_t2)
+
+
+def _loss_polynomial(m: dict, scale: np.ndarray, linear: np.ndarray):
+    """Copper plus inverter loss (Eq. 9, 12) of a linear-law motor as a polynomial in |M|,
+    ``c0 + c1 |M| + c2 M²``, read off the model's own loss functions at |M| = 0, s, 2 s
+    (s = ``scale``, the pair's RMS torque) and checked at 3 s: returns (n, 3) coefficients
+    and where the check holds (a loss law that is no quadratic in I sends the pair to the
+    exact path)."""
+    s = np.where(np.isfinite(scale) & (scale > 0), scale, 1.0)
+
+    def loss(x):
+        I = _linear_current(x, m["k_t1"], m["k_t2"])  # Eq. 8
+        P_cu = copper_loss(I, m["R_ohm"], m["d_r"])  # Eq. 9
+        return P_cu + inverter_loss(I, m["k_i0"], m["k_i1"], m["k_i2"])  # Eq. 12
+
+    p0, p1, p2, p3 = (loss(k * s) for k in (0.0, 1.0, 2.0, 3.0))
+    c2 = (p2 - 2 * p1 + p0) / (2 * s * s)
+    c1 = (p1 - p0) / s - c2 * s
+    fit = p0 + 3 * s * c1 + 9 * s * s * c2
+    good = linear & (np.abs(fit - p3) <= 1e-9 * (np.abs(p0) + np.abs(p3)))
+    return np.stack([p0, c1, c2], axis=1), good
+
+
+def _closed_forms(mo: ProfileMoments, m: dict, r: dict, settings: EvalSettings) -> _ClosedForms:
+    """∫M², the RMS torque and the current integrals of every pair from the moments of the
+    profile (module docstring), by the model's functions, and which pairs they are exact
+    for (``ok``)."""
+    t_c = mo.t_c
     # efficiency classes: L̂ = L/η̂ (Eq. 1-2) per distinct (η_dir, η_inv)
-    cls, L_hat_u, E_red_u, uniq = efficiency_classes(profile, r["eta_dir"], r["eta_inv"])
-    mo = _moments(profile, L_hat_u)
+    cls, refl, uniq = mo.classes(r["eta_dir"], r["eta_inv"])
+    cm = class_moments(refl, cls)
 
     beta = r["beta"]
     J = m["J_m_kgm2"] + r["J_r_kgm2"]
-    a, c, b = beta * J, beta * m["d_m"], 1.0 / beta
+    a, c, b = torque_coefficients(beta, m["J_m_kgm2"], r["J_r_kgm2"], m["d_m"])  # Eq. 22
     k_t1, k_t2 = m["k_t1"], m["k_t2"]
-    Q = (
-        a * a * mo["dd"]
-        + c * c * mo["ww"]
-        + b * b * mo["LL"][cls]
-        + 2 * a * c * mo["dw"]
-        + 2 * a * b * mo["dL"][cls]
-        + 2 * c * b * mo["wL"][cls]
-    )  # ∫ M² dt
-    scale = (
-        np.abs(a) * np.sqrt(mo["dd"])
-        + np.abs(c) * np.sqrt(mo["ww"])
-        + np.abs(b) * np.sqrt(mo["LL"][cls])
-    ) ** 2
+    Q = torque_square_integral(a, c, b, mo, cm["dL"], cm["wL"], cm["LL"])  # ∫ M² dt
+    scale = torque_square_scale(a, c, b, mo, cm["LL"])
     with np.errstate(invalid="ignore", divide="ignore"):
         ok = (
             np.all(np.isfinite(np.stack([m[k] for k in NEEDED])), axis=0)
             & np.isfinite(beta) & (beta > 0) & np.isfinite(J) & (k_t1 > 0)
-            & np.all(np.isfinite(uniq), axis=1)[cls] & np.all(np.isfinite(L_hat_u), axis=1)[cls]
+            & np.all(np.isfinite(uniq), axis=1)[cls]
+            & np.all(np.isfinite(cm["L_hat_u"]), axis=1)[cls]
             & (Q > 0) & (scale <= COND_MAX * Q)
         )  # fmt: skip
     if settings.idle_loss:  # the idle drag sign(ω)·T012 is no linear term: the exact path
         ok &= ~(np.nan_to_num(r["M_idle_Nm"]) > 0)
     linear = k_t2 == 0
 
-    # closed-form columns (the non-sample ones by the very expressions of score_pairs)
-    with np.errstate(invalid="ignore"):
-        M_rms = np.sqrt(np.maximum(Q, 0.0) / t_c)
-        E_iron = m["k_f1"] * beta * mo["abs_w"] + m["k_f2"] * beta * beta * mo["ww"]
-        E_inertia = beta * beta * (J * mo["dw"] + m["d_m"] * mo["ww"])
-        E_mech = E_inertia + E_red_u[cls] + profile.E_m
-        I2 = np.where(linear, Q / (k_t1 * k_t1), np.nan)  # ∫ I² dt
-        E_copper = m["d_r"] * m["R_ohm"] * I2
-        # Eq. 12 integrated; a zero coefficient is no term at all (as in inverter_loss)
-        E_inverter = (
-            m["k_i0"] * t_c
-            + np.where(m["k_i2"] == 0, 0.0, m["k_i2"] * I2)
-            + np.where(m["k_i1"] == 0, 0.0, np.nan)  # ∫|I| needs the samples
-        )
-    coef = np.stack([a, c, b], axis=1)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        M_rms = np.sqrt(np.maximum(Q, 0.0) / t_c)  # Eq. 25
+        I_Q = _linear_current(_linear_current(Q, k_t1, k_t2), k_t1, k_t2)  # ∫ I² dt
+        int_I2 = np.where(linear, I_Q, np.nan)
+        loss, good = _loss_polynomial(m, M_rms, linear)
+    ok &= good | ~linear
+    n = beta.size
     return _ClosedForms(
-        cls, L_hat_u, E_red_u, uniq, beta, coef, k_t1, Q, ok, linear, M_rms, E_iron,
-        E_inertia, E_mech, I2, E_copper, E_inverter,
+        cls=cls, L_hat_u=cm["L_hat_u"], cm=cm, uniq=uniq, beta=beta,
+        coef=np.stack([a, c, b], axis=1), k_t1=k_t1, Q=Q, ok=ok, linear=linear, M_rms=M_rms,
+        loss=loss, int_I2=int_I2,
+        int_abs_I=np.where(m["k_i1"] == 0, 0.0, np.nan),  # ∫|I| needs the samples
+        E_pos=np.full(n, np.nan), E_braking=np.full(n, np.nan),
     )  # fmt: skip
 
 
@@ -314,31 +322,31 @@ def _peak_torque(profile: Profile, cf: _ClosedForms, settings: EvalSettings, st:
     return M_peak
 
 
-def _closed_columns(profile, m, r, n, settings, cf: _ClosedForms, M_peak, I_peak, mode):
+def _closed_columns(profile, mo, m, r, n, settings, cf: _ClosedForms, M_peak, I_peak):
     """The result columns as far as the closed forms give them (own, writable arrays);
-    the per-sample ones (energy with ``regeneration: none``, braking) NaN."""
-    res = limit_columns(profile, m, r, n, settings.inertia_ratio_max)  # as score_pairs
-    res.update(
-        {
-            "M_rms_Nm": cf.M_rms,
-            # Eq. 8 with k_t2 = 0: I = |M|/k_t1, so I_RMS = M_RMS/k_t1; else from the samples
-            "I_rms_A": np.where(cf.linear, cf.M_rms / cf.k_t1, np.nan),
-            "M_peak_Nm": M_peak,
-            "I_peak_A": I_peak,
-            "energy_J": np.full(n, np.nan),
-            "E_reducer": cf.E_red_u[cf.cls],
-            "E_inertia": cf.E_inertia,
-            "E_copper": cf.E_copper,
-            "E_iron": cf.E_iron,
-            "E_inverter": cf.E_inverter,
-            "E_braking": np.full(n, np.nan),
-        }
-    )
-    res = {k: np.array(v, dtype=float) for k, v in res.items()}  # own, writable columns
-    res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / profile.t_c
-    if mode == "net":
-        res["energy_J"] = cf.E_mech + cf.E_copper + cf.E_iron + cf.E_inverter
-    return res
+    the energy columns come from :func:`_energy_columns`."""
+    res = limit_columns(profile, m, r, n, settings.inertia_ratio_max, mo)  # as score_pairs
+    with np.errstate(invalid="ignore"):
+        # Eq. 8 with k_t2 = 0 (homogeneous): I_RMS = g⁻¹(M_RMS); else from the samples
+        I_rms = np.where(cf.linear, _linear_current(cf.M_rms, cf.k_t1, m["k_t2"]), np.nan)
+    res.update({"M_rms_Nm": cf.M_rms, "I_rms_A": I_rms, "M_peak_Nm": M_peak, "I_peak_A": I_peak})
+    for k in ("energy_J", *ENERGY_TERMS, "E_braking", "P_loss_mean_W"):  # score_pairs' order
+        res[k] = np.full(n, np.nan)
+    return {k: np.array(v, dtype=float) for k, v in res.items()}  # own, writable columns
+
+
+def _energy_columns(res, mo, m, r, cf: _ClosedForms, settings, mode) -> None:
+    """The energy columns of ``res`` from the current integrals known so far, by the
+    model's :func:`~mdsel.model.pair.energy_terms` (NaN where an integral is unknown)."""
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        E = energy_terms(mo, m, r, cf.cm, cf.int_I2, cf.int_abs_I, settings.idle_loss)
+        for k in ENERGY_TERMS:
+            res[k] = np.array(E[k], dtype=float)
+        res["E_braking"] = cf.E_braking.copy()
+        res["energy_J"] = np.array(E["E_net"] if mode == "net" else cf.E_pos, dtype=float)
+        res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / mo.t_c
+        sampled = ~cf.linear & ~np.isnan(cf.int_I2)
+        res["I_rms_A"][sampled] = np.sqrt(cf.int_I2[sampled] / mo.t_c)
 
 
 def _classify(res: dict, settings: EvalSettings, cf: _ClosedForms):
@@ -366,9 +374,9 @@ def _classify(res: dict, settings: EvalSettings, cf: _ClosedForms):
     return pruned, exact, ~pruned & ~exact
 
 
-def _score_survivors(profile, m, cf: _ClosedForms, res, surv, settings, mode, done, progress):
-    """The per-sample terms of the survivors, into ``res``; returns the pairs settled."""
-    t_c, n, linear, I2, k_t1 = profile.t_c, cf.ok.size, cf.linear, cf.I2, cf.k_t1
+def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, progress):
+    """The per-sample integrals of the survivors, into ``cf``; returns the pairs settled."""
+    n, linear = cf.ok.size, cf.linear
     for u in range(len(cf.uniq)):
         sel_u = np.flatnonzero(surv & (cf.cls == u))
         for lin in (True, False):
@@ -380,33 +388,22 @@ def _score_survivors(profile, m, cf: _ClosedForms, res, surv, settings, mode, do
             for s0 in range(0, sel.size, step):
                 ss = sel[s0 : s0 + step]
                 par = {k: m[k][ss] for k in KERNEL_KEYS}
-                out = _kernel(profile, _torque(cf.coef[ss], X), par, cf.beta[ss], lin, mode)
-                res["E_braking"][ss] = out["E_braking"]
-                if lin:
-                    if "int_absM" in out:
-                        res["E_inverter"][ss] = (
-                            m["k_i0"][ss] * t_c
-                            + m["k_i2"][ss] * I2[ss]
-                            + m["k_i1"][ss] / k_t1[ss] * out["int_absM"]
-                        )
-                else:
-                    res["I_rms_A"][ss] = np.sqrt(out["int_I2"] / t_c)
-                    res["E_copper"][ss] = out["E_copper"]
-                    res["E_inverter"][ss] = out["E_inverter"]
-                    res["P_loss_mean_W"][ss] = (out["E_copper"] + cf.E_iron[ss]) / t_c
+                M = _torque(cf.coef[ss], X)
+                out = _kernel(profile, M, par, cf.beta[ss], cf.loss[ss] if lin else None, mode)
+                cf.E_braking[ss] = out["E_braking"]
                 if mode == "none":
-                    res["energy_J"][ss] = out["E_pos"]
-                else:
-                    res["energy_J"][ss] = (
-                        cf.E_mech[ss] + res["E_copper"][ss] + cf.E_iron[ss] + res["E_inverter"][ss]
-                    )
+                    cf.E_pos[ss] = out["E_pos"]
+                if "int_abs_I" in out:
+                    cf.int_abs_I[ss] = out["int_abs_I"]
+                if not lin:
+                    cf.int_I2[ss] = out["int_I2"]
                 done += ss.size
                 if progress is not None:
                     progress(done, n)
     return done
 
 
-def _score_exact(profile, m, r, res, exact, settings, done, progress, st) -> None:
+def _score_exact(profile, mo, m, r, res, exact, settings, done, progress, st) -> None:
     """The pairs of ``exact`` scored by the pair model (:func:`score_pairs`), into ``res``."""
     n = exact.size
     sel = np.flatnonzero(exact)
@@ -415,7 +412,11 @@ def _score_exact(profile, m, r, res, exact, settings, done, progress, st) -> Non
     for s0 in range(0, sel.size, step):
         ss = sel[s0 : s0 + step]
         ex = score_pairs(
-            profile, {k: v[ss] for k, v in m.items()}, {k: v[ss] for k, v in r.items()}, settings
+            profile,
+            {k: v[ss] for k, v in m.items()},
+            {k: v[ss] for k, v in r.items()},
+            settings,
+            moments=mo,
         )
         for k in res:
             res[k][ss] = ex[k]
@@ -428,9 +429,11 @@ def _score_exact(profile, m, r, res, exact, settings, done, progress, st) -> Non
 # threaded OpenBLAS gemv/gemm on a (1…5, n_t) block spins its worker threads and, on a busy
 # machine, was measured 5-20x slower than these single-threaded loops (docs/performance.md).
 def _torque(coef: np.ndarray, X: np.ndarray) -> np.ndarray:
-    """M = a ω̇ + c ω + b L̂ for a chunk: coef (k, 3) = (a, c, b), X (3, n) = (ω̇, ω, L̂)."""
+    """Eq. 22 for a chunk, M = a ω̇ + c ω + b L̂, in the order of
+    :func:`mdsel.model.axis.motor_torque` (the same bits): coef (k, 3) = (a, c, b) from
+    :func:`~mdsel.model.axis.torque_coefficients`, X (3, n) = (ω̇, ω, L̂)."""
     M = coef[:, 0:1] * X[0]
-    if np.any(coef[:, 1] != 0):
+    if np.any(coef[:, 1] != 0):  # c ω adds +0.0 where d_m = 0: skipped, same bits
         M += coef[:, 1:2] * X[1]
     M += coef[:, 2:3] * X[2]
     return M
@@ -441,43 +444,43 @@ def _integral(x: np.ndarray, w: np.ndarray) -> np.ndarray:
     return np.einsum("ij,j->i", x, w)
 
 
-def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, linear: bool, mode: str):
+def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, loss, mode: str):
     """Per-sample terms of Eq. 24/27 for a chunk of pairs with torque samples ``M``
-    (chunk, n_t), overwriting ``M``'s memory as little as possible."""
+    (chunk, n_t), overwriting ``M``'s memory as little as possible. ``loss`` (chunk, 3):
+    the linear-law pairs' copper + inverter loss as c0 + c1 |M| + c2 M² (read off the
+    model's loss functions, :func:`_loss_polynomial`); None: the current from Eq. 8 and
+    the model's loss functions sample by sample (k_t2 ≠ 0)."""
     w = profile.w
     col = {k: v[:, None] for k, v in m.items()}
     out = {}
-    omega_m = beta[:, None] * profile.omega_l
-    if linear:
-        # P_el = M ω_m + (d_r R + k_i2) M²/k_t1² + k_i1 |M|/k_t1 + P_fe(ω_m) + k_i0
-        q = (col["d_r"] * col["R_ohm"] + col["k_i2"]) / (col["k_t1"] ** 2)
-        P = q * M
+    omega_m = beta[:, None] * profile.omega_l  # ω_m = β ω_l
+    if loss is not None:
+        # P_el = M ω_m + c2 M² + c1 |M| + c0 + P_fe(ω_m)   (Eq. 9, 10, 12, 24)
+        P = loss[:, 2:3] * M
         P += omega_m
         P *= M
         if np.any(m["k_i1"] != 0):
             absM = np.abs(M)
-            out["int_absM"] = _integral(absM, w)
-            absM *= col["k_i1"] / col["k_t1"]
+            out["int_abs_I"] = _linear_current(_integral(absM, w), m["k_t1"], m["k_t2"])
+            absM *= loss[:, 1:2]
             P += absM
             del absM
+        P += loss[:, 0:1]
     else:
         with np.errstate(invalid="ignore"):
             I = current_from_torque(M, col["k_t1"], col["k_t2"])  # Eq. 23
         I = np.where(np.isnan(I), np.inf, I)
-        P_cu = copper_loss(I, col["R_ohm"], col["d_r"])
-        P_inv = inverter_loss(I, col["k_i0"], col["k_i1"], col["k_i2"])
+        P_cu = copper_loss(I, col["R_ohm"], col["d_r"])  # Eq. 9
+        P_inv = inverter_loss(I, col["k_i0"], col["k_i1"], col["k_i2"])  # Eq. 12
         with np.errstate(invalid="ignore"):
-            out["int_I2"] = _integral(I * I, w)  # ∫ I² dt, for I_RMS
-            out["E_copper"] = _integral(P_cu, w)
-            out["E_inverter"] = _integral(P_inv, w)
+            out["int_I2"] = _integral(I * I, w)  # ∫ I² dt, for I_RMS, Eq. 9, 12
+            out["int_abs_I"] = _integral(I, w)  # ∫ |I| dt (I ≥ 0), Eq. 12
         P = M * omega_m
         P += P_cu
         P += P_inv
         del P_cu, P_inv, I
-    if linear and (np.any(m["k_f1"] != 0) or np.any(m["k_f2"] != 0) or np.any(m["k_i0"] != 0)):
-        P += iron_loss(omega_m, col["k_f1"], col["k_f2"]) + col["k_i0"]
-    elif not linear:
-        P += iron_loss(omega_m, col["k_f1"], col["k_f2"])
+    if np.any(m["k_f1"] != 0) or np.any(m["k_f2"] != 0):
+        P += iron_loss(omega_m, col["k_f1"], col["k_f2"])  # Eq. 10-11
     del omega_m
     with np.errstate(invalid="ignore"):
         if mode == "none":
