@@ -395,3 +395,36 @@ def test_every_shipped_catalog_combination_equals_the_model(motor_path):
         feasible += int(ref["feasible"].sum())
     assert checked >= 2 * min(300, im.size)
     assert feasible > 0  # not only pairs the fast path may prune (24-340 of 114-600 now)
+
+
+def test_loss_polynomial_is_read_off_the_model():
+    """The linear-law kernel's copper + inverter loss c0 + c1 |M| + c2 M² comes from the
+    model's loss functions: by hand, c0 = k_i0, c1 = k_i1/k_t1, c2 = (d_r R + k_i2)/k_t1²."""
+    m = {"k_t1": np.array([0.5]), "k_t2": np.array([0.0]), "R_ohm": np.array([2.0]),
+         "d_r": np.array([1.5]), "k_i0": np.array([1.0]), "k_i1": np.array([0.1]),
+         "k_i2": np.array([0.05])}  # fmt: skip
+    coef, good = fast._loss_polynomial(m, np.array([3.0]), np.array([True]))
+    np.testing.assert_allclose(coef[0], [1.0, 0.2, 3.05 / 0.25], rtol=1e-12)
+    assert good[0]
+
+
+def test_a_loss_law_that_is_no_quadratic_goes_to_the_model(monkeypatch):
+    """Where the model's copper loss were no quadratic in I, the fast path could not fold
+    it into its kernel: the check at 3 s catches it and the pairs are scored by the model."""
+    prof = synthetic_profile(301)
+    motors, reducers = synthetic_catalog()
+    im, ir = all_pairs(motors, reducers)
+    monkeypatch.setattr(fast, "copper_loss", lambda I, R, d_r: d_r * R * np.abs(I) ** 3)
+    st: dict = {}
+    evaluate_fast(prof, motors, reducers, im, ir, stats=st)
+    linear = (motors["k_t2"].to_numpy() == 0)[im]
+    assert st["exact"] >= linear.sum()
+
+
+def test_fast_path_leaves_the_profile_untouched(synthetic):
+    """No cache in the frozen profile (issue 18, item 4): the fast path builds its own."""
+    profile, motors, reducers = synthetic
+    before = dict(vars(profile))
+    evaluate_fast(profile, motors, reducers, *all_pairs(motors, reducers))
+    assert vars(profile).keys() == before.keys()
+    assert all(vars(profile)[k] is v for k, v in before.items())
