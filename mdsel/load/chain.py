@@ -9,9 +9,10 @@ the load torque C_1 = L:
     C_i = J_i θ̈_i + ½ dJ_i/dθ_i θ̇_i² + dV_i/dθ_i + τ_i C_{i+1} / η̂_i        (Eq. 3)
     η̂_i = η_i,dir if C_{i+1} θ̇_{i+1} > 0,  1/η_i,inv if C_{i+1} θ̇_{i+1} < 0  (Eq. 4)
 
-Where that power is exactly zero the direct efficiency is used: then τ_i C_{i+1}/η̂_i is
-zero or the node is at rest, and the choice only matters at isolated instants (as in
-``mdsel.model.reducer.eta_hat``).
+The sign of that power is read by ``mdsel.model.reducer.power_sign``: at a sample where
+node i+1 is at rest but accelerating (the last instant of a move, or the first), it is
+the sign on the side of the move (one-sided, issue 20); where the power is zero otherwise
+the direct efficiency is used (then τ_i C_{i+1}/η̂_i is zero or the node is at rest).
 
 Every parameter is a constant or a callable of θ_i (vectorised, SI). Units follow each
 node's coordinate: a rotary node has θ [rad], C [N·m], J [kg·m²]; a linear one p [m],
@@ -27,7 +28,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from mdsel.model.reducer import eta_hat
+from mdsel.model.reducer import eta_hat, power_sign
 
 Param = float | Callable[[np.ndarray], np.ndarray]
 
@@ -161,9 +162,10 @@ def chain_torques(blocks: Sequence[Block], states: Sequence[NodeState], C_p=0.0)
     for i in range(len(blocks) - 1, -1, -1):
         b = blocks[i]
         th, w, a = states[i]
-        power = C[0] * states[i + 1].theta_dot  # C_{i+1} θ̇_{i+1}
+        nxt = states[i + 1]
+        power = power_sign(C[0], nxt.theta_dot, nxt.theta_ddot)  # sign of C_{i+1} θ̇_{i+1}
         eta_dir, eta_inv = evaluate(b.eta_dir, th), evaluate(b.eta_inv, th)
-        eta_i = eta_hat(power, eta_dir, eta_inv)  # Eq. 4 (zero power: direct)
+        eta_i = eta_hat(power, eta_dir, eta_inv)  # Eq. 4 (one-sided at rest, else direct)
         C_i = evaluate(b.J, th) * a + 0.5 * derivative(b.J, b.dJ, th) * w * w  # Eq. 3
         C_i = C_i + evaluate(b.dV, th) + evaluate(b.tau, th) * C[0] / eta_i  # Eq. 3
         C.insert(0, C_i)

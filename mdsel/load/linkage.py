@@ -68,7 +68,7 @@ from mdsel.keys import check_keys, closest
 from mdsel.load.motion import LAWS, MIN_INTERVALS
 from mdsel.load.profile import MAX_SAMPLES, Profile
 from mdsel.load.specs import MAX_MAGNITUDE, register
-from mdsel.model.reducer import eta_hat
+from mdsel.model.reducer import eta_hat, power_sign
 
 TWO_PI = 2.0 * np.pi
 
@@ -344,8 +344,9 @@ def linkage_torque(J, dJ, omega, alpha, eta_dir: float, eta_inv: float) -> np.nd
     samples, θ̇ [rad/s], θ̈ [rad/s²], efficiencies η_dir, η_inv [-]."""
     C = J * alpha + 0.5 * dJ * omega**2  # Eq. 3 with dV/dθ = 0 and nothing beyond the block
     # Eq. 4: η̂ = η_dir when the power C·θ̇ flows to the linkage, 1/η_inv when it comes back
-    # Eq. 3: L = C_1 = C_2 / η̂ (τ = 1: inertia already reduced to θ)
-    return C / eta_hat(C * omega, eta_dir, eta_inv)
+    # (at rest with θ̈ ≠ 0: on the side of the move, power_sign); Eq. 3: L = C_1 = C_2 / η̂
+    # (τ = 1: inertia already reduced to θ)
+    return C / eta_hat(power_sign(C, omega, alpha), eta_dir, eta_inv)
 
 
 @register("linkage")

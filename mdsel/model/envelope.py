@@ -46,7 +46,7 @@ def pair_cycle(t, omega_l, omega_l_dot, L, m: dict, r: dict) -> dict:
     """
     t = np.asarray(t, dtype=float)
     omega_l = np.asarray(omega_l, dtype=float)
-    L_hat = reflected_load(L, omega_l, r["eta_dir"], r["eta_inv"])  # Eq. 1-2
+    L_hat = reflected_load(L, omega_l, r["eta_dir"], r["eta_inv"], omega_l_dot=omega_l_dot)
     terms = power_terms(r["beta"], m, r["J_r_kgm2"], omega_l, omega_l_dot, L_hat)  # Eq. 22-24
     theta = np.concatenate([[0.0], np.cumsum(np.diff(t) * (omega_l[1:] + omega_l[:-1]) / 2)])
     return {"t": t, "theta_l": theta, "omega_l": omega_l, "L": np.asarray(L, float), **terms}

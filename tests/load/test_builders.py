@@ -88,6 +88,10 @@ def test_motion_chain_rack_and_pinion():
     p_dot, p_ddot = 0.02 * p.omega_l, 0.02 * p.omega_l_dot
     F = 10.0 * p_ddot + 98.1 + 20.0
     expected = 1e-3 * p.omega_l_dot + 0.02 * np.where(F * p_dot >= 0, F / 0.9, F * 0.8)
+    # the last sample (ṗ = 0, p̈ > 0) ends the return, which moves down against F > 0:
+    # it takes the return's η_inv, one-sided (issue 20), not the direct efficiency
+    assert p_dot[-1] == 0 and p_ddot[-1] > 0
+    expected[-1] = 1e-3 * p.omega_l_dot[-1] + 0.02 * F[-1] * 0.8
     ok = ~np.isin(p.t, [0.2, 0.2 + 0.2 * 0.35, 0.2 + 0.2 * 0.65])
     np.testing.assert_allclose(p.L[ok], expected[ok], rtol=1e-10)
     assert p.omega_l.max() == pytest.approx(2 * 0.1 / 0.2 / 0.02, rel=1e-6)

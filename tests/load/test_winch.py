@@ -126,6 +126,10 @@ def test_eq31_is_the_one_block_chain():
     k = m.sample(1.0)
     L, T = wi.winch_load(k, m.zone[k.segment])
     eta_hat = np.where(T * k.theta_dot >= 0, 0.95, 1 / 0.95)
+    # t = 0: at rest, the instant the drop begins (θ̇ < 0 right after, T > 0): the drop's
+    # side, the winch back-driven (one-sided at rest, issue 20), not the direct efficiency
+    assert k.theta_dot[0] == 0 and k.theta_dot[1] < 0 and T[0] > 0
+    eta_hat[0] = 1 / 0.95
     np.testing.assert_allclose(L, T * 0.15 / eta_hat + 0.13 * k.theta_ddot / 0.15)  # Eq. 31
 
 

@@ -121,3 +121,21 @@ def test_shared_bus_energy_by_hand():
     w1 = np.array([0.25, 0.5, 0.25])
     assert cycle_energy(P1, w1, "none")[0] == pytest.approx(25.0)  # each alone: 25 J
     assert shared_bus_energy([t1], [P1], 1.0, n=2000)["energy_J"] == pytest.approx(25.0, rel=1e-6)
+
+
+def test_eq2_one_sided_at_rest():
+    """At ω = 0 with ω̇ ≠ 0 the sample ends or begins a move: the power's sign is the
+    limit from that side (issue 20). Samples: a move forward that stops (index 2), a dwell,
+    a move backward that starts (index 4), a reversal (index 7) and a dwell."""
+    from mdsel.model.reducer import power_sign
+
+    omega = np.array([1.0, 0.5, 0.0, 0.0, 0.0, -0.5, -0.2, 0.0, 0.3, 0.0])
+    omega_dot = np.array([-1.0, -1.0, -1.0, 0.0, -1.0, -1.0, 1.0, 1.0, 1.0, 0.0])
+    L = np.full(10, 2.0)
+    s = power_sign(L, omega, omega_dot)
+    # 2 ends the forward move (L ω > 0 on its side), 4 begins the backward one (L ω < 0)
+    np.testing.assert_array_equal(s, [1, 1, 1, 0, -1, -1, -1, 0, 1, 0])
+    # without ω̇: the sign of L ω, 0 at rest (the direct efficiency)
+    np.testing.assert_array_equal(power_sign(L, omega), [1, 1, 0, 0, 0, -1, -1, 0, 1, 0])
+    L_hat = reflected_load(L, omega, ETA_DIR, ETA_INV, omega_l_dot=omega_dot)
+    assert L_hat[2] == pytest.approx(2.0 / ETA_DIR) and L_hat[4] == pytest.approx(2.0 * ETA_INV)

@@ -272,3 +272,58 @@ def test_csv_positions(tmp_path):
             {"type": "belt", "r_pulley_m": 0.02, "m_carriage_kg": 1.0, "profile_csv": "open.csv"},
             tmp_path,
         )
+
+
+CASES = Path(__file__).resolve().parents[3] / "cases"
+
+
+def shipped_load(case: str, **changes) -> dict:
+    import yaml
+
+    spec = yaml.safe_load((CASES / case).read_text())["axes"][0]["load"]
+    return {**spec, **changes}
+
+
+def test_vertical_screw_one_sided_at_rest_hand_values():
+    """The shipped vertical axis (cases/vertical_axis_counterweight.yaml: 60 kg slide, 40 kg
+    counterweight, lead 20 mm, 32 mm x 1.2 m steel screw, preload 0.15 N m) with η = 0.8.
+    The last sample of each move (ṗ = 0, p̈ ≠ 0) belongs to that move: it takes the move's
+    efficiency (issue 20), not η_dir. Hand values, Eq. 3-4 written out:
+    τ = 0.02/2π, J_1 = π ρ L d⁴/32, ramps of 0.18 s to v = 0.3/0.42 m/s (a = v/0.18),
+    C_2 = 100 p̈ + 20 g; L = J_1 p̈/τ + τ C_2 η̂⁻¹ ± 0.15."""
+    p = build(shipped_load("vertical_axis_counterweight.yaml", eta=0.8))
+    tau, J1 = 0.02 / (2 * math.pi), math.pi * 7850 * 1.2 * 0.032**4 / 32
+    a = 0.3 / 0.42 / 0.18
+
+    def L(p_ddot, sgn, eta_hat):
+        return J1 * p_ddot / tau + tau * (100 * p_ddot + 20 * G) / eta_hat + 0.15 * sgn
+
+    end_up, end_down = np.flatnonzero(np.isclose(p.t, 0.6)), np.flatnonzero(np.isclose(p.t, 1.6))
+    i_up, i_down = end_up[0], end_down[0]  # the left copies: the ends of the moves
+    assert p.omega_l[i_up] == 0 and p.omega_l_dot[i_up] < 0
+    # up, braking: C_2 = 100 (−a) + 20 g < 0 against ṗ > 0, back-driven: η̂ = 1/η_inv
+    assert p.L[i_up] == pytest.approx(L(-a, 1, 1 / 0.8), rel=1e-9)
+    assert p.L[i_up] == pytest.approx(-1.5698, abs=1e-4)  # was −1.8572 with η_dir
+    # down, braking: C_2 = 100 a + 20 g > 0 against ṗ < 0: back-driven too
+    assert p.L[i_down] == pytest.approx(L(a, -1, 1 / 0.8), rel=1e-9)
+    assert p.L[i_down] == pytest.approx(2.5691, abs=1e-4)  # was 3.4185 with η_dir
+    # the peak of the down move is its braking torque, as on every other braking sample
+    down = (p.t > 1.0) & (p.t <= 1.6)
+    assert np.abs(p.L[down]).max() == pytest.approx(2.5691, abs=1e-4)  # was 3.4185 (+33 %)
+
+
+def test_horizontal_feed_one_sided_at_rest_hand_values():
+    """The shipped Yaskawa feed (cases/yaskawa_ballscrew_feed.yaml: 80 kg, μ 0.2, g 9.8,
+    lead 5 mm, η 0.9, 0.1 s ramps to 0.25 m/s), with the mass through the efficiency (the
+    default, ``inertia_through_eta: true``): braking, C_2 = 80 (−2.5) + 0.2·80·9.8 = −43.2 N
+    against ṗ > 0, back-driven, L = J_1 θ̈ + τ C_2 η on every braking sample — the last one
+    (ṗ = 0) too, where η_dir gave τ C_2/η."""
+    p = build(shipped_load("yaskawa_ballscrew_feed.yaml", inertia_through_eta=True))
+    tau = 0.005 / (2 * math.pi)
+    J1 = math.pi * 7870 * 0.8 * 0.016**4 / 32 + 3.375e-5
+    brake = p.omega_l_dot < 0
+    hand = J1 * (-2.5 / tau) + tau * (80 * -2.5 + 0.2 * 80 * 9.8) * 0.9
+    np.testing.assert_allclose(p.L[brake], hand, rtol=1e-9)
+    last = np.flatnonzero(brake & (p.omega_l == 0))
+    assert last.size == 1  # the stop, at t = 1.1 s
+    assert p.L[last[0]] == pytest.approx(-0.26423, abs=1e-5)  # η_dir gave −0.27149
