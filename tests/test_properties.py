@@ -232,7 +232,10 @@ def test_rms_torque_equals_closed_form_from_moments(m, r, prof):
     res = score(prof, as_arrays(m), as_arrays(r))
     a = r["beta"] * (m["J_m_kgm2"] + r["J_r_kgm2"])
     b = 1.0 / r["beta"]
-    L_hat = reflected_load(prof.L, prof.omega_l, r["eta_dir"], r["eta_inv"])
+    # Eq. 2, one-sided at rest (issue 20)
+    L_hat = reflected_load(
+        prof.L, prof.omega_l, r["eta_dir"], r["eta_inv"], omega_l_dot=prof.omega_l_dot
+    )
     wd = prof.omega_l_dot
     closed = (
         a * a * prof.mean(wd * wd) + 2 * a * b * prof.mean(wd * L_hat) + b * b * prof.mean(L_hat**2)

@@ -19,20 +19,52 @@ handful of *efficiency classes* per catalog. Hence, exactly:
   — the same number the sample loop finds, not a bound;
 * I_peak = g⁻¹(M_peak) since g⁻¹ grows with |M| (Eq. 8); M_lim(ω_m,RMS), speeds and the
   reducer limits are closed form already;
-* with a linear torque law (k_t2 = 0: every MGDB motor) I = |M|/k_t1, so copper loss and
-  the k_i2 inverter term are ∝ ∫ M² (closed form), iron loss is k_f1 β∫|ω_l| + k_f2 β²∫ω_l²
-  and the mechanical energy β²∫(J ω̇ + d_m ω) ω dt + ∫ L̂ ω_l dt. What needs the samples:
-  ``E_braking`` = ∫ max(−P_el, 0) dt, the energy with regeneration "none" (∫ max(P_el, 0)),
-  the k_i1 |I| inverter term, and every current-dependent term when k_t2 ≠ 0.
+* with a linear torque law (k_t2 = 0: every MGDB motor) I = |M|/k_t1, so ∫ I² dt and
+  ∫ |I| dt follow from ∫ M² dt and ∫ |M| dt; the energy terms are functions of those
+  integrals and of the profile's moments. What needs the samples: ``E_braking`` =
+  ∫ max(−P_el, 0) dt, the energy with regeneration "none" (∫ max(P_el, 0)), ∫ |M| dt for
+  the k_i1 |I| inverter term, and ∫ I² dt, ∫ |I| dt when k_t2 ≠ 0.
+
+**One physics path** (issue 18). This module holds no physics of its own; every formula
+it evaluates is a function of :mod:`mdsel.model` that the plain model uses too:
+
+* Eq. 22: the coefficients (a, c, b) are :func:`mdsel.model.axis.torque_coefficients`,
+  from which :func:`~mdsel.model.axis.motor_torque` builds every sample (in the order of
+  :func:`_torque`, so the torque samples are the same bits); ∫ M² dt is
+  :func:`~mdsel.model.axis.torque_square_integral` over the profile's
+  :class:`~mdsel.model.moments.ProfileMoments`;
+* the energy terms (inertia, reducer, copper, iron, inverter, net) are
+  :func:`mdsel.model.pair.energy_terms`, which :func:`~mdsel.model.pair.score_pairs`
+  calls with the current integrals from its samples and this module with the closed-form
+  ones; each term is the cycle integral written next to its per-sample law
+  (``copper_energy``/``iron_energy`` in ``motor.py``, ``inverter_energy`` in
+  ``inverter.py``, ``inertia_energy`` in ``axis.py``), so a change of Eq. 9, 10, 12 or 22
+  touches one file;
+* the per-sample kernel of linear-law pairs folds copper + inverter loss into
+  ``c0 + c1 |M| + c2 M²``, read off the model's ``copper_loss`` and ``inverter_loss`` at
+  |M| = 0, s, 2 s and checked at 3 s (:func:`_loss_polynomial`): a loss law that is no
+  quadratic in I fails the check and those pairs go to the plain model; pairs with
+  k_t2 ≠ 0 call ``current_from_torque``, ``copper_loss``, ``inverter_loss`` sample by
+  sample; iron loss is ``iron_loss``.
+
+Why not the other way, restricting this module to pruning and batching and letting the
+model score the survivors: that runs the model's ~55 array operations per sample (every
+power term kept apart, currents through Eq. 8's square root) where the linear-law kernel
+needs 15-20, on
+10,645 survivors × 12,016 samples in the MGDB robot case. Sharing the functions keeps
+the speed (docs/performance.md, "Issue 18: one physics path") and still leaves no
+formula in two places; only ∫ M² from moments rounds differently from the sample sum,
+which the conditioning guard below and the band send to the plain model where it matters.
 
 So every constraint of :data:`~mdsel.model.limits.LIMITS` is closed form (except
 the loss-based thermal check and the RMS-current check with k_t2 ≠ 0: such pairs are
 never pruned, their I_RMS and P_loss come from the samples). Pairs violating one by more
 than a relative band ``BAND`` are infeasible for sure and get no per-sample work; the rest
-("survivors") are scored per sample by a lean kernel that computes only the per-sample terms above.
-Pairs inside the band of a closed-form constraint, and pairs the closed forms cannot
-treat (non-finite or non-positive parameters, ``∫ M²`` lost to cancellation), go to the
-plain :func:`~mdsel.model.pair.score_pairs` — so ``feasible`` is decided exactly as there.
+("survivors") are scored per sample by a lean kernel that computes only the per-sample
+integrals above. Pairs inside the band of a closed-form constraint, and pairs the closed
+forms cannot treat (non-finite or non-positive parameters, ``∫ M²`` lost to cancellation,
+a loss law that is no quadratic), go to the plain :func:`~mdsel.model.pair.score_pairs` —
+so ``feasible`` is decided exactly as there.
 
 Result: the frame of :func:`~mdsel.pairs.evaluate.evaluate_pairs` (same columns, order,
 values to rounding), except that **for pairs proven infeasible, the columns that would need
