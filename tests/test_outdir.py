@@ -88,7 +88,7 @@ def test_four_concurrent_runs_on_one_folder(tmp_path):
     assert leftovers(tmp_path) == [] and [p.name for p in tmp_path.iterdir()] == ["same"]
     manifest = json.loads((tmp_path / "same" / outdir.MANIFEST).read_text())
     assert sorted(p.name for p in (tmp_path / "same").iterdir()) == sorted(
-        [*manifest["files"], outdir.MANIFEST]
+        [*(f["name"] for f in manifest["files"]), outdir.MANIFEST]
     )
 
 
@@ -132,7 +132,7 @@ def test_an_older_bundle_is_replaced_and_a_failed_fill_keeps_it(tmp_path):
 @pytest.mark.parametrize(
     ("target", "message"),
     [
-        ("file", "exists and is not a folder"),
+        ("file", "exists and is a file, not a folder"),
         ("file/sub", "is a file, not a folder"),
         ("missing/sub", "does not exist; create it first"),
         ("user", "was not made by mdsel"),
@@ -190,7 +190,7 @@ def test_plot_paths(tmp_path):
     ours = tmp_path / "map.png"
     outdir.write_png(ours, PNG)
     outdir.write_png(ours, PNG)  # mdsel's own map is replaced
-    assert outdir.PNG_MARK in ours.read_bytes()
+    assert outdir.png_is_ours(ours) and not outdir.png_is_ours(mine)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["dir.png", "map.png", "photo.png"]
 
 
@@ -238,7 +238,8 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypat
     monkeypatch.setattr(outdir.os, "replace", broken)
     with pytest.raises(OSError):
         outdir.write_html(ours, PAGE.replace("<title>r", "<title>new"))
-    assert ours.read_text() == PAGE and [p.name for p in tmp_path.iterdir()] == ["report.html"]
+    assert ours.read_bytes() == outdir.sign_html(PAGE)
+    assert [p.name for p in tmp_path.iterdir()] == ["report.html"]
 
 
 def test_axis_html_refuses_a_users_page_before_any_work(tmp_path):

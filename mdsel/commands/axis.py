@@ -30,6 +30,18 @@ def best_map(res: AxisResult, case: Case):
     return map_figure(o, map_grid(o.problem, case.optimizer.grid), pairs, best, title)
 
 
+def chart_pairs(charts, candidates=None) -> list[tuple[str, str]]:
+    """The (motor, reducer) of each ``--chart MOTOR+REDUCER``, checked before any work:
+    the form always, the names too when ``candidates`` is given (a CaseError, exit 4,
+    with the closest name)."""
+    pairs = [split_pair(c) for c in charts or ()]
+    if candidates is not None:
+        for m, r in pairs:
+            candidates.motor_index(m)
+            candidates.reducer_index(r)
+    return pairs
+
+
 def chart_figures(case: Case, axis: str | None, pairs) -> list:
     """Torque–speed and cycle charts of each (motor, reducer) of ``pairs`` on ``axis``."""
     figs = []
@@ -70,9 +82,12 @@ def run(args) -> Outcome:
         check_plot(args.plot)  # before any work; checked again when it is written
     if args.html:
         check_html(args.html)
+    chart_pairs(args.chart)
     case = load_case(args.case)
+    problem = case.axis_problem(args.axis)
+    chart_pairs(args.chart, problem.candidates)  # before anything is written
     bar = make_progress(not args.json, "scoring pairs")
-    res = solve_axis(case.axis_problem(args.axis), args.objective, args.top, bar)
+    res = solve_axis(problem, args.objective, args.top, bar)
     map_fig = best_map(res, case) if (args.plot or args.html) else None
     if args.plot and map_fig is not None:
         write_png(args.plot, map_fig[2])
@@ -82,4 +97,4 @@ def run(args) -> Outcome:
     return Outcome.of(text, infeasible_reason(res))
 
 
-__all__ = ["best_map", "chart_figures", "run", "write_report"]
+__all__ = ["best_map", "chart_figures", "chart_pairs", "run", "write_report"]

@@ -8,8 +8,8 @@ from pathlib import Path
 
 from mdsel.case import Case, load_case
 from mdsel.commands import Outcome
-from mdsel.commands.axis import chart_figures
-from mdsel.outdir import check_folder, write_folder
+from mdsel.commands.axis import chart_figures, chart_pairs
+from mdsel.outdir import check_folder, file_name, write_folder
 from mdsel.report.csvout import spread_lists, write_csv
 from mdsel.report.figures import map_figure, pareto_figure, split_pair, tradeoff_figure
 from mdsel.report.jsonout import dumps
@@ -33,7 +33,7 @@ def map_figures(res: MachineResult, case: Case, folder: Path) -> list:
         pairs = common_pairs(res.frames, case.candidates, o.motor_family, o.reducer_family)
         title = f"{case.name}: {o.motor_family} + {o.reducer_family}"
         fig = map_figure(o, map_grid(o.problem, case.optimizer.grid), pairs, (), title)
-        name = f"map_{o.motor_family}_{o.reducer_family}.png".replace(" ", "_")
+        name = file_name("map_", o.motor_family, o.reducer_family or "direct", suffix=".png")
         (folder / name).write_bytes(fig[2])
         figs.append(fig)
     return figs
@@ -77,7 +77,7 @@ def write_out(res: MachineResult, case: Case, out: Path, charts=()) -> None:
     def fill(tmp: Path) -> None:
         (tmp / "machine.json").write_text(dumps(res))
         for a, f in zip(case.axes, res.frames, strict=False):
-            write_csv(f, tmp / f"pairs_{a.name}.csv")
+            write_csv(f, tmp / file_name("pairs_", a.name, suffix=".csv"))
         write_csv(spread_lists(res.tradeoff, "units", "unit"), tmp / "tradeoff.csv")
         write_csv(records_frame(res.shortlist), tmp / "shortlist.csv")
         figs, per_axis = machine_figures(res, case, tmp, charts)
@@ -122,7 +122,10 @@ def run(args) -> Outcome:
     """
     if args.out:
         check_folder(args.out)  # before any work; checked again when it is written
+    charts = getattr(args, "chart", None) or ()
+    chart_pairs(charts)
     case = load_case(args.case)
+    chart_pairs(charts, case.candidates)  # before any work
     bar = make_progress(not args.json, "trade-off")
     problem = case.machine_problem()
     res = solve_machine(
@@ -136,7 +139,7 @@ def run(args) -> Outcome:
         if not args.json and res.uncertainty is not None:
             text = f"{text}\n{uncertainty_text(res.uncertainty)}"
     if args.out:
-        write_out(res, case, args.out, getattr(args, "chart", None) or ())
+        write_out(res, case, args.out, charts)
     return Outcome.of(dumps(res) if args.json else text, infeasible_reason(res))
 
 

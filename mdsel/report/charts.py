@@ -5,6 +5,7 @@ of a machine (units-vs-energy trade-off, Pareto fronts). They draw computed arra
 from __future__ import annotations
 
 import math
+import unicodedata
 
 import matplotlib
 
@@ -16,6 +17,21 @@ from mdsel.report.glossary import header
 from mdsel.report.numbers import energy_scale, fmt, fmt_energy
 
 RPM = 30 / math.pi  # rad/s -> rpm, for the secondary axis only
+
+
+def literal(text) -> str:
+    """``text`` as matplotlib shows it literally: every ``$`` escaped (no mathtext, so a
+    name like ``$\\bogus$`` is text, not a formula), control characters other than the
+    newline written as escapes (``\\t``, ``\\x00``: the fonts have no glyph for them)."""
+    out = []
+    for ch in str(text):
+        if ch == "$":
+            out.append(r"\$")
+        elif ch != "\n" and unicodedata.category(ch) == "Cc":
+            out.append(ch.encode("unicode_escape").decode("ascii"))
+        else:
+            out.append(ch)
+    return "".join(out)
 
 
 def _margin_pct(value: float, limit: float) -> str:
@@ -43,7 +59,7 @@ def torque_speed_chart(curves, path=None, title: str | None = None):
     if np.nanmax(curves.M_inverter_Nm) < 1.5 * np.nanmax(curves.M_motor_Nm):
         tops.append(np.nanmax(curves.M_inverter_Nm))
         ax.plot(w, curves.M_inverter_Nm, color="darkorange", ls="--", lw=1.5,
-                label=f"inverter cap ({s.inverter}: peak current)")  # fmt: skip
+                label=f"inverter cap ({literal(s.inverter)}: peak current)")  # fmt: skip
     rated = w <= curves.omega_n_rad_s
     ax.plot(w[rated], curves.M_lim_Nm[rated], color="navy", lw=2,
             label="M_lim(ω): continuous service (Eq. 20)")  # fmt: skip
@@ -67,14 +83,15 @@ def torque_speed_chart(curves, path=None, title: str | None = None):
     ax.set_xlabel("motor speed |ω_m| [rad/s]  (no voltage limit drawn: the catalogs give none)")
     ax.set_ylabel("motor torque |M| [N m]")
     _rpm_axis(ax)
-    ax.set_title(title or _pair_title(s), fontsize=9)
+    ax.set_title(literal(title) if title else _pair_title(s), fontsize=9)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, frameon=False)
     return _finish(fig, path)
 
 
 def _pair_title(s) -> str:
-    return f"{s.case}\naxis {s.axis}: {s.motor} + {s.reducer} (β = {fmt(s.beta)})"
+    names = f"axis {s.axis}: {s.motor} + {s.reducer}"
+    return f"{literal(s.case)}\n{literal(names)} (β = {fmt(s.beta)})"
 
 
 def cycle_chart(curves, path=None, title: str | None = None):
@@ -110,7 +127,7 @@ def cycle_chart(curves, path=None, title: str | None = None):
     ax.grid(alpha=0.3)
     for a in axs[2]:
         a.set_xlabel("time t [s]")
-    fig.suptitle(title or _pair_title(s), fontsize=9)
+    fig.suptitle(literal(title) if title else _pair_title(s), fontsize=9)
     return _finish(fig, path)
 
 
@@ -130,7 +147,7 @@ def tradeoff_chart(tradeoff, path=None, title: str = ""):
     ax.set_xticks(K)
     ax.set_xlabel("at most K distinct units")
     ax.set_ylabel(f"least machine energy per cycle [{unit}]")
-    ax.set_title(title or "units vs energy trade-off", fontsize=9)
+    ax.set_title(literal(title) if title else "units vs energy trade-off", fontsize=9)
     ax.margins(y=0.25)
     ax.grid(alpha=0.3)
     return _finish(fig, path)
@@ -147,15 +164,16 @@ def pareto_chart(fronts: dict, x: str = "energy_J", y: str = "mass_kg", path=Non
             continue
         xs = np.array([r[x] for r in front], float) / (k if x == "energy_J" else 1.0)
         ys = np.array([r[y] for r in front], float)
-        line = ax.plot(xs, ys, "o-", ms=4, lw=1, label=label)[0]
+        line = ax.plot(xs, ys, "o-", ms=4, lw=1, label=literal(label))[0]
         if len(fronts) > 2:
             continue  # names of the lowest-energy pairs only when they can be read
-        ax.annotate(f"{front[0]['motor']}+{front[0]['reducer']}", (xs[0], ys[0]),
+        ax.annotate(literal(f"{front[0]['motor']}+{front[0]['reducer']}"), (xs[0], ys[0]),
                     xytext=(4, -10), textcoords="offset points", fontsize=6,
                     color=line.get_color())  # fmt: skip
     ax.set_xlabel(header(x, unit if x == "energy_J" else None).replace("E [", "energy E ["))
     ax.set_ylabel(header(y))
-    ax.set_title(title or "Pareto fronts of the feasible commercial pairs", fontsize=9)
+    ax.set_title(literal(title) if title else "Pareto fronts of the feasible commercial pairs",
+                 fontsize=9)  # fmt: skip
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
     return _finish(fig, path)
@@ -169,4 +187,4 @@ def _finish(fig, path):
     return fig
 
 
-__all__ = ["cycle_chart", "pareto_chart", "torque_speed_chart", "tradeoff_chart"]
+__all__ = ["cycle_chart", "literal", "pareto_chart", "torque_speed_chart", "tradeoff_chart"]

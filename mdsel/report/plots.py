@@ -18,6 +18,7 @@ from matplotlib.artist import Artist
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
+from mdsel.report.charts import literal
 from mdsel.report.glossary import check_words
 from mdsel.report.numbers import OBJECTIVE_SHOWN, fmt
 from mdsel.results import Optimum
@@ -78,7 +79,9 @@ def _limits(ax, g, feasible) -> list[Artist]:
             ax.contour(X, Y, m, levels=[0.0], colors=[c], linestyles=[ls], linewidths=1.5)
             handles.append(Line2D([], [], color=c, ls=ls, label=f"{check_words(cname)} limit"))
     for i in sorted(used_axes):
-        handles.append(Line2D([], [], color=palette(i % 10), lw=3, label=f"axis {names[i]}"))
+        handles.append(
+            Line2D([], [], color=palette(i % 10), lw=3, label=literal(f"axis {names[i]}"))
+        )
     # the infeasible side hatched: the feasible side is what stays clear
     ax.contourf(X, Y, (~feasible).astype(float), levels=[0.5, 1.5], colors=["0.6"],
                 alpha=0.45, hatches=["//"])  # fmt: skip
@@ -145,7 +148,7 @@ def objective_map(g: dict, opt: Optimum | None, pairs=None, best=(), path: Path 
     ax.set_xscale("log")
     _plain_log_ticks(ax.xaxis)
     ax.set_xlabel("rated torque M_n [N m]")
-    ax.set_title(title, fontsize=9)
+    ax.set_title(literal(title), fontsize=9)
     h, _ = ax.get_legend_handles_labels()
     ax.legend(handles=h + handles, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12),
               ncol=3, frameon=False)  # fmt: skip

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from mdsel.cli import main
+from mdsel.outdir import file_name
 
 ROOT = Path(__file__).resolve().parents[2]
 CASES = ROOT / "cases"
@@ -118,8 +119,9 @@ def test_axis_no_unit_can_drive_exits_6_and_writes_the_bundle(tmp_path):
     assert all(p["violations"] for p in unc["pairs"])
     assert strict_json((out / "machine.json").read_text()) == res
     names = {p.name for p in out.iterdir()}  # the complete bundle: every pair, the report
-    assert {"pairs_heavy.csv", "report.html", "shortlist.csv", "tradeoff.csv"} <= names
-    assert len((out / "pairs_heavy.csv").read_text().splitlines()) == 1 + 221
+    heavy = file_name("pairs_", "heavy", suffix=".csv")
+    assert {heavy, "report.html", "shortlist.csv", "tradeoff.csv"} <= names
+    assert len((out / heavy).read_text().splitlines()) == 1 + 221
     assert "no unit can drive it" in (out / "report.html").read_text()
 
 
@@ -145,4 +147,5 @@ def test_no_assignment_within_max_units_exits_6(tmp_path, k):
     assert f"no assignment uses at most {k} distinct units; the least possible is" in line
     assert res["fewest_units"]["solver_status"] == "infeasible"
     assert strict_json((out / "machine.json").read_text()) == res
-    assert {"pairs_a1.csv", "pairs_a2.csv", "report.html"} <= {p.name for p in out.iterdir()}
+    pairs = {file_name("pairs_", a, suffix=".csv") for a in ("a1", "a2")}
+    assert {*pairs, "report.html"} <= {p.name for p in out.iterdir()}
