@@ -169,10 +169,19 @@ def _usable_parent(path: Path) -> Path:
     return parent
 
 
+_KINDS = (
+    (stat.S_ISREG, "a file"),
+    (stat.S_ISFIFO, "a FIFO"),
+    (stat.S_ISSOCK, "a socket"),
+    (stat.S_ISCHR, "a device"),
+    (stat.S_ISBLK, "a device"),
+    (stat.S_ISLNK, "a symbolic link"),
+    (stat.S_ISDIR, "a folder"),
+)
+
+
 def _kind(mode: int) -> str:
-    for test, word in ((stat.S_ISREG, "a file"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"),
-                       (stat.S_ISCHR, "a device"), (stat.S_ISBLK, "a device"),
-                       (stat.S_ISLNK, "a symbolic link"), (stat.S_ISDIR, "a folder")):  # fmt: skip
+    for test, word in _KINDS:
         if test(mode):
             return word
     return "not a regular file"
@@ -247,8 +256,10 @@ def _read_listing(folder: Path) -> dict[str, str] | str:
         return f"no {MANIFEST}"
     with os.fdopen(fd, "rb") as f:
         raw = f.read(MAX_MANIFEST_BYTES + 1)
+    if len(raw) > MAX_MANIFEST_BYTES:
+        return f"{MANIFEST} is larger than {MAX_MANIFEST_BYTES} bytes"
     try:
-        data = json.loads(raw.decode("utf-8")) if len(raw) <= MAX_MANIFEST_BYTES else None
+        data = json.loads(raw.decode("utf-8"))
     except ValueError:
         return f"{MANIFEST} is not valid JSON"
     return _listing(data)

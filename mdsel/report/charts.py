@@ -19,12 +19,22 @@ from mdsel.report.numbers import energy_scale, fmt, fmt_energy
 RPM = 30 / math.pi  # rad/s -> rpm, for the secondary axis only
 
 
+MAX_LINE = 90
+"""Characters of one line of chart text; a longer line keeps its start and its end."""
+
+
+def _shorten(line: str) -> str:
+    return line if len(line) <= MAX_LINE else f"{line[:60]}…{line[-(MAX_LINE - 61):]}"
+
+
 def literal(text) -> str:
     """``text`` as matplotlib shows it literally: every ``$`` escaped (no mathtext, so a
     name like ``$\\bogus$`` is text, not a formula), control characters other than the
-    newline written as escapes (``\\t``, ``\\x00``: the fonts have no glyph for them)."""
+    newline written as escapes (``\\t``, ``\\x00``: the fonts have no glyph for them),
+    a line longer than :data:`MAX_LINE` shortened in its middle (``…``) so the figure
+    keeps its layout; the reports' tables give names in full."""
     out = []
-    for ch in str(text):
+    for ch in "\n".join(map(_shorten, str(text).split("\n"))):
         if ch == "$":
             out.append(r"\$")
         elif ch != "\n" and unicodedata.category(ch) == "Cc":
