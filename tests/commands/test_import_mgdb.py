@@ -27,7 +27,9 @@ def test_summary_and_files(capsys, tmp_path):
     assert (out / "tiny_compatibility.csv").is_file()
     listed = json.loads((out / MANIFEST).read_text())
     assert listed["command"] == "import-mgdb"
-    assert sorted(f["name"] for f in listed["files"]) == sorted(p.name for p in out.iterdir() if p.name != MANIFEST)
+    assert sorted(f["name"] for f in listed["files"]) == sorted(
+        p.name for p in out.iterdir() if p.name != MANIFEST
+    )
 
 
 def test_rerun_replaces_its_own_folder(capsys, tmp_path):

@@ -6,7 +6,13 @@ import matplotlib.pyplot as plt
 import pytest
 
 from mdsel.case import load_case
-from mdsel.report.charts import cycle_chart, pareto_chart, torque_speed_chart, tradeoff_chart
+from mdsel.report.charts import (
+    cycle_chart,
+    literal,
+    pareto_chart,
+    torque_speed_chart,
+    tradeoff_chart,
+)
 from mdsel.results import TradeoffPoint
 from mdsel.select.curves import pair_curves
 
@@ -58,3 +64,24 @@ def test_machine_charts():
     fig = pareto_chart({"winch": front})
     assert "kJ" in fig.axes[0].get_xlabel() and _legend(fig) == ["winch"]
     plt.close(fig)
+
+
+@pytest.mark.parametrize(
+    ("name", "shown"),
+    [
+        ("$\\bogus$", "$\\bogus$"),  # mathtext would raise ValueError on this
+        ("a/b", "a/b"),
+        ("=cmd|' '", "=cmd|' '"),
+        ("tab\there", "tab\\there"),  # no glyph for a tab or a NUL: written as escapes
+        ("nul\0x", "nul\\x00x"),
+        ("n" * 300, "n" * 60 + "…" + "n" * 29),
+    ],
+)
+def test_chart_text_is_shown_literally(name, shown):
+    """Issue 23: a name is text, never mathtext; what the figure draws is the name."""
+    fig, ax = plt.subplots()
+    title = ax.set_title(literal(name))
+    fig.canvas.draw()  # mathtext parses at draw time
+    text, is_math = title._preprocess_math(title.get_text())
+    plt.close(fig)
+    assert (text, is_math) == (shown, False)
