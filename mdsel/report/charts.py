@@ -24,7 +24,7 @@ MAX_LINE = 90
 
 
 def _shorten(line: str) -> str:
-    return line if len(line) <= MAX_LINE else f"{line[:60]}…{line[-(MAX_LINE - 61):]}"
+    return line if len(line) <= MAX_LINE else f"{line[:60]}…{line[-(MAX_LINE - 61) :]}"
 
 
 def literal(text) -> str:
