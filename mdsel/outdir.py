@@ -162,7 +162,8 @@ def _usable_parent(path: Path) -> Path:
     why = _pseudo(parent)
     if why:
         raise OutputError(f"its folder {str(parent)!r} {why}; write elsewhere", str(path))
-    read_only = bool(os.statvfs(parent).f_flag & os.ST_RDONLY)
+    statvfs = getattr(os, "statvfs", None)  # not on Windows
+    read_only = statvfs is not None and bool(statvfs(parent).f_flag & os.ST_RDONLY)
     if read_only or not os.access(parent, os.W_OK | os.X_OK):
         where = "is on a read-only file system" if read_only else "is not writable"
         raise OutputError(f"its folder {str(parent)!r} {where}", str(path))
@@ -239,6 +240,11 @@ def _listing(data: object) -> dict[str, str] | str:
     files = data.get("files")
     if not isinstance(files, list):
         return 'its manifest\'s "files" is not a list of {name, sha256} entries'
+    if files and all(isinstance(f, str) for f in files):
+        return (
+            "its manifest lists names without content hashes (sha256): written by hand or by "
+            "an mdsel older than issue 23; if nothing in it is yours, delete it yourself"
+        )
     listed: dict[str, str] = {}
     for f in files:
         ok = isinstance(f, dict) and set(f) == {"name", "sha256"}

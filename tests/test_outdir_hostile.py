@@ -91,7 +91,7 @@ def forged(folder: Path, files) -> None:
 @pytest.mark.parametrize(
     ("files", "message"),
     [
-        (["thesis.tex"], "without its content hash"),  # the manifest of issue 23, by hand
+        (["thesis.tex"], "names without content hashes"),  # the manifest of issue 23, by hand
         ("thesis.tex and more", "is not a list of {name, sha256} entries"),  # a substring
         ([{"name": "thesis.tex", "sha256": "0" * 64}], "changed since mdsel wrote it"),
         ([{"name": "thesis.tex"}], "without its content hash"),
@@ -396,7 +396,7 @@ def test_an_old_version_leftover_bundle_is_restored(tmp_path, capsys):
     old.mkdir(parents=True)
     (old / "machine.json").write_text("{}")
     (old / outdir.MANIFEST).write_text(json.dumps({"written_by": "mdsel", "files": ["x"]}))
-    with pytest.raises(OutputError, match="without its content hash"):
+    with pytest.raises(OutputError, match="by an mdsel older than issue 23"):
         outdir.check_folder(tmp_path / "bundle")
     assert "restored" in capsys.readouterr().err
     assert (tmp_path / "bundle" / "machine.json").read_text() == "{}"
