@@ -67,6 +67,78 @@ def _import_mgdb(args) -> Outcome:
     return import_mgdb.run(args)
 
 
+# bounds of the command-line numbers (docs/errors.md, "Limits"); a value outside is a usage
+# error (exit 2, argparse's usage line first)
+MAX_TOP = 10_000
+MAX_SEED = 2**32 - 1  # as optimizer.seed (case.MAX_SEED)
+MAX_WORKERS = 256
+MAX_CONNECT_TIMEOUT_S = 600.0
+
+
+def _bounded_int(lo: int, hi: int):
+    """An argparse type: an integer from ``lo`` to ``hi``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text, 10)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"{value} is outside {lo} to {hi:,}")
+        return value
+
+    parse.__name__ = "integer"
+    return parse
+
+
+def _timeout(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+    if not 0 < value <= MAX_CONNECT_TIMEOUT_S:  # NaN fails too
+        raise argparse.ArgumentTypeError(
+            f"{text} s is outside (0, {MAX_CONNECT_TIMEOUT_S:g}] s"
+        )
+    return value
+
+
+def _address(text: str) -> str:
+    from mdsel.study.cluster import check_address
+
+    try:
+        return check_address(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _study_samples(text: str) -> int:
+    from mdsel.study.cluster import MAX_STUDY_SAMPLES
+
+    return _bounded_int(1, MAX_STUDY_SAMPLES)(text)
+
+
+def _check_combinations(parser: argparse.ArgumentParser, args) -> None:
+    """Options that do nothing without another one are usage errors, not silently ignored."""
+    if getattr(args, "chart", None):
+        if args.command == "axis" and not (args.html or args.plot):
+            parser.error("--chart draws its pair in the HTML report: give --html FILE too")
+        if args.command == "machine" and not args.out:
+            parser.error("--chart draws its pair in the --out report: give --out DIR too")
+    if args.command == "machine" and args.uncertainty is None:
+        for opt, given in (
+            ("--scheduler", args.scheduler is not None),
+            ("--workers", args.workers is not None),
+            ("--connect-timeout", args.connect_timeout is not None),
+        ):
+            if given:
+                parser.error(f"{opt} is for the uncertainty study: give --uncertainty N too")
+        if args.seed is not None:
+            parser.error("--seed is the seed of the uncertainty draws: give --uncertainty N too")
+    if args.command == "machine" and args.scheduler is not None and args.workers is not None:
+        parser.error("--workers sizes the local cluster; a --scheduler has its own workers")
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="mdsel",
@@ -97,7 +169,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="also chart this pair (torque-speed, cycle) in the HTML report; repeatable",
     )
     a.add_argument("--json", action="store_true")
-    a.add_argument("--top", type=int, default=10, help="shortlist length")
+    a.add_argument(
+        "--top", type=_bounded_int(1, MAX_TOP), default=10,
+        help=f"shortlist length (1 to {MAX_TOP:,})",
+    )  # fmt: skip
     a.set_defaults(func=_axis)
 
     m = sub.add_parser("machine", help="multi-axis machine: common unit, fewest distinct units")
@@ -119,17 +194,35 @@ def build_parser() -> argparse.ArgumentParser:
         help="also chart this pair on every axis in the --out report; repeatable",
     )
     m.add_argument("--json", action="store_true")
-    m.add_argument("--top", type=int, default=10, help="shortlist length")
+    m.add_argument(
+        "--top", type=_bounded_int(1, MAX_TOP), default=10,
+        help=f"shortlist length (1 to {MAX_TOP:,})",
+    )  # fmt: skip
     m.add_argument(
         "--uncertainty",
-        type=int,
+        type=_study_samples,
         metavar="N",
-        help="also draw the estimated catalog values N times and report how often the "
-        "answer stays feasible and best (Dask; pip install '.[distributed]')",
+        help="also draw the estimated catalog values N times (1 to 100,000) and report how "
+        "often the answer stays feasible and best (Dask; pip install '.[distributed]')",
     )
-    m.add_argument("--seed", type=int, default=0, help="seed of the uncertainty draws")
-    m.add_argument("--scheduler", help="address of a running Dask scheduler (default: local)")
-    m.add_argument("--workers", type=int, help="workers of the local Dask cluster")
+    m.add_argument(
+        "--seed", type=_bounded_int(0, MAX_SEED),
+        help="seed of the uncertainty draws (0 to 2**32-1; default 0)",
+    )  # fmt: skip
+    m.add_argument(
+        "--scheduler", type=_address,
+        help="address of a running Dask scheduler, [tcp|tls|ws|wss://]HOST:PORT (default: "
+        "a local cluster)",
+    )  # fmt: skip
+    m.add_argument(
+        "--workers", type=_bounded_int(1, MAX_WORKERS),
+        help=f"workers of the local Dask cluster (1 to {MAX_WORKERS})",
+    )  # fmt: skip
+    m.add_argument(
+        "--connect-timeout", type=_timeout, metavar="S",
+        help="seconds to reach the --scheduler, and to wait for its first worker "
+        "(default 10)",
+    )  # fmt: skip
     m.set_defaults(func=_machine)
 
     c = sub.add_parser("catalog", help="inspect, check and import catalogs")
@@ -177,6 +270,7 @@ def _quiet_native_stdout():
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    _check_combinations(parser, args)
     pin_blas_threads()
     try:
         with _quiet_native_stdout() as buf:

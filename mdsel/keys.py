@@ -209,6 +209,20 @@ def number_hint(value) -> str:
     return ""
 
 
+# a spreadsheet reads a cell starting with one of these as a formula (OWASP, "CSV
+# Injection": = + - @, tab and carriage return)
+FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+
+
+def formula_safe(cell):
+    """``cell`` as a spreadsheet shows it literally: text starting with a formula character
+    gets a leading single quote (OWASP's advice, which spreadsheets hide on display).
+    Anything that is not text (a number, negative or not) is returned as it is."""
+    if isinstance(cell, str) and cell.startswith(FORMULA_START):
+        return "'" + cell
+    return cell
+
+
 def separator_hint(cells: list[str]) -> str:
     """For a header read as one cell because its cells are split by ``;`` or tabs, the hint
     that the separator must be a comma; else an empty string."""

@@ -22,6 +22,7 @@ from mdsel.select.curves import map_grid
 from mdsel.select.families import common_pairs
 from mdsel.select.machine import solve_machine
 from mdsel.select.problem import MachineProblem
+from mdsel.study.uncertainty import study_failure
 
 
 def map_figures(res: MachineResult, case: Case, folder: Path) -> list:
@@ -92,9 +93,11 @@ def with_uncertainty(res: MachineResult, problem: MachineProblem, args) -> Machi
     """``res`` with the uncertainty study of ``args.uncertainty`` draws (Dask)."""
     from mdsel.study.uncertainty import uncertainty_study
 
+    timeout = getattr(args, "connect_timeout", None)
     study = uncertainty_study(
-        problem, args.uncertainty, args.seed, args.scheduler, args.workers,
-        make_progress(not args.json, "uncertainty"), objective=args.objective,
+        problem, args.uncertainty, getattr(args, "seed", None) or 0, args.scheduler,
+        args.workers, make_progress(not args.json, "uncertainty"),
+        10.0 if timeout is None else timeout, objective=args.objective,
         top=args.top, count=args.count, max_units=args.max_units,
         direct_only=args.direct_drive,
     )  # fmt: skip
@@ -137,7 +140,11 @@ def run(args) -> Outcome:
             text = f"{text}\n{uncertainty_text(res.uncertainty)}"
     if args.out:
         write_out(res, case, args.out, getattr(args, "chart", None) or ())
-    return Outcome.of(dumps(res) if args.json else text, infeasible_reason(res))
+    text = dumps(res) if args.json else text
+    why = infeasible_reason(res)
+    if why is None and res.uncertainty is not None and (failed := study_failure(res.uncertainty)):
+        return Outcome(text, failed[0].exit_code, failed[1])  # the report is still written
+    return Outcome.of(text, why)
 
 
 __all__ = ["machine_figures", "run", "write_out"]

@@ -22,6 +22,35 @@ MAX_VALUE = 1e100
 must stay finite."""
 
 
+def _real_copy(value, key: str, where: str) -> np.ndarray:
+    """A float copy of a real numeric array (complex, text or objects are refused)."""
+    try:
+        a = np.array(value, copy=True)
+    except (TypeError, ValueError) as exc:
+        raise ProfileError(f"{key} is not an array of numbers ({exc})", where) from None
+    if a.dtype.kind == "c":
+        if np.any(a.imag != 0):
+            raise ProfileError(f"{key} has complex samples; it must be real", where)
+        a = a.real
+    if a.dtype.kind not in "biuf":
+        raise ProfileError(
+            f"{key} must be an array of real numbers, got {a.dtype} ({type(value).__name__})",
+            where,
+        )
+    return np.array(a, dtype=float)
+
+
+def _inertia(J_l, where: str) -> float | None:
+    """The load inertia J_l [kg·m²]: None, or a finite number ≥ 0 (an inertia has no sign)."""
+    if J_l is None:
+        return None
+    if isinstance(J_l, bool) or not isinstance(J_l, int | float | np.integer | np.floating):
+        raise ProfileError(f"J_l must be a number [kg m^2] or None, got {J_l!r}", where)
+    if not np.isfinite(J_l) or J_l < 0:
+        raise ProfileError(f"J_l = {J_l!r} kg m^2 must be finite and >= 0", where)
+    return float(J_l)
+
+
 @dataclass(frozen=True)
 class Profile:
     """Load at the reducer output shaft over one cycle.
@@ -38,6 +67,11 @@ class Profile:
     J_l : the load's inertia reduced to the load shaft, when the mechanism knows it
         (named mechanisms, constant chains); None otherwise (CSV torques) [kg·m²]. For
         the inertia ratio J_load/J_motor only: the torques already contain it.
+
+    The arrays are copied, as read-only float arrays, so changing the caller's arrays
+    afterwards changes nothing here. Anything else — samples that are complex, text,
+    NaN or infinite, ``t[0] ≠ 0``, time not increasing, a negative or non-finite
+    ``J_l`` — raises :class:`~mdsel.exceptions.ProfileError` (an ``InputError``).
     """
 
     t: np.ndarray
@@ -50,14 +84,14 @@ class Profile:
     w: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
-        t = np.asarray(self.t, dtype=float)
-        arrays = {
-            "t": t,
-            "omega_l": np.asarray(self.omega_l, dtype=float),
-            "omega_l_dot": np.asarray(self.omega_l_dot, dtype=float),
-            "L": np.asarray(self.L, dtype=float),
-        }
         where = f"profile {self.name!r}" if self.name else "profile"
+        if not isinstance(self.name, str) or not isinstance(self.source, str):
+            raise ProfileError("name and source must be text", where)
+        arrays = {
+            key: _real_copy(getattr(self, key), key, where)
+            for key in ("t", "omega_l", "omega_l_dot", "L")
+        }
+        t = arrays["t"]
         if t.ndim != 1 or t.size < 2:
             raise ProfileError("needs at least two time samples", where)
         if t.size > MAX_SAMPLES:
@@ -73,6 +107,9 @@ class Profile:
                 raise ProfileError(
                     f"{key} = {a[i]:.3g} at sample {i} is beyond ±{MAX_VALUE:g}, the limit", where
                 )
+        if t[0] != 0:
+            raise ProfileError(f"time must start at 0 s, got t[0] = {t[0]:g} s", where)
+        object.__setattr__(self, "J_l", _inertia(self.J_l, where))
         dt = np.diff(t)
         # two samples at one time hold the two one-sided values of a jump (two-sided profile)
         bad = (dt < 0) | ((dt == 0) & (np.roll(dt, 1) == 0))
@@ -81,6 +118,7 @@ class Profile:
             i = int(np.flatnonzero(bad)[0]) + 1
             raise ProfileError(f"time is not increasing at sample {i} (t={t[i]:g} s)", where)
         for key, a in arrays.items():
+            a.flags.writeable = False  # a copy, read-only: the caller's array stays theirs
             object.__setattr__(self, key, a)
         # trapezoidal quadrature weights: integral(x) = w @ x
         w = np.zeros_like(t)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from mdsel.keys import formula_safe
 from mdsel.model.limits import LIMITS
 
 UNIT_SUFFIX = {"N m": "Nm", "A": "A", "W": "W", "rad/s": "rad_s", "-": ""}
@@ -87,9 +88,20 @@ def spread_lists(records, key: str, prefix: str) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def formula_free(df: pd.DataFrame) -> pd.DataFrame:
+    """``df`` with every text cell and column name that a spreadsheet would run as a
+    formula (``=``, ``+``, ``-``, ``@``, tab, CR first) prefixed with ``'``
+    (:func:`mdsel.keys.formula_safe`); numbers stay numbers."""
+    out = df.rename(columns=lambda c: formula_safe(c) if isinstance(c, str) else c)
+    for c in out.columns:
+        if out[c].dtype == object or pd.api.types.is_string_dtype(out[c]):
+            out[c] = out[c].map(formula_safe)
+    return out
+
+
 def write_csv(df: pd.DataFrame, path) -> None:
-    """``clean_frame(df)`` to ``path``: empty cells for NaN, no index."""
-    clean_frame(df).to_csv(path, index=False, na_rep="")
+    """``clean_frame(df)`` to ``path``: empty cells for NaN, no index, no formulas."""
+    formula_free(clean_frame(df)).to_csv(path, index=False, na_rep="")
 
 
-__all__ = ["clean_frame", "csv_name", "spread_lists", "write_csv"]
+__all__ = ["clean_frame", "csv_name", "formula_free", "spread_lists", "write_csv"]

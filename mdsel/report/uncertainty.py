@@ -19,10 +19,23 @@ def uncertainty_text(u: dict) -> str:
     """The study as lines: per shortlisted unit and for the fewest-units answer."""
     pcts = "/".join(f"p{p:g}" for p in u["percentiles"])
     lines = [
-        f"uncertainty of the estimated catalog values: {u['valid_samples']} samples "
-        f"(seed {u['seed']}; {u['rejected_draws']} draws redrawn for failing the catalog "
-        f"checks, {u['invalid_samples']} samples without a valid draw)"
+        f"uncertainty of the estimated catalog values: {u['valid_samples']} of "
+        f"{u['samples']} samples valid (seed {u['seed']}; {u['rejected_draws']} draws "
+        f"rejected for failing the catalog checks)"
     ]
+    if u["invalid_samples"]:
+        why = "; ".join(f"{k} ({n})" for k, n in u["rejected_reasons"].items())
+        lines.append(
+            f"  {u['invalid_samples']} samples without a valid draw: each of their "
+            f"{u.get('attempts_per_sample', '?')} draws failed the catalog checks"
+            + (f", most often: {why}" if why else "")
+        )
+    part = u.get("partial")
+    if part:
+        lines.append(
+            f"  PARTIAL: {part['done']} of {part['asked']} samples done ({part['why']}); "
+            "the figures below are over those only"
+        )
     rows = [
         {
             "motor": p["motor"],

@@ -27,7 +27,7 @@ from typing import Literal
 import numpy as np
 
 from mdsel.assign.milp import fewest_units
-from mdsel.exceptions import CatalogError, InfeasibleError
+from mdsel.exceptions import CatalogError, InfeasibleError, MdselError, SolverError
 from mdsel.pairs.candidates import build_candidates
 from mdsel.pairs.stage2 import OBJECTIVE_COLUMN
 from mdsel.select.machine import axes_matrix
@@ -152,8 +152,11 @@ def valid_draw(
 def score_sample(problem: MachineProblem, spec: StudySpec, seed: int, sample: int) -> SampleResult:
     """Draw sample ``sample`` of the estimated values and re-score the machine."""
     drawn, draw, errors = valid_draw(problem, seed, sample)
-    if drawn is None:
-        return SampleResult(sample, error=errors[0], drawn=draw.drawn, held=tuple(draw.held))
+    if drawn is None:  # every attempt rejected: the sample is invalid, its draws counted
+        return SampleResult(
+            sample, error=errors[0], drawn=draw.drawn, held=tuple(draw.held),
+            rejected=tuple(errors),
+        )  # fmt: skip
     units, feas, energy, total, all_ok = _matrices(drawn, spec.direct_only, spec.objective)
     labels = _labels(units)
     where = {lab: k for k, lab in enumerate(labels)}
@@ -192,8 +195,19 @@ def _reasons(messages) -> dict[str, int]:
     return dict(sorted(out.items(), key=lambda kv: -kv[1])[:5])
 
 
-def summarise(spec: StudySpec, samples: list[SampleResult], seed: int) -> dict:
-    """The study's answer (probabilities over the valid samples, energy percentiles [J])."""
+def summarise(
+    spec: StudySpec, samples: list[SampleResult], seed: int, asked: int | None = None,
+    lost: str | None = None,
+) -> dict:  # fmt: skip
+    """The study's answer (probabilities over the valid samples, energy percentiles [J]).
+
+    ``asked``: the samples asked for (default: those given); ``lost``: why the study
+    stopped before all of them were scored — the result is then marked ``partial``
+    (done, asked, why)."""
+    asked = len(samples) if asked is None else asked
+    partial = None
+    if lost is not None or len(samples) < asked:
+        partial = {"done": len(samples), "asked": asked, "why": lost or "not all scored"}
     samples = sorted(samples, key=lambda s: s.sample)
     ok = [s for s in samples if s.error is None]
     n = len(ok)
@@ -223,12 +237,17 @@ def summarise(spec: StudySpec, samples: list[SampleResult], seed: int) -> dict:
     for s in samples:
         drawn.update(s.drawn)
         held.update(s.held)
+    invalid = [s for s in samples if s.error is not None]
     return {
         "samples": len(samples),
+        "asked": asked,
+        "partial": partial,
         "valid_samples": n,
         "invalid_samples": len(samples) - n,
         "invalid_reasons": sorted({s.error for s in samples if s.error})[:5],
         "rejected_draws": sum(len(s.rejected) for s in samples),
+        "attempts_per_sample": MAX_ATTEMPTS,
+        "invalid_draws": sum(len(s.rejected) for s in invalid),
         "rejected_reasons": _reasons(r for s in samples for r in s.rejected),
         "seed": seed,
         "percentiles": list(PERCENTILES),
@@ -253,15 +272,38 @@ def uncertainty_study(
     scheduler: str | None = None,
     workers: int | None = None,
     progress=None,
+    timeout_s: float = 10.0,
     **spec_kw,
 ) -> dict:
     """Run ``n`` samples on Dask (a local cluster, or the scheduler at ``scheduler``) and
-    summarise them; ``spec_kw`` go to :func:`nominal_spec` (objective, top, count, …)."""
+    summarise them; ``spec_kw`` go to :func:`nominal_spec` (objective, top, count, …).
+    ``timeout_s``: how long to wait for the scheduler and for a worker [s]. A study cut
+    short (scheduler or workers lost) is summarised over the samples done and marked
+    ``partial``; see :func:`study_failure`."""
     from mdsel.study.cluster import run_samples
 
     spec = nominal_spec(problem, **spec_kw)
-    samples = run_samples(problem, spec, n, seed, scheduler, workers, progress)
-    return summarise(spec, samples, seed)
+    samples = run_samples(problem, spec, n, seed, scheduler, workers, progress, timeout_s)
+    return summarise(spec, samples, seed, n, getattr(samples, "lost", None))
+
+
+def study_failure(summary: dict) -> tuple[type[MdselError], str] | None:
+    """Why a study's answer cannot be trusted, with the error class whose exit code the
+    command gives (the report is still printed and written): no valid sample at all
+    (:class:`InfeasibleError`, 6), or a study cut short (:class:`SolverError`, 7)."""
+    part = summary.get("partial")
+    if summary["valid_samples"] == 0 and summary["samples"] > 0:
+        reasons = "; ".join(summary["rejected_reasons"]) or "; ".join(summary["invalid_reasons"])
+        return InfeasibleError, (
+            f"uncertainty: none of the {summary['samples']} samples is valid: each of their "
+            f"{summary['attempts_per_sample']} draws failed the catalog checks ({reasons[:200]})"
+        )
+    if part is not None:
+        return SolverError, (
+            f"uncertainty: partial study, {part['done']} of {part['asked']} samples done: "
+            f"{part['why']}"
+        )
+    return None
 
 
 __all__ = [
@@ -270,6 +312,7 @@ __all__ = [
     "drawn_problem",
     "nominal_spec",
     "score_sample",
+    "study_failure",
     "summarise",
     "uncertainty_study",
     "valid_draw",
