@@ -11,6 +11,7 @@ import argparse
 import contextlib
 import io
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -97,9 +98,7 @@ def _timeout(text: str) -> float:
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
     if not 0 < value <= MAX_CONNECT_TIMEOUT_S:  # NaN fails too
-        raise argparse.ArgumentTypeError(
-            f"{text} s is outside (0, {MAX_CONNECT_TIMEOUT_S:g}] s"
-        )
+        raise argparse.ArgumentTypeError(f"{text} s is outside (0, {MAX_CONNECT_TIMEOUT_S:g}] s")
     return value
 
 
@@ -118,8 +117,11 @@ def _study_samples(text: str) -> int:
     return _bounded_int(1, MAX_STUDY_SAMPLES)(text)
 
 
-def _check_combinations(parser: argparse.ArgumentParser, args) -> None:
+def _check_combinations(args) -> None:
     """Options that do nothing without another one are usage errors, not silently ignored."""
+    parser = getattr(args, "usage", None)
+    if parser is None:
+        return
     if getattr(args, "chart", None):
         if args.command == "axis" and not (args.html or args.plot):
             parser.error("--chart draws its pair in the HTML report: give --html FILE too")
@@ -173,7 +175,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--top", type=_bounded_int(1, MAX_TOP), default=10,
         help=f"shortlist length (1 to {MAX_TOP:,})",
     )  # fmt: skip
-    a.set_defaults(func=_axis)
+    a.set_defaults(func=_axis, usage=a)
 
     m = sub.add_parser("machine", help="multi-axis machine: common unit, fewest distinct units")
     m.add_argument("case", type=Path)
@@ -223,7 +225,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="seconds to reach the --scheduler, and to wait for its first worker "
         "(default 10)",
     )  # fmt: skip
-    m.set_defaults(func=_machine)
+    m.set_defaults(func=_machine, usage=m)
 
     c = sub.add_parser("catalog", help="inspect, check and import catalogs")
     csub = c.add_subparsers(dest="catalog_command", required=True)
@@ -267,11 +269,35 @@ def _quiet_native_stdout():
         os.close(devnull)
 
 
+def _raise_terminated(signum, frame):
+    raise Terminated
+
+
+@contextlib.contextmanager
+def _sigterm_raises():
+    """SIGTERM anywhere in a command (a study on Dask included) raises :class:`Terminated`,
+    so clean-up runs and the run ends with ``mdsel: terminated`` (143)."""
+    try:
+        old = signal.signal(signal.SIGTERM, _raise_terminated)
+    except ValueError:  # not the main thread (embedded): leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    _check_combinations(parser, args)
+    _check_combinations(args)
     pin_blas_threads()
+    with _sigterm_raises():
+        return _run(args)
+
+
+def _run(args) -> int:
     try:
         with _quiet_native_stdout() as buf:
             outcome = args.func(args)

@@ -106,14 +106,15 @@ def _probe(address: str, timeout_s: float) -> None:
     async def identity():
         r = rpc(address, timeout=timeout_s)
         try:
-            return await asyncio.wait_for(r.identity(), timeout_s)
+            # a little longer than the connect timeout: a closed port is an OSError first
+            return await asyncio.wait_for(r.identity(), 1.5 * timeout_s + 0.5)
         finally:
             await r.close_rpc()
 
     where = "--scheduler"
     try:
         ident = asyncio.run(identity())
-    except (TimeoutError, asyncio.TimeoutError):
+    except TimeoutError:
         raise InputError(
             f"the server at {address} did not answer within {timeout_s:g} s "
             "(--connect-timeout); is it a Dask scheduler?",
