@@ -98,9 +98,9 @@ def _check_arguments(n, seed, workers, timeout_s) -> None:
         raise InputError(f"timeout_s must be in (0, 600] s, got {timeout_s!r}")
 
 
-def _probe(address: str, timeout_s: float) -> None:
-    """Ask the server at ``address`` who it is, within ``timeout_s``; InputError unless a
-    Dask scheduler answers."""
+def _identity(address: str, timeout_s: float):
+    """What the server at ``address`` says it is (Dask's ``identity`` call), within about
+    ``timeout_s``; raises what the connection raised."""
     from distributed.core import rpc
 
     async def identity():
@@ -111,9 +111,15 @@ def _probe(address: str, timeout_s: float) -> None:
         finally:
             await r.close_rpc()
 
+    return asyncio.run(identity())
+
+
+def _probe(address: str, timeout_s: float) -> None:
+    """Ask the server at ``address`` who it is, within ``timeout_s``; InputError unless a
+    Dask scheduler answers."""
     where = "--scheduler"
     try:
-        ident = asyncio.run(identity())
+        ident = _identity(address, timeout_s)
     except TimeoutError:
         raise InputError(
             f"the server at {address} did not answer within {timeout_s:g} s "
@@ -210,17 +216,27 @@ def _batch(case, spec, seed: int, samples: list[int]) -> list:
         return [score_sample(case, spec, seed, k) for k in samples]
 
 
+def _scheduler_gone(client, timeout_s: float) -> bool:
+    if client.status not in ("running", "connecting"):
+        return True
+    try:
+        _identity(client.scheduler.address, min(timeout_s, 2.0))
+    except Exception:
+        return True
+    return False
+
+
 def _lost_cause(client, timeout_s: float) -> str | None:
     """Why the study cannot go on (the scheduler gone, no worker within ``timeout_s``), or
     None when a worker is there to take a resubmitted batch."""
-    if client.status not in ("running", "connecting"):
+    if _scheduler_gone(client, timeout_s):
         return "the Dask scheduler was lost"
     try:
         client.wait_for_workers(1, timeout=timeout_s)
-    except (TimeoutError, OSError):
+    except Exception:
+        if _scheduler_gone(client, timeout_s):
+            return "the Dask scheduler was lost"
         return f"no Dask worker left (waited {timeout_s:g} s)"
-    except Exception as exc:  # the scheduler went away while we waited
-        return f"the Dask scheduler was lost ({type(exc).__name__})"
     return None
 
 

@@ -173,7 +173,7 @@ class Dask:
         port = _free_port()
         self.address = f"tcp://127.0.0.1:{port}"
         self.env = os.environ | {"PYTHONPATH": str(ROOT)}
-        self.log = open(tmp_path / "dask.log", "w")  # noqa: SIM115 (closed in stop)
+        self.log = open(tmp_path / "dask.log", "w")
         self.scheduler = self._start(
             ["scheduler", "--host", "127.0.0.1", "--port", str(port),
              "--dashboard-address", ":0", "--no-show"]
@@ -190,9 +190,7 @@ class Dask:
             c.wait_for_workers(n, timeout=60)
 
     def _start(self, argv):
-        return subprocess.Popen(
-            [str(DASK), *argv], env=self.env, stdout=self.log, stderr=self.log
-        )
+        return subprocess.Popen([str(DASK), *argv], env=self.env, stdout=self.log, stderr=self.log)
 
     def stop(self):
         for p in [*self.workers, self.scheduler]:
@@ -258,6 +256,7 @@ def test_a_lost_scheduler_leaves_one_line_and_a_partial_out_bundle(
         def progress(done, total):
             if label == "uncertainty" and d.scheduler.poll() is None:
                 d.scheduler.kill()
+                killed.append(time.monotonic())
 
         return progress
 
@@ -266,15 +265,15 @@ def test_a_lost_scheduler_leaves_one_line_and_a_partial_out_bundle(
     out = tmp_path / "bundle"
     argv = ["machine", str(IMA), "--top", "2", "--uncertainty", str(N), "--scheduler",
             d.address, "--connect-timeout", "3", "--out", str(out)]  # fmt: skip
-    t0 = time.monotonic()
+    killed: list[float] = []
     code = main(argv)
-    assert time.monotonic() - t0 < 120
+    assert killed and time.monotonic() - killed[0] < 60  # the rest written in bounded time
     err = capsys.readouterr().err
     assert code == 7, err
     lines = err.splitlines()
     assert len(lines) == 1 and "Traceback" not in err, err
     assert lines[0].startswith("mdsel: error: uncertainty: partial study, ")
-    assert f"of {N} samples done" in lines[0]
+    assert f"of {N} samples done: the Dask scheduler was lost" in lines[0]
     u = json.loads((out / "machine.json").read_text())["uncertainty"]
     assert u["partial"]["asked"] == N and 1 <= u["partial"]["done"] < N
     assert u["samples"] == u["partial"]["done"]
@@ -291,7 +290,7 @@ def test_sigterm_during_the_study_says_terminated(tmp_path):
     )  # fmt: skip
     time.sleep(25)  # the machine solved, the study under way (200 samples take minutes)
     p.send_signal(signal.SIGTERM)
-    out, err = p.communicate(timeout=60)
+    _, err = p.communicate(timeout=60)
     assert p.returncode == 143, err
     assert err.strip().splitlines()[-1] == "mdsel: terminated", err
     assert "Traceback" not in err
