@@ -399,8 +399,8 @@ def allow_no_losses(cat: Catalog) -> None:
 
 def _row(cat: Catalog, i: int) -> str:
     """``line N (name)`` of row ``i`` (the file's line, as in mdsel.catalog.io), else the name."""
-    lines = cat.lines
-    return f"line {lines[i]} ({cat.names[i]})" if lines is not None else cat.names[i]
+    lines, name = cat.lines, str(cat.data.index[i])  # one name: Catalog.names copies them all
+    return f"line {lines[i]} ({name})" if lines is not None else name
 
 
 def _check_vertex(cat: Catalog, where: str) -> None:
@@ -468,6 +468,46 @@ def _check_limit_curve(cat: Catalog, where: str) -> None:
         )
 
 
+def _check_rows(cat: Catalog, cols: list[str], where: str) -> None:
+    """Every row's completed values finite (n_max too: an infinite one would skip the speed
+    check), and, for a motor with loss data, R > 0, P* > 0 and iron losses ≥ 0 up to
+    ω_max (Eq. 10, 17, 18). Vectorised over the rows (linear in rows); the first failing
+    row is reported, with its first failing check."""
+    d = cat.data
+    values = d[cols].to_numpy(float)
+    bad_value = ~np.isfinite(values)
+    lossy = np.isfinite(d[list(LOSS_DATA)].to_numpy(float)).all(axis=1)  # else torque-only
+
+    def col(name: str) -> np.ndarray:
+        return d[name].to_numpy(float) if name in d else np.full(len(d), np.nan)
+
+    R, P, k1, k2, w_max = (col(c) for c in ("R_ohm", "P_star_W", "k_f1", "k_f2",
+                                            "omega_max_rad_s"))  # fmt: skip
+    w = w_max[:, None] * np.linspace(0.0, 1.0, 9)[None, :]
+    with np.errstate(invalid="ignore", over="ignore"):
+        negative_iron = (k1 < 0) | np.any(iron_loss(w, k1[:, None], k2[:, None]) < 0, axis=1)
+    checks = np.column_stack(
+        [bad_value.any(axis=1), lossy & (R <= 0), lossy & ~(P > 0), lossy & negative_iron]
+    )
+    failing = np.flatnonzero(checks.any(axis=1))
+    if not failing.size:
+        return
+    i = int(failing[0])
+    row, first = _row(cat, i), int(np.flatnonzero(checks[i])[0])
+    if first == 0:
+        c = cols[int(np.flatnonzero(bad_value[i])[0])]
+        raise CatalogError(f"{row}: completed {c} = {d[c].iloc[i]:g} is not finite", where)
+    if first == 1:
+        raise CatalogError(f"{row}: completed R = {R[i]:g} ohm is not positive", where)
+    if first == 2:
+        raise CatalogError(f"{row}: P* = {P[i]:g} W (Eq. 17) is not positive", where)
+    raise CatalogError(
+        f"{row}: iron-loss coefficients k_f1 = {k1[i]:.4g} W s/rad, k_f2 = "
+        f"{k2[i]:.4g} W s2/rad2 give negative losses below omega_max (Eq. 10, 18)",
+        where,
+    )
+
+
 def check_complete(cat: Catalog, losses: bool = True) -> None:
     """Every needed quantity present and physically consistent, else CatalogError.
 
@@ -489,26 +529,7 @@ def check_complete(cat: Catalog, losses: bool = True) -> None:
                 f"{rows[0]}: {col} is not given and no completion rule provides it", where
             )
     _check_stall(cat, where)
-    d = cat.data
-    for i in range(len(cat)):
-        r, row = d.iloc[i], _row(cat, i)
-        cols = list(needed)  # n_max too: an infinite one would skip the speed check
-        finite = np.isfinite(r[cols].to_numpy(float))
-        if not finite.all():
-            col = cols[int(np.flatnonzero(~finite)[0])]
-            raise CatalogError(f"{row}: completed {col} = {r[col]:g} is not finite", where)
-        lossy = np.isfinite(r[list(LOSS_DATA)].to_numpy(float)).all()  # else torque-only
-        if lossy and r["R_ohm"] <= 0:
-            raise CatalogError(f"{row}: completed R = {r['R_ohm']:g} ohm is not positive", where)
-        if lossy and not r["P_star_W"] > 0:
-            raise CatalogError(f"{row}: P* = {r['P_star_W']:g} W (Eq. 17) is not positive", where)
-        w = np.linspace(0.0, r["omega_max_rad_s"], 9)
-        if lossy and (r["k_f1"] < 0 or np.any(iron_loss(w, r["k_f1"], r["k_f2"]) < 0)):
-            raise CatalogError(
-                f"{row}: iron-loss coefficients k_f1 = {r['k_f1']:.4g} W s/rad, k_f2 = "
-                f"{r['k_f2']:.4g} W s2/rad2 give negative losses below omega_max (Eq. 10, 18)",
-                where,
-            )
+    _check_rows(cat, list(needed), where)
     _check_limit_curve(cat, where)
 
 
