@@ -189,6 +189,19 @@ def _integer(opt: dict, key: str, default: int, lo: int, hi: int, where: str) ->
     return value
 
 
+def _seed_grid(opt: dict, default: int, where: str) -> int:
+    """``seed_grid``: 0 (the paper's multistart) or a grid of 2 to MAX_SEED_GRID points a
+    side (1 is no grid: it would silently be 2)."""
+    value = _integer(opt, "seed_grid", default, 0, MAX_SEED_GRID, where)
+    if value == 1:
+        raise CaseError(
+            f"seed_grid must be 0 (no grid: the paper's multistart) or from 2 to "
+            f"{MAX_SEED_GRID}, got 1 (a grid needs two points a side)",
+            where,
+        )
+    return value
+
+
 def _optimizer(opt, where: str) -> OptimizerCfg:
     if opt is None:
         opt = {}
@@ -199,7 +212,7 @@ def _optimizer(opt, where: str) -> OptimizerCfg:
         seed=_integer(opt, "seed", d.seed, 0, MAX_SEED, where),
         fit=_choice(opt.get("fit", d.fit), ("interpolation", "approximation"), "fit", where),
         grid=_integer(opt, "grid", d.grid, 2, MAX_GRID, where),
-        seed_grid=_integer(opt, "seed_grid", d.seed_grid, 0, MAX_SEED_GRID, where),
+        seed_grid=_seed_grid(opt, d.seed_grid, where),
         reducer_gaps=_choice(
             opt.get("reducer_gaps", d.reducer_gaps), GAP_MODES, "reducer_gaps", where
         ),
@@ -302,6 +315,7 @@ def _ratio_max(x, where: str) -> float | None:
 def _axes(raw: dict, base: Path, where: str, ratio_max: float | None) -> list[Axis]:
     """The axes of a case (``axes`` or the file ``axes_from``), each with its load profile."""
     from mdsel.load.builders import profile_from_spec
+    from mdsel.load.profile import sample_budget
 
     axes_spec = raw.get("axes")
     if raw.get("axes_from") is not None:
@@ -317,23 +331,28 @@ def _axes(raw: dict, base: Path, where: str, ratio_max: float | None) -> list[Ax
     if not isinstance(axes_spec, list) or not axes_spec:
         raise CaseError("axes must be a non-empty list", where_axes)
     axes, seen = [], set()
-    for i, a in enumerate(axes_spec):
-        w = f"{where_axes}[{i}]"
-        check_keys(a, AXIS_KEYS, w, required=("name", "load"))
-        if not isinstance(a["name"], str | int) or isinstance(a["name"], bool) or a["name"] == "":
-            raise CaseError(f"an axis name must be text, got {a['name']!r}", w)
-        name = str(a["name"])
-        if name in seen:
-            raise CaseError(f"duplicate axis name {name!r}", w)
-        seen.add(name)
-        prof = profile_from_spec(a["load"], base_dir=base, where=f"{w}.load", name=name)
-        if ratio_max is not None and prof.J_l is None:
-            raise CaseError(
-                "inertia_ratio_max needs the load's inertia, which this load type does not "
-                "give (a CSV of torques); use a named mechanism or drop inertia_ratio_max",
-                f"{w}.load",
-            )
-        axes.append(Axis(name, prof, str(a.get("mechanism", ""))))
+    with sample_budget():  # one budget of samples over every axis and its modes
+        for i, a in enumerate(axes_spec):
+            w = f"{where_axes}[{i}]"
+            check_keys(a, AXIS_KEYS, w, required=("name", "load"))
+            if (
+                not isinstance(a["name"], str | int)
+                or isinstance(a["name"], bool)
+                or a["name"] == ""
+            ):
+                raise CaseError(f"an axis name must be text, got {a['name']!r}", w)
+            name = str(a["name"])
+            if name in seen:
+                raise CaseError(f"duplicate axis name {name!r}", w)
+            seen.add(name)
+            prof = profile_from_spec(a["load"], base_dir=base, where=f"{w}.load", name=name)
+            if ratio_max is not None and prof.J_l is None:
+                raise CaseError(
+                    "inertia_ratio_max needs the load's inertia, which this load type does not "
+                    "give (a CSV of torques); use a named mechanism or drop inertia_ratio_max",
+                    f"{w}.load",
+                )
+            axes.append(Axis(name, prof, str(a.get("mechanism", ""))))
     return axes
 
 

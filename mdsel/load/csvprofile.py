@@ -35,7 +35,7 @@ import numpy as np
 
 from mdsel.exceptions import ProfileError
 from mdsel.keys import closest, read_text, separator_hint
-from mdsel.load.profile import MAX_SAMPLES, Profile
+from mdsel.load.profile import MAX_SAMPLES, Profile, TooManySamples, claim_samples
 from mdsel.units import RAD_S_PER_RPM
 
 TIME, SPEED, SPEED_RPM, ACCEL, TORQUE = (
@@ -148,6 +148,10 @@ def read_csv_profile(
         lines.append(n)
     if len(values) < 2:
         raise ProfileError(f"needs at least two data rows, found {len(values)}", where)
+    try:  # the case's budget, over all its axes and modes
+        claim_samples(len(values))
+    except TooManySamples as exc:
+        raise ProfileError(str(exc), where) from None
     data = dict(zip(columns, np.array(values).T, strict=True))
     t = data[TIME]
     dt = np.diff(t)

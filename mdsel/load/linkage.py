@@ -66,7 +66,7 @@ import numpy as np
 from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys, closest
 from mdsel.load.motion import LAWS, MIN_INTERVALS
-from mdsel.load.profile import MAX_SAMPLES, Profile
+from mdsel.load.profile import MAX_SAMPLES, Profile, TooManySamples, claim_samples
 from mdsel.load.specs import MAX_MAGNITUDE, register
 from mdsel.model.reducer import eta_hat
 
@@ -369,6 +369,10 @@ def build_linkage(
         raise CaseError(f"samples must be an integer >= 16, got {samples!r}", where)
     if samples > MAX_SAMPLES:
         raise CaseError(f"samples = {samples:,} is beyond {MAX_SAMPLES:,}, the limit", where)
+    try:  # the case's budget, over all its axes and modes
+        claim_samples(samples)
+    except TooManySamples as exc:
+        raise CaseError(f"samples: {exc}", where) from None
     harmonics = _harmonics(spec.get("J_harmonics"), f"{where}.J_harmonics")
     motion = spec["motion"]
     parsed = parse_motion(motion, f"{where}.motion")

@@ -38,7 +38,7 @@ import numpy as np
 
 from mdsel.exceptions import CaseError
 from mdsel.keys import check_keys
-from mdsel.load.profile import Profile
+from mdsel.load.profile import Profile, sample_budget
 from mdsel.load.specs import _number, build, register
 
 MODE_KEYS = ("name", "share", "load")
@@ -88,22 +88,28 @@ def build_modes(spec: Mapping, *, base_dir: Path, where: str, name: str) -> Prof
     if not isinstance(modes, list | tuple) or not modes:
         raise CaseError("modes must be a non-empty list of {name, share, load}", where)
     profiles, shares, seen = [], [], set()
-    for i, m in enumerate(modes):
-        w = f"{where}.modes[{i}]"
-        check_keys(m, MODE_KEYS, w, required=MODE_KEYS)
-        mode = str(m["name"])
-        if mode in seen:
-            raise CaseError(f"duplicate mode name {mode!r}", w)
-        seen.add(mode)
-        shares.append(_number(m, "share", w, lo=0.0, hi=1.0))
-        load = m["load"]
-        if isinstance(load, Mapping) and load.get("type") == "modes":
-            raise CaseError("a mode's load cannot itself be of type modes", f"{w}.load")
-        profiles.append(build(load, base_dir=base_dir, where=f"{w}.load", name=mode))
+    with sample_budget():  # the modes share one budget (the case's, when there is one)
+        for i, m in enumerate(modes):
+            _mode(m, i, where, base_dir, profiles, shares, seen)
     total = math.fsum(shares)
     if abs(total - 1.0) > 1e-6:
         raise CaseError(f"the shares must add up to 1, they add up to {total:.6g}", where)
     return mix_profiles(profiles, shares, name)
+
+
+def _mode(m, i: int, where: str, base_dir: Path, profiles: list, shares: list, seen: set):
+    """Mode ``i`` of a ``modes`` list: its share and its load's profile, appended."""
+    w = f"{where}.modes[{i}]"
+    check_keys(m, MODE_KEYS, w, required=MODE_KEYS)
+    mode = str(m["name"])
+    if mode in seen:
+        raise CaseError(f"duplicate mode name {mode!r}", w)
+    seen.add(mode)
+    shares.append(_number(m, "share", w, lo=0.0, hi=1.0))
+    load = m["load"]
+    if isinstance(load, Mapping) and load.get("type") == "modes":
+        raise CaseError("a mode's load cannot itself be of type modes", f"{w}.load")
+    profiles.append(build(load, base_dir=base_dir, where=f"{w}.load", name=mode))
 
 
 __all__ = ["GAP", "MODE_KEYS", "build_modes", "mix_profiles"]

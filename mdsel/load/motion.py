@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from mdsel.load.profile import MAX_SAMPLES
+from mdsel.load.profile import MAX_SAMPLES, TooManySamples, claim_samples
 
 # --- normalised laws: s(u), s'(u), s''(u), u in [0, 1], s(0) = 0, s(1) = 1 ---------------
 
@@ -249,6 +249,10 @@ def _sample_times(breaks: np.ndarray, dt: float, moving: Sequence[bool] | None =
             f"({len(counts):,} pieces, at least {MIN_INTERVALS} intervals on each move); the "
             f"limit is {MAX_SAMPLES:,}; use a larger step or fewer segments"
         )
+    try:  # the case's budget, over all its axes and modes (load.profile.sample_budget)
+        claim_samples(sum(counts) + len(counts))
+    except TooManySamples as exc:
+        raise SamplingError(f"a step of {dt:g} s: {exc}") from None
     t_all, tau_all, seg_all = [], [], []
     for k, ((t0, t1), n) in enumerate(zip(itertools.pairwise(breaks), counts, strict=True)):
         T = t1 - t0

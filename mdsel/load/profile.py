@@ -8,6 +8,9 @@ segment boundaries integrate exactly for piecewise-linear quantities.
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import Iterator
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -20,6 +23,46 @@ MAX_SAMPLES = 1_000_000
 MAX_VALUE = 1e100
 """Largest magnitude of a sample: its square and its products with a pair's coefficients
 must stay finite."""
+
+
+class TooManySamples(ValueError):
+    """The samples a case asks for, over all its axes and modes, pass :data:`MAX_SAMPLES`."""
+
+
+# samples left to the profiles being built (None: no budget open, each profile alone)
+_BUDGET: ContextVar[list[int] | None] = ContextVar("mdsel_sample_budget", default=None)
+
+
+@contextlib.contextmanager
+def sample_budget(limit: int = MAX_SAMPLES) -> Iterator[None]:
+    """Within the block, the profiles built share one budget of ``limit`` samples (a case:
+    all its axes and their modes). Nested blocks share the outermost budget."""
+    if _BUDGET.get() is not None:
+        yield
+        return
+    token = _BUDGET.set([limit])
+    try:
+        yield
+    finally:
+        _BUDGET.reset(token)
+
+
+def claim_samples(n: int) -> None:
+    """Take ``n`` samples from the open budget, BEFORE allocating them; raises
+    :class:`TooManySamples` when the budget (or, without one, :data:`MAX_SAMPLES`) would
+    be exceeded. A builder calls it once it knows its sample count."""
+    budget = _BUDGET.get()
+    if budget is None:
+        if n > MAX_SAMPLES:
+            raise TooManySamples(f"{n:,} samples; the limit is {MAX_SAMPLES:,}")
+        return
+    if n > budget[0]:
+        used = MAX_SAMPLES - budget[0]
+        raise TooManySamples(
+            f"{n:,} samples here, after {used:,} in the loads before it (other axes or "
+            f"modes), pass {MAX_SAMPLES:,}, the limit for a whole case; use a larger step"
+        )
+    budget[0] -= n
 
 
 def _real_copy(value, key: str, where: str) -> np.ndarray:
@@ -166,4 +209,11 @@ class Profile:
         return float(self.integral(self.load_power))
 
 
-__all__ = ["MAX_SAMPLES", "MAX_VALUE", "Profile"]
+__all__ = [
+    "MAX_SAMPLES",
+    "MAX_VALUE",
+    "Profile",
+    "TooManySamples",
+    "claim_samples",
+    "sample_budget",
+]

@@ -662,3 +662,42 @@
   argv: [evaluate, load_linkage_huge_cycle.yaml, --motor, M2, --reducer, R6]
   code: 4
   contains: [load_linkage_huge_cycle.yaml, 'axes[0].load: t_c_s = 1e+300 is outside [1e-09, 1e+09], the limit']
+# issue 23: duplicate and short rows in every catalog kind, with file and line
+- id: cat_reducer_duplicate_row
+  argv: [catalog, check, cat_reducer_duplicate_row.csv]
+  code: 3
+  contains: [cat_reducer_duplicate_row.csv, line 4, duplicate component name 'GB5', first on line 3]
+- id: cat_reducer_short_row
+  argv: [catalog, check, cat_reducer_short_row.csv]
+  code: 3
+  contains: [cat_reducer_short_row.csv, line 3, '3 cells, the header (line 1) has 5']
+- id: cat_inverter_duplicate_row
+  argv: [catalog, check, cat_inverter_duplicate_row.csv]
+  code: 3
+  contains: [cat_inverter_duplicate_row.csv, line 4, duplicate component name 'INV2', first on line 3]
+- id: cat_inverter_short_row
+  argv: [catalog, check, cat_inverter_short_row.csv]
+  code: 3
+  contains: [cat_inverter_short_row.csv, line 3, '4 cells, the header (line 1) has 6']
+- id: cat_motor_duplicate_row
+  argv: [catalog, check, cat_motor_duplicate_row.csv]
+  code: 3
+  contains: [cat_motor_duplicate_row.csv, line 3, duplicate component name 'BM1', first on line 2]
+- id: case_reducer_duplicate_row
+  argv: [evaluate, case_reducer_duplicate_row.yaml, --motor, M2, --reducer, R1]
+  code: 3
+  contains: [cat_reducer_duplicate_row.csv, line 4, duplicate component name 'GB5']
+# issue 23: the sample bound covers the sum over modes and axes, before allocating
+- id: load_modes_too_many_samples
+  argv: [evaluate, load_modes_too_many_samples.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [load_modes_too_many_samples.yaml, 'axes[0].load.modes[9].load: dt_s', '100,002 samples here, after 900,018', 'the limit for a whole case']
+- id: case_axes_too_many_samples
+  argv: [evaluate, case_axes_too_many_samples.yaml, --motor, M2, --reducer, R6, --axis, a1]
+  code: 4
+  contains: [case_axes_too_many_samples.yaml, 'axes[1].load: dt_s', '500,002 samples here, after 500,002']
+# issue 23: seed_grid 1 is no grid (it was silently 2)
+- id: case_seed_grid_one
+  argv: [evaluate, case_seed_grid_one.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [case_seed_grid_one.yaml, 'optimizer: seed_grid must be 0', got 1]

@@ -1,0 +1,7 @@
+catalogs:
+  motors: ../../../catalogs/phase_u3_2000rpm.csv
+  reducers: cat_reducer_duplicate_row.csv
+  inverters: ../../../catalogs/br_acoposmulti_5kHz.csv
+axes:
+  - name: ax
+    load: {type: motion, J_kgm2: 2.0, dt_s: 0.01, segments: [{kind: rise, duration_s: 0.5, stroke_rad: 3.0}, {kind: return, duration_s: 0.5, stroke_rad: 3.0}]}

@@ -1,0 +1,2 @@
+kind: motor
+family: cat_motor_duplicate_row

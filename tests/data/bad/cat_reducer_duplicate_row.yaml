@@ -1,0 +1,2 @@
+kind: reducer
+family: cat_reducer_duplicate_row

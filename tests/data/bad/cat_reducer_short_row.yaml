@@ -1,0 +1,2 @@
+kind: reducer
+family: cat_reducer_short_row
