@@ -14,6 +14,19 @@ from mdsel.model.motor import limit_torque, torque_from_current
 from mdsel.model.reducer import reflected_load
 
 
+def inverter_torque(I_inv_max, k_t1, k_t2) -> float:
+    """Largest torque the inverter's peak current allows [N·m]: Eq. 6 at I_inv,max, or the
+    vertex of the quadratic law when I_inv,max lies beyond it (more current gives less
+    torque there; the drive limits the current, it does not force it); inf without an
+    inverter (the ideal drive, I_inv,max = inf) — then it caps nothing."""
+    I_inv_max = float(I_inv_max)
+    if not np.isfinite(I_inv_max):
+        return float("inf")
+    if k_t2 < 0:
+        I_inv_max = min(I_inv_max, -k_t1 / (2.0 * k_t2))  # current at the vertex of Eq. 6
+    return float(torque_from_current(I_inv_max, k_t1, k_t2))  # Eq. 6
+
+
 def peak_envelope(omega_m, M_max, omega_max, I_inv_max, k_t1, k_t2) -> dict:
     """Peak-torque envelope over ``omega_m`` [rad/s] (NaN beyond the top speed).
 
@@ -22,7 +35,7 @@ def peak_envelope(omega_m, M_max, omega_max, I_inv_max, k_t1, k_t2) -> dict:
     """
     w = np.abs(np.asarray(omega_m, dtype=float))
     inside = w <= omega_max
-    M_inv = float(torque_from_current(I_inv_max, k_t1, k_t2))  # Eq. 6 at I_inv,max
+    M_inv = inverter_torque(I_inv_max, k_t1, k_t2)
     M_motor = np.where(inside, M_max, np.nan)
     return {
         "M_motor": M_motor,
@@ -52,4 +65,4 @@ def pair_cycle(t, omega_l, omega_l_dot, L, m: dict, r: dict) -> dict:
     return {"t": t, "theta_l": theta, "omega_l": omega_l, "L": np.asarray(L, float), **terms}
 
 
-__all__ = ["continuous_envelope", "pair_cycle", "peak_envelope"]
+__all__ = ["continuous_envelope", "inverter_torque", "pair_cycle", "peak_envelope"]

@@ -76,12 +76,16 @@ def mounted_ratings(ratings: dict, beta, eta_dir, flipped) -> dict:
     beta = np.asarray(beta, dtype=float)
     f = np.asarray(flipped, dtype=float) == 1.0
     out = dict(ratings)
-    for col in OUTPUT_TORQUES:
-        if col in out:
-            out[col] = np.where(f, beta * np.asarray(eta_dir, float) * out[col], out[col])
-    for col in (*INPUT_SPEEDS, "omega_idle_rad_s"):
-        if col in out:
-            out[col] = np.where(f, beta * np.asarray(out[col], float), out[col])
+    # np.where evaluates both branches: a huge rating (1e308) of a row that is not flipped
+    # (β > 1) overflows in the branch it does not take — noise, silenced; a flipped row has
+    # β < 1, η ≤ 1, so its converted rating is never larger than the given one
+    with np.errstate(over="ignore"):
+        for col in OUTPUT_TORQUES:
+            if col in out:
+                out[col] = np.where(f, beta * np.asarray(eta_dir, float) * out[col], out[col])
+        for col in (*INPUT_SPEEDS, "omega_idle_rad_s"):
+            if col in out:
+                out[col] = np.where(f, beta * np.asarray(out[col], float), out[col])
     if "M_idle_Nm" in out:
         out["M_idle_Nm"] = np.where(f, np.asarray(out["M_idle_Nm"], float) / beta, out["M_idle_Nm"])
     return out

@@ -4,11 +4,38 @@ Each figure is (id, caption, PNG bytes)."""
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import io
+import warnings
+from collections.abc import Callable, Iterator
+from typing import ParamSpec, TypeVar
 
 from mdsel.exceptions import CaseError
 
 DPI = 110
+P = ParamSpec("P")
+T = TypeVar("T")
+
+
+@contextlib.contextmanager
+def quiet_glyphs() -> Iterator[None]:
+    """A character of a name without a glyph in the font (a tab, a control character) is
+    drawn as a gap: matplotlib's UserWarning about it is noise, silenced here."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "Glyph .* missing from font", UserWarning)
+        yield
+
+
+def _quiet(figure: Callable[P, T]) -> Callable[P, T]:
+    """``figure`` drawn within :func:`quiet_glyphs` (layout and rendering both warn)."""
+
+    @functools.wraps(figure)
+    def drawn(*args: P.args, **kwargs: P.kwargs) -> T:
+        with quiet_glyphs():
+            return figure(*args, **kwargs)
+
+    return drawn
 
 
 def png(fig) -> bytes:
@@ -17,7 +44,8 @@ def png(fig) -> bytes:
 
     buf = io.BytesIO()
     try:
-        fig.savefig(buf, format="png", dpi=DPI)
+        with quiet_glyphs():
+            fig.savefig(buf, format="png", dpi=DPI)
     finally:
         plt.close(fig)
     return buf.getvalue()
@@ -31,6 +59,7 @@ def split_pair(text: str) -> tuple[str, str]:
     return motor, reducer
 
 
+@_quiet
 def pair_figures(curves) -> list:
     """Torque–speed chart and cycle plots of one pair on one axis, from its computed
     ``curves`` (:class:`mdsel.select.curves.PairCurves`)."""
@@ -55,6 +84,7 @@ def pair_figures(curves) -> list:
     ]
 
 
+@_quiet
 def map_figure(opt, grid: dict, pairs=None, best=(), title: str = ""):
     """The (M_n, β) map of one stage-1 optimum ``opt`` drawn from its computed ``grid``
     (:func:`mdsel.select.curves.map_grid`)."""
@@ -70,6 +100,7 @@ def map_figure(opt, grid: dict, pairs=None, best=(), title: str = ""):
     )
 
 
+@_quiet
 def tradeoff_figure(tradeoff, title: str = ""):
     from mdsel.report.charts import tradeoff_chart
 
@@ -80,6 +111,7 @@ def tradeoff_figure(tradeoff, title: str = ""):
     )
 
 
+@_quiet
 def pareto_figure(fronts: dict, title: str = ""):
     from mdsel.report.charts import pareto_chart
 
