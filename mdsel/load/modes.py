@@ -87,7 +87,9 @@ def build_modes(spec: Mapping, *, base_dir: Path, where: str, name: str) -> Prof
     modes = spec["modes"]
     if not isinstance(modes, list | tuple) or not modes:
         raise CaseError("modes must be a non-empty list of {name, share, load}", where)
-    profiles, shares, seen = [], [], set()
+    profiles: list[Profile] = []
+    shares: list[float] = []
+    seen: set[str] = set()
     with sample_budget():  # the modes share one budget (the case's, when there is one)
         for i, m in enumerate(modes):
             _mode(m, i, where, base_dir, profiles, shares, seen)

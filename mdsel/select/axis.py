@@ -26,7 +26,13 @@ from mdsel.results import (
     StageOneFailure,
 )
 from mdsel.select.pair import axis_summary
-from mdsel.select.problem import AxisProblem, MachineProblem, chosen_objective, require
+from mdsel.select.problem import (
+    AxisProblem,
+    MachineProblem,
+    check_arguments,
+    chosen_objective,
+    require,
+)
 
 
 def combinations(problem: AxisProblem | MachineProblem, direct_only: bool = False) -> list[tuple]:
@@ -199,6 +205,7 @@ def solve_axis(
     :class:`~mdsel.results.AxisResult`
     """
     require(problem, AxisProblem, "solve_axis")
+    check_arguments("solve_axis", top, progress)
     objective = chosen_objective(objective, problem)
     ax = problem.axis
     settings = problem.settings

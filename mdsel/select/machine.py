@@ -29,7 +29,7 @@ from mdsel.results import (
     py,
 )
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
-from mdsel.select.problem import MachineProblem, chosen_objective, require
+from mdsel.select.problem import MachineProblem, check_arguments, chosen_objective, require
 
 
 def axes_matrix(
@@ -251,6 +251,7 @@ def solve_machine(
     :class:`~mdsel.results.MachineResult` (SI)
     """
     require(problem, MachineProblem, "solve_machine")
+    check_arguments("solve_machine", top, progress)
     objective = chosen_objective(objective, problem)
     problem.candidates.check_losses(
         objective,

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from mdsel.catalog.io import Catalog
 from mdsel.exceptions import InputError
 from mdsel.load.profile import Profile
@@ -146,6 +148,22 @@ def require(problem: object, kind: type, where: str) -> None:
         raise InputError(
             f"{where}: problem must be a {kind.__name__} (build one with {how} or "
             f"{kind.__name__}(...)), got {type(problem).__name__}"
+        )
+
+
+MAX_TOP = 10_000
+"""Longest shortlist (``top``), as the command line's ``--top``."""
+
+
+def check_arguments(where: str, top: object = 10, progress: object = None) -> None:
+    """:class:`InputError` naming the argument when ``top`` is not an integer from 1 to
+    :data:`MAX_TOP` (``'3'``, ``nan``, ``-5``, ``True`` …) or ``progress`` is neither None
+    nor callable."""
+    if isinstance(top, bool) or not isinstance(top, int | np.integer) or not 1 <= top <= MAX_TOP:
+        raise InputError(f"{where}: top must be an integer from 1 to {MAX_TOP:,}, got {top!r}")
+    if progress is not None and not callable(progress):
+        raise InputError(
+            f"{where}: progress must be None or a callable progress(done, total), got {progress!r}"
         )
 
 

@@ -84,7 +84,10 @@ class Samples(list):
         return self.lost is not None
 
 
-def _check_arguments(n, seed, workers, timeout_s) -> None:
+def check_arguments(n, seed, workers, timeout_s) -> None:
+    """:class:`InputError` naming the argument for a sample count, seed, worker count or
+    timeout out of its bounds (:data:`MAX_STUDY_SAMPLES`, :data:`MAX_SEED`,
+    :data:`MAX_WORKERS`, 600 s)."""
     for name, value, lo, hi in (
         ("n", n, 1, MAX_STUDY_SAMPLES),
         ("seed", seed, 0, MAX_SEED),
@@ -284,7 +287,7 @@ def run_samples(
     a list). ``timeout_s``: how long to try to reach ``scheduler`` and to wait for a
     worker. A study cut short by a lost scheduler or lost workers keeps what was done and
     says why in ``Samples.lost``."""
-    _check_arguments(n, seed, workers, timeout_s)
+    check_arguments(n, seed, workers, timeout_s)
     with _quiet_dask_logs():
         client, cluster = _client(scheduler, workers, timeout_s)
         try:
@@ -304,5 +307,6 @@ __all__ = [
     "MAX_WORKERS",
     "Samples",
     "check_address",
+    "check_arguments",
     "run_samples",
 ]

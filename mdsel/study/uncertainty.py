@@ -31,7 +31,8 @@ from mdsel.exceptions import CatalogError, InfeasibleError, MdselError, SolverEr
 from mdsel.pairs.candidates import build_candidates
 from mdsel.pairs.stage2 import OBJECTIVE_COLUMN
 from mdsel.select.machine import axes_matrix
-from mdsel.select.problem import MachineProblem
+from mdsel.select.problem import MachineProblem, require
+from mdsel.select.problem import check_arguments as check_top
 from mdsel.study.draws import Draw, drawn_estimates
 
 PERCENTILES = (5.0, 50.0, 95.0)
@@ -104,6 +105,8 @@ def nominal_spec(
     direct_only: bool = False,
 ) -> StudySpec:
     """The nominal answer (no draw): common-unit shortlist and fewest-units assignment."""
+    require(problem, MachineProblem, "nominal_spec")
+    check_top("nominal_spec", top)
     objective = objective or problem.objective
     units, feas, energy, total, all_ok = _matrices(problem, direct_only, objective)
     labels = _labels(units)
@@ -280,8 +283,9 @@ def uncertainty_study(
     ``timeout_s``: how long to wait for the scheduler and for a worker [s]. A study cut
     short (scheduler or workers lost) is summarised over the samples done and marked
     ``partial``; see :func:`study_failure`."""
-    from mdsel.study.cluster import run_samples
+    from mdsel.study.cluster import check_arguments, run_samples
 
+    check_arguments(n, seed, workers, timeout_s)  # before the nominal answer's work
     spec = nominal_spec(problem, **spec_kw)
     samples = run_samples(problem, spec, n, seed, scheduler, workers, progress, timeout_s)
     return summarise(spec, samples, seed, n, getattr(samples, "lost", None))
