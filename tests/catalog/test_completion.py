@@ -418,3 +418,28 @@ def test_sgmah_a3a_line_and_stall_point():
     assert r["I_0_A"] > I_n and r["M_0_Nm"] > r["M_n_Nm"]
     args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], r["k_t1"], r["k_t2"])
     assert float(limit_torque(r["omega_n_rad_s"], *args)) == pytest.approx(0.0955, rel=1e-9)
+
+
+def test_the_completion_checks_are_linear_in_rows(tmp_path, monkeypatch):
+    """Issue 23: check_complete built Catalog.names (every name) once per row: 100k rows
+    took more than 120 s. Now the checks run on arrays; the names are built a bounded
+    number of times, whatever the rows (the timing: benchmarks/bench_catalog_check.py)."""
+    import sys
+
+    from mdsel.catalog import io as catalog_io
+    from mdsel.catalog.completion import complete_motors
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
+    from bench_catalog_check import make_catalog
+
+    calls = []
+    names = catalog_io.Catalog.names.fget
+    monkeypatch.setattr(
+        catalog_io.Catalog, "names", property(lambda self: calls.append(1) or names(self))
+    )
+    counts = {}
+    for n in (20, 400):
+        calls.clear()
+        complete_motors(load_catalog(make_catalog(tmp_path, n)))
+        counts[n] = len(calls)
+    assert counts[400] == counts[20] < 40

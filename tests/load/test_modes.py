@@ -102,3 +102,37 @@ def test_equal_cycle_times_give_the_plain_time_weighted_energy():
 def test_bad_modes(change, message):
     with pytest.raises(CaseError, match=message):
         build({**SPEC, **change})
+
+
+def test_4500_modes_at_a_fine_step_are_refused_quickly_with_little_memory(tmp_path):
+    """Issue 23: 4,500 plain modes at dt_s 1e-5 (a 1 MB case) reached MemoryError at a 4 GB
+    cap: each mode was built before the sum was checked. Now the sum over the modes is
+    claimed before each mode is sampled; the run is capped at 1.5 GB of address space."""
+    import resource
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[2]
+    seg = ("{type: motion, J_kgm2: 2.0, dt_s: 1.0e-5, segments: [{kind: rise, duration_s: "
+           "0.5, stroke_rad: 3.0}, {kind: return, duration_s: 0.5, stroke_rad: 3.0}]}")  # fmt: skip
+    n = 4500
+    modes = ", ".join(f"{{name: m{i}, share: {1 / n!r}, load: {seg}}}" for i in range(n))
+    cat = root / "catalogs"
+    (tmp_path / "c.yaml").write_text(
+        f"catalogs:\n  motors: {cat / 'phase_u3_2000rpm.csv'}\n  reducers: "
+        f"{cat / 'lenze_gfl06.csv'}\n  inverters: {cat / 'br_acoposmulti_5kHz.csv'}\n"
+        f"axes:\n  - name: ax\n    load: {{type: modes, modes: [{modes}]}}\n"
+    )
+    assert (tmp_path / "c.yaml").stat().st_size > 800_000
+
+    def cap():
+        resource.setrlimit(resource.RLIMIT_AS, (1536 * 2**20, 1536 * 2**20))
+
+    p = subprocess.run(
+        [sys.executable, "-m", "mdsel.cli", "evaluate", str(tmp_path / "c.yaml"),
+         "--motor", "M2", "--reducer", "R6"],
+        capture_output=True, text=True, timeout=300, preexec_fn=cap, cwd=root,
+    )  # fmt: skip
+    assert p.returncode == 4, p.stderr
+    assert "axes[0].load.modes[9].load: dt_s" in p.stderr
+    assert "the limit for a whole case" in p.stderr and len(p.stderr.splitlines()) == 1

@@ -218,3 +218,14 @@ def test_idle_loss_adds_the_drag_work_by_hand():
     off = score_pairs(prof, IDEAL_MOTOR, r)
     on = score_pairs(prof, IDEAL_MOTOR, r, EvalSettings(idle_loss=True))
     assert on["energy_J"][0] - off["energy_J"][0] == pytest.approx(24.0, rel=1e-3)
+
+
+def test_a_huge_rating_of_a_row_not_flipped_does_not_overflow():
+    """Issue 23: M_out_max 1e308 overflowed (a RuntimeWarning) in the branch np.where does
+    not take for a row that is not flipped; a flipped row's converted rating is smaller."""
+    out = mounted_ratings(
+        {"M_out_max_Nm": np.array([1e308, 1e308])}, np.array([10.0, 0.1]),
+        np.array([0.96, 0.96]), np.array([0, 1]),
+    )  # fmt: skip
+    assert out["M_out_max_Nm"][0] == 1e308
+    assert out["M_out_max_Nm"][1] == 0.1 * 0.96 * 1e308

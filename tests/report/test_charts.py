@@ -58,3 +58,14 @@ def test_machine_charts():
     fig = pareto_chart({"winch": front})
     assert "kJ" in fig.axes[0].get_xlabel() and _legend(fig) == ["winch"]
     plt.close(fig)
+
+
+def test_a_tab_in_a_name_leaks_no_warning():
+    """Issue 23: a tab (no glyph in the font) gave matplotlib's UserWarning on stderr; the
+    suite turns warnings into errors, so drawing must stay silent."""
+    from mdsel.report.figures import pareto_figure
+
+    fronts = {"ax\tis": [{"motor": "M\t1", "reducer": "R\t6", "energy_J": 1.0, "mass_kg": 2.0},
+                         {"motor": "M2", "reducer": "R6", "energy_J": 2.0, "mass_kg": 1.0}]}
+    fig_id, _, png = pareto_figure(fronts, title="a\ttitle")
+    assert fig_id == "pareto" and png.startswith(b"\x89PNG")

@@ -65,3 +65,33 @@ def test_energies_without_loss_data_are_empty_with_their_reason():
         "",
     ]
     assert np.isnan(out["energy_J"].iloc[0]) and out["energy_J"].iloc[1] == 165.9
+
+
+# --- issue 23: CSV formula injection --------------------------------------------------------
+
+
+def test_formula_cells_get_a_quote_numbers_stay_numbers(tmp_path):
+    from mdsel.keys import formula_safe
+
+    assert formula_safe('=HYPERLINK("http://x","y")') == '\'=HYPERLINK("http://x","y")'
+    for text in ("+cmd|' /C calc'!A0", "@SUM(1+1)", "-2+3+cmd", "\tx", "\rx"):
+        assert formula_safe(text) == "'" + text
+    for value in ("BM1", "a=b", "", -2.5, -3, None):
+        assert formula_safe(value) == value
+    df = pd.DataFrame(
+        {
+            "motor": ["=cmd|' /C calc'!A0", "@SUM(1+1)", "BM3"],
+            "reducer": ["+x", "-2+3+cmd", "R6"],
+            "energy_J": [-1.5, 2.0, -3.0e-4],  # negative numbers are not text
+            "feasible": [True, False, True],
+        }
+    )
+    path = tmp_path / "pairs.csv"
+    write_csv(df, path)
+    lines = path.read_text().splitlines()
+    assert lines[1] == "'=cmd|' /C calc'!A0,'+x,-1.5,True"
+    assert lines[2] == "'@SUM(1+1),'-2+3+cmd,2.0,False"
+    assert lines[3] == "BM3,R6,-0.0003,True"
+    back = pd.read_csv(path)
+    assert back["energy_J"].dtype == float and back["energy_J"].iloc[0] == -1.5
+    assert df["motor"].iloc[0] == "=cmd|' /C calc'!A0"  # the caller's frame is not changed

@@ -79,3 +79,26 @@ def test_a_falsy_objective_is_refused_not_taken_for_the_default(falsy):
     problem = load_case(ROOT / "cases" / "winch_phase_2000.yaml").axis_problem()
     with pytest.raises(InputError, match="is not one of"):
         solve_axis(problem, objective=falsy)
+
+
+@pytest.mark.parametrize(
+    ("kw", "why"),
+    [
+        ({"top": "3"}, "top must be an integer from 1 to 10,000, got '3'"),
+        ({"top": float("nan")}, "top must be an integer"),
+        ({"top": -5}, "got -5"),
+        ({"top": 0}, "got 0"),
+        ({"top": True}, "got True"),
+        ({"progress": 5}, "progress must be None or a callable"),
+    ],
+)
+def test_bad_top_and_progress_are_input_errors_naming_them(winch, kw, why):
+    """Issue 23: top='3' / nan raised a raw TypeError, top=-5 gave a negative slice."""
+    from mdsel.select.axis import solve_axis
+    from mdsel.select.machine import solve_machine
+
+    with pytest.raises(InputError, match="^solve_axis: ") as exc:
+        solve_axis(winch.axis_problem(), **kw)
+    assert why in str(exc.value)
+    with pytest.raises(InputError, match="^solve_machine: "):
+        solve_machine(winch.machine_problem(), **kw)
