@@ -67,3 +67,31 @@ def test_an_outcome_with_a_reason_prints_the_report_then_one_line(capsys, monkey
     assert (code, out, err) == (6, "the report\n", "mdsel: error: none fits\n")
     monkeypatch.setattr(evaluate, "run", lambda args: Outcome.of("fine"))
     assert run(capsys, "evaluate", "x.yaml", "--motor", "M", "--reducer", "R") == (0, "fine\n", "")
+
+
+ROOT_CASES = Path(__file__).resolve().parents[1] / "cases"
+
+
+@pytest.mark.parametrize(
+    ("argv", "why"),
+    [
+        (["axis", "winch_phase_2000.yaml", "--top", "-5"], "argument --top: -5 is outside 1"),
+        (["machine", "ima.yaml", "--top", "-3"], "argument --top: -3 is outside 1"),
+        (["axis", "winch_phase_2000.yaml", "--top", "0"], "argument --top: 0 is outside"),
+        (["axis", "winch_phase_2000.yaml", "--top", "3.5"], "'3.5' is not an integer"),
+        (["machine", "ima.yaml", "--uncertainty", "0"], "argument --uncertainty: 0 is outside"),
+        (["machine", "ima.yaml", "--uncertainty", "1", "--seed", "-1"], "--seed: -1 is outside"),
+        (["machine", "ima.yaml", "--uncertainty", "1", "--workers", "-1"], "--workers: -1"),
+        (["axis", "winch_phase_2000.yaml", "--chart", "M2+R6"], "give --html FILE too"),
+        (["machine", "ima.yaml", "--chart", "M2+R6"], "give --out DIR too"),
+    ],
+)
+def test_numbers_and_combinations_are_checked_at_parse_time(argv, why, capsys):
+    """Issue 23: --top -5 printed 39 rows (a negative slice), --uncertainty 0 and --chart
+    without its report were ignored without a word: usage errors (exit 2) now."""
+    argv = [argv[0], str(ROOT_CASES / argv[1]), *argv[2:]]
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert why in err and err.startswith("usage: mdsel ") and "Traceback" not in err

@@ -17,6 +17,7 @@ extreme numbers in load specs, and the API's arguments.
 """
 
 import copy
+import io
 import math
 import os
 import string
@@ -1060,3 +1061,57 @@ def test_api_bad_arguments_raise_input_errors(good_case, motor, reducer, axis, o
     assume(objective is not None and not (isinstance(objective, str) and objective in OBJECTIVES))
     with pytest.raises(InputError, match="is not one of"):
         solve_axis(good_case.axis_problem(), objective=objective)
+
+
+# --- hostile names (issue 23) ---------------------------------------------------------------
+
+# the character classes of issue 23's attacks: a path separator, NUL, 300 characters, a
+# spreadsheet formula, matplotlib mathtext, a tab (and the other formula starts)
+HOSTILE = ("/", "\x00", "x" * 300, "=cmd|' /C calc'!A0", "$\\bogus$", "\t", "+", "-", "@",
+           "\r", '=HYPERLINK("http://x","y")', "-2+3+cmd", "@SUM(1+1)")  # fmt: skip
+HOSTILE_NAMES = st.one_of(
+    st.sampled_from(HOSTILE),
+    st.builds(lambda a, b, c: a + b + c, st.text(max_size=4), st.sampled_from(HOSTILE),
+              st.text(max_size=4)),
+)  # fmt: skip
+
+
+@settings(FUZZ, max_examples=int(25 * SCALE))
+@given(motor=HOSTILE_NAMES, axis=HOSTILE_NAMES)
+def test_fuzz_hostile_names_reach_the_csv_as_text(fuzz_dir, motor, axis):
+    """A motor and an axis named from the attack classes: the catalog and the case either
+    refuse the name (an InputError) or score it; its pairs CSV then holds no cell a
+    spreadsheet would run as a formula (a negative number is a number, not text)."""
+    import csv
+
+    from mdsel.keys import FORMULA_START
+    from mdsel.pairs.stage2 import evaluate_all
+    from mdsel.report.csvout import write_csv
+
+    rows = GOOD_MOTORS.read_text().splitlines()
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    for k, line in enumerate(rows):
+        cells = line.split(",")
+        if k == 2:
+            cells[0] = motor
+        w.writerow(cells)
+    (fuzz_dir / "m.csv").write_text(buf.getvalue(), encoding="utf-8")
+    (fuzz_dir / "m.yaml").write_text("kind: motor\nfamily: hostile\n")
+    case = copy.deepcopy(BASE_CASE)
+    case["catalogs"]["motors"] = str(fuzz_dir / "m.csv")
+    case["axes"][0]["name"] = axis
+    (fuzz_dir / "h.yaml").write_text(yaml.safe_dump(case, allow_unicode=True), encoding="utf-8")
+    loaded = expect_input_error_only(load_case, fuzz_dir / "h.yaml")
+    if loaded is None:
+        return
+    problem = loaded.axis_problem()
+    frame = evaluate_all(problem.axis.profile, problem.candidates, problem.settings)
+    write_csv(frame, fuzz_dir / "pairs.csv")
+    with open(fuzz_dir / "pairs.csv", newline="", encoding="utf-8") as f:
+        cells = [c for row in csv.reader(f) for c in row]
+    for c in cells:
+        if c.startswith(FORMULA_START):
+            float(c)  # only a number may start so
+    if motor.startswith(FORMULA_START) and motor.strip() == motor:
+        assert "'" + motor in cells

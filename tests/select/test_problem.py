@@ -97,8 +97,8 @@ def test_bad_top_and_progress_are_input_errors_naming_them(winch, kw, why):
     from mdsel.select.axis import solve_axis
     from mdsel.select.machine import solve_machine
 
-    with pytest.raises(InputError, match="^solve_axis: ") as exc:
+    with pytest.raises(InputError, match=r"^solve_axis: ") as exc:
         solve_axis(winch.axis_problem(), **kw)
     assert why in str(exc.value)
-    with pytest.raises(InputError, match="^solve_machine: "):
+    with pytest.raises(InputError, match=r"^solve_machine: "):
         solve_machine(winch.machine_problem(), **kw)

@@ -66,3 +66,26 @@ def test_with_scatter_the_answer_can_fail_and_the_summary_counts_it(ima, spec):
     assert (
         e[0] <= top["energy_J"]["p5"] <= top["energy_J"]["p50"] <= top["energy_J"]["p95"] <= e[-1]
     )
+
+
+def test_invalid_samples_count_their_draws_and_zero_valid_is_an_error(spec):
+    """Issue 23: 0 of 4 valid samples, each after 20 rejected draws, said '0 draws
+    redrawn' and exited 0. Now the rejected draws of invalid samples are counted, the
+    text says how many of how many are valid, and none valid is exit 6."""
+    from mdsel.exceptions import InfeasibleError
+    from mdsel.report.uncertainty import uncertainty_text
+    from mdsel.study.uncertainty import MAX_ATTEMPTS, SampleResult, study_failure
+
+    why = "line 3 (M1): M_max_Nm 9 N m lies beyond the vertex"
+    bad = [SampleResult(k, error=why, rejected=(why,) * MAX_ATTEMPTS) for k in range(4)]
+    u = summarise(spec, bad, 0)
+    assert u["valid_samples"] == 0 and u["rejected_draws"] == 4 * MAX_ATTEMPTS
+    text = uncertainty_text(u)
+    assert "0 of 4 samples valid" in text and f"{4 * MAX_ATTEMPTS} draws rejected" in text
+    assert f"4 samples without a valid draw: each of their {MAX_ATTEMPTS} draws" in text
+    cls, line = study_failure(u)
+    assert cls is InfeasibleError and "none of the 4 samples is valid" in line
+    part = summarise(spec, bad[:1], 0, asked=4, lost="the Dask scheduler was lost")
+    assert part["partial"] == {"done": 1, "asked": 4, "why": "the Dask scheduler was lost"}
+    assert study_failure(part)[0] is InfeasibleError  # none valid still comes first
+    assert "PARTIAL: 1 of 4 samples done" in uncertainty_text(part)
