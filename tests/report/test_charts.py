@@ -85,3 +85,12 @@ def test_chart_text_is_shown_literally(name, shown):
     text, is_math = title._preprocess_math(title.get_text())
     plt.close(fig)
     assert (text, is_math) == (shown, False)
+def test_a_tab_in_a_name_leaks_no_warning():
+    """Issue 23: a tab (no glyph in the font) gave matplotlib's UserWarning on stderr; the
+    suite turns warnings into errors, so drawing must stay silent."""
+    from mdsel.report.figures import pareto_figure
+
+    fronts = {"ax\tis": [{"motor": "M\t1", "reducer": "R\t6", "energy_J": 1.0, "mass_kg": 2.0},
+                         {"motor": "M2", "reducer": "R6", "energy_J": 2.0, "mass_kg": 1.0}]}
+    fig_id, _, png = pareto_figure(fronts, title="a\ttitle")
+    assert fig_id == "pareto" and png.startswith(b"\x89PNG")
