@@ -67,6 +67,12 @@ def _import_mgdb(args) -> Outcome:
     return import_mgdb.run(args)
 
 
+def _import_odc(args) -> Outcome:
+    from mdsel.commands import import_odc
+
+    return import_odc.run(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="mdsel",
@@ -147,6 +153,12 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("dir", type=Path)
     g.add_argument("--out", type=Path, required=True)
     g.set_defaults(func=_import_mgdb)
+    o = csub.add_parser(
+        "import-odc", help="convert open drive-train catalogue tables into mdsel catalogs"
+    )
+    o.add_argument("dir", type=Path)
+    o.add_argument("--out", type=Path, required=True)
+    o.set_defaults(func=_import_odc)
     return p
 
 

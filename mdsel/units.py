@@ -44,6 +44,15 @@ UNITS: dict[str, tuple[str, float]] = {
     "KW": ("KW", 1.0),
     "Hz": ("Hz", 1.0),
     "kHz": ("Hz", 1e3),
+    # informative columns of the open drive-train catalogue import (docs/catalog_format.md)
+    "Vs_rad": ("Vs_rad", 1.0),  # voltage constant k_e, line-to-line RMS
+    "H": ("H", 1.0),
+    "mH": ("H", 1e-3),
+    "s": ("s", 1.0),
+    "F": ("F", 1.0),
+    "J": ("J", 1.0),
+    "rad": ("rad", 1.0),
+    "Nm_rad": ("Nm_rad", 1.0),
 }
 
 # Canonical SI names that drop their unit suffix (the paper's coefficient symbols).
@@ -58,7 +67,9 @@ BARE = {
     "d_m_Nms_rad": "d_m",
 }
 
-DIMENSIONLESS = {"beta", "eta_dir", "eta_inv", "eta_r", "d_r", "stages", "flipped"}
+DIMENSIONLESS = {
+    "beta", "eta_dir", "eta_inv", "eta_r", "d_r", "stages", "flipped", "pole_pairs", "axes",
+}  # fmt: skip
 
 _SUFFIXES = sorted(UNITS, key=len, reverse=True)
 

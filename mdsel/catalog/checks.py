@@ -42,8 +42,9 @@ ORDER = {
     ),
     "reducer": (),
     "inverter": (),
+    "braking_resistor": (),
 }  # fmt: skip
-FINITE = {"motor": ("omega_max_rad_s",), "reducer": (), "inverter": ()}
+FINITE = {"motor": ("omega_max_rad_s",), "reducer": (), "inverter": (), "braking_resistor": ()}
 EXTRA_COLUMNS = (  # read by completion, ratings and the MGDB importer besides the bounded ones
     "flipped",
     "I_nl_A",

@@ -23,12 +23,13 @@ from mdsel.keys import check_keys, closest, parse_yaml, read_text, separator_hin
 from mdsel.model.ratings import mounted_ratings
 from mdsel.units import UNITS, to_si
 
-KINDS = ("motor", "reducer", "inverter")
+KINDS = ("motor", "reducer", "inverter", "braking_resistor")
 
 REQUIRED = {
     "motor": ("M_n_Nm", "omega_n_rad_s", "J_m_kgm2"),
     "reducer": ("beta", "J_r_kgm2", "eta_dir"),
     "inverter": ("I_max_A", "k_i0", "k_i1", "k_i2"),
+    "braking_resistor": ("R_ohm", "P_cont_W"),
 }
 
 # canonical column -> (lower bound, strict?) ; values must be finite when given
@@ -67,6 +68,34 @@ BOUNDS: dict[str, tuple[float, bool]] = {
     "k_i2": (0.0, False),
     "Rth_KW": (0.0, True),
     "V_n_V": (0.0, True),
+    # informative columns (open drive-train catalogue import): carried, not used yet
+    "k_e_Vs_rad": (0.0, True),
+    "L_H": (0.0, True),
+    "pole_pairs": (0.0, True),
+    "P_n_W": (0.0, True),
+    "tau_th_s": (0.0, True),
+    "J_m_brake_kgm2": (0.0, True),
+    "mass_brake_kg": (0.0, True),
+    "I_base_A": (0.0, True),
+    "t_max_s": (0.0, True),
+    "V_DC_V": (0.0, True),
+    "C_DC_F": (0.0, True),
+    "R_brake_int_ohm": (0.0, True),
+    "P_brake_cont_W": (0.0, True),
+    "P_brake_max_W": (0.0, True),
+    "R_brake_min_ohm": (0.0, True),
+    "V_brake_V": (0.0, True),
+    "V_DC_trip_V": (0.0, True),
+    "P_loss_W": (0.0, False),
+    "axes": (0.0, True),
+    "backlash_rad": (0.0, False),
+    "k_tors_Nm_rad": (0.0, True),
+    "stages": (0.0, True),
+    "P_cont_W": (0.0, True),
+    "P_max_W": (0.0, True),
+    "t_load_s": (0.0, True),
+    "t_cycle_s": (0.0, True),
+    "E_max_J": (0.0, True),
 }
 UPPER = {"k_t2": 0.0}  # k_t2 <= 0: the quadratic law (Eq. 6) is concave
 EFFICIENCIES = ("eta_dir", "eta_inv", "eta_r")
@@ -90,6 +119,8 @@ SIDECAR_KEYS = (
     "completion",
     "sorted",
     "ratings",
+    "excluded",
+    "notes",
 )
 
 PROVENANCE = re.compile(r"^(datasheet(:.+)?|paper:.+|derived:.+|estimated:.+)$")
@@ -222,6 +253,10 @@ def read_sidecar(csv_path: Path) -> dict:
         value = meta.get(key)
         if value is not None and not _positive_number(value):
             raise CatalogError(f"{key} must be a positive number, got {value!r}", where)
+    for key in ("excluded", "notes"):
+        value = meta.get(key, [])
+        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+            raise CatalogError(f"{key} must be a list of texts, got {_kind_of(value)}", where)
     if not isinstance(meta.get("sorted", True), bool):
         raise CatalogError(f"sorted must be true or false, got {meta['sorted']!r}", where)
     _check_ratings(meta.get("ratings"), where)
@@ -552,7 +587,9 @@ def _validate_values(
 
 
 def _check_order(cat: Catalog, where: str, lines=None) -> None:
-    col = SIZE_INDEX[cat.kind]
+    col = SIZE_INDEX.get(cat.kind)
+    if col is None:  # braking resistors: no size index
+        return
     v = cat.data[col].to_numpy()
     strict = cat.kind != "inverter"
     d = np.diff(v)

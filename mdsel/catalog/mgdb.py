@@ -75,7 +75,6 @@ from __future__ import annotations
 
 import csv
 import io
-import math
 import os
 from collections import Counter
 from collections.abc import Iterable, Mapping
@@ -84,13 +83,12 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from mdsel.catalog.compat import Compatibility, read_compatibility, write_compatibility
-from mdsel.catalog.io import PROVENANCE, Catalog, _validate_values
+from mdsel.catalog.io import Catalog, _validate_values
+from mdsel.catalog.writer import write_catalog
 from mdsel.exceptions import CaseError, CatalogError
 from mdsel.keys import read_text
-from mdsel.units import to_si
 
 MGDB_REF = "ekrimsk/MGDB 215cacc"
 ENV_VAR = "MDSEL_MGDB_DIR"
@@ -643,73 +641,6 @@ def import_mgdb(
 
 
 # --- writing mdsel files ---------------------------------------------------------------------
-
-
-def _fmt(x: float) -> str:
-    if math.isnan(x):
-        return ""
-    if math.isinf(x):
-        return "inf" if x > 0 else "-inf"
-    return f"{float(x):.12g}"  # 12 digits: MGDB gives 3-6, the unit factors add noise
-
-
-def write_catalog(
-    cat: Catalog,
-    csv_path: str | Path,
-    columns: Mapping[str, str] | None = None,
-    header: str | None = None,
-) -> tuple[Path, Path]:
-    """Write one catalog as ``<family>.csv`` + ``.yaml`` sidecar (``docs/catalog_format.md``).
-
-    ``columns`` maps canonical SI columns to the file columns (with their units); columns
-    not mapped are written under their canonical name. Provenance: the commonest string of
-    each column goes to the sidecar (``default`` or ``columns``); the rows that differ get
-    a ``<column>.prov`` cell. Values are written with 12 significant digits (round trip through
-    :func:`~mdsel.catalog.io.load_catalog` to 1e-12 relative).
-    """
-    csv_path = Path(csv_path)
-    columns = dict(columns or {})
-    meta = {k: v for k, v in cat.meta.items() if k != "mgdb_vendor"}
-    default = (meta.get("provenance") or {}).get("default", "datasheet")
-    col_prov: dict[str, str] = {}
-    out = {"name": [str(n) for n in cat.names]}
-    for si in cat.data.columns:
-        fcol = columns.get(si, si)
-        got, factor = to_si(fcol)
-        if got != si:
-            raise ValueError(f"file column {fcol!r} reads back as {got!r}, not {si!r}")
-        v = cat.data[si].to_numpy(dtype=float)
-        p = cat.prov[si].to_numpy(dtype=object)
-        out[fcol] = [_fmt(a / factor) for a in v]
-        given = [str(s) for s, a in zip(p, v, strict=True) if not math.isnan(a)]
-        if not given:
-            continue
-        top = Counter(given).most_common(1)[0][0]
-        if top != default:
-            col_prov[fcol] = top
-        cells = ["" if math.isnan(a) or s == top else str(s) for s, a in zip(p, v, strict=True)]
-        if any(cells):
-            out[f"{fcol}.prov"] = cells
-    for text in [*out["name"], *(c for k, col in out.items() if k.endswith(".prov") for c in col)]:
-        if "#" in text:
-            raise ValueError(f"{text!r}: '#' starts a comment in a catalog file")
-    for s in [*col_prov.values(), default]:
-        if not PROVENANCE.match(s):
-            raise ValueError(f"{s!r} is not a provenance string")
-    prov_meta = {"default": default}
-    if col_prov:
-        prov_meta["columns"] = col_prov
-    meta["provenance"] = prov_meta
-    meta.setdefault("family", cat.family)
-    buf = io.StringIO()
-    for text in (header or "").splitlines():
-        buf.write(f"# {text}\n")
-    pd.DataFrame(out).to_csv(buf, index=False, lineterminator="\n")
-    csv_path.parent.mkdir(parents=True, exist_ok=True)
-    csv_path.write_text(buf.getvalue(), encoding="utf-8")
-    side = csv_path.with_suffix(".yaml")
-    side.write_text(yaml.safe_dump(meta, sort_keys=False, allow_unicode=True), encoding="utf-8")
-    return csv_path, side
 
 
 def _vendor_of(cat: Catalog) -> str | None:

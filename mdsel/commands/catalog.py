@@ -11,7 +11,12 @@ from mdsel.commands import Outcome
 from mdsel.report.catalog import catalog_json, catalog_table, check_line
 from mdsel.report.jsonout import dumps
 
-COMPLETE = {"motor": complete_motors, "reducer": complete_reducers, "inverter": complete_inverters}
+COMPLETE = {
+    "motor": complete_motors,
+    "reducer": complete_reducers,
+    "inverter": complete_inverters,
+    "braking_resistor": Catalog.copy,  # nothing to complete (nothing selects it yet)
+}
 """Catalog kind -> the completion that fills its missing values (``mdsel.catalog``)."""
 
 
