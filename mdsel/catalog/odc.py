@@ -617,12 +617,20 @@ def import_odc(src: str | Path) -> tuple[dict[str, Catalog], OdcReport]:
                 raise CatalogError(f"family {cat.family!r} made twice (two tables)", str(t.path))
             cats[cat.family] = cat
     with tempfile.TemporaryDirectory() as tmp:
+        whole = {f: c.copy() for f, c in cats.items()}
         cats = {f: usable(c, Path(tmp)) for f, c in cats.items()}
-    dropped = sum("not usable by mdsel" in e for c in cats.values()
+    for f, c in list(cats.items()):
+        if not len(c):  # no row usable today: shipped as it is, under incomplete/
+            whole[f].meta = c.meta
+            cats[f"incomplete/{f}"] = whole[f]
+            del cats[f]
+    dropped = sum("not usable by mdsel" in e for f, c in cats.items() if "/" not in f
                   for e in c.meta.get("excluded", []))  # fmt: skip
+    report.skipped.append(f"{sum('/' in f for f in cats)} families no row of which mdsel can "
+                          "complete today: written to incomplete/")  # fmt: skip
     report.skipped.append(f"{dropped} rows mdsel cannot complete today (each named, with the "
                           "reason, in its family's sidecar: excluded)")  # fmt: skip
-    return {f: c for f, c in cats.items() if len(c)}, report
+    return cats, report
 
 
 ROW_IN_MESSAGE = re.compile(r"line \d+ \(([^()]+)\)|^(?:[^:]*\.csv: )?([^\s:]+): ")

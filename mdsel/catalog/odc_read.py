@@ -185,7 +185,8 @@ def read_table(csv_path: str | Path, root: str | Path | None = None) -> Table:
                 f"{closest(k, header)} (the sidecar's key names {', '.join(key)})",
                 where,
             )
-    _check_cells(header, cells, lines, where)
+    if not side.get("table"):  # a table of the parts themselves (not mass, S1 curves …)
+        _check_cells(header, cells, lines, where)
     rows = [dict(zip(header, c, strict=True)) for c in cells]
     seen: dict[str, int] = {}
     for row, n in zip(rows, lines, strict=True):

@@ -1,0 +1,15 @@
+kind: reducer
+family: apex_af_af220_b48
+manufacturer: Apex Dynamics
+series: AF AF220
+description: motor bore 48 mm
+source: Apex Dynamics, High precision high speed planetary gearbox AF / AFR Series,
+  APEX-2025-02-AF/AFR SERIES-1.0-TWN (via open drive-train catalogue catalog/apex/gearbox_af.csv@a2cd4778312d649ca07491ee054d556712b53cdb)
+provenance:
+  default: datasheet:Apex Dynamics, High precision high speed planetary gearbox AF
+    / AFR Series, APEX-2025-02-AF/AFR SERIES-1.0-TWN, printed pages 2 (ordering code),
+    3 (Specifications / AF Series), 4 (Gearbox Inertia), 5 and 6 (Dimensions, row
+    C3) (via open drive-train catalogue catalog/apex/gearbox_af.csv@a2cd4778312d649ca07491ee054d556712b53cdb)
+notes:
+- 'AF220 (all rows): max_axial_force_n: AFR table of the same catalogue gives 16300
+  N for this output size against 25000 N here; AF table value kept'

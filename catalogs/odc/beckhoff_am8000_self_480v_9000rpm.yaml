@@ -1,0 +1,22 @@
+kind: motor
+family: beckhoff_am8000_self_480v_9000rpm
+manufacturer: Beckhoff
+series: AM8000
+cooling: self
+winding: rated speed class 9000 rpm (7500-9000 rpm)
+motor_type: PMSM
+supply_voltage_V: 480.0
+source: Beckhoff, AM8000 and AM8500 Synchronous Servomotors, operating instructions,
+  version 4.9.1 (via open drive-train catalogue catalog/beckhoff/motors_am8000.csv@fa845870c34394e1f0a86e4d6793e971973d48f6)
+provenance:
+  default: datasheet:Beckhoff, AM8000 and AM8500 Synchronous Servomotors, operating
+    instructions, version 4.9.1, chapter 4 "Technical data", sections 4.4 to 4.9 (pages
+    33 to 77), tables "Electrical data" and "Mechanical data" (via open drive-train
+    catalogue catalog/beckhoff/motors_am8000.csv@fa845870c34394e1f0a86e4d6793e971973d48f6)
+  columns:
+    d_r: derived:line-to-line R of the sheet (d_r=1.5, Sec. 2.2.2)
+notes:
+- 'AM8022-0D: torque_constant_nm_a: Km is 22-28 % below sqrt(3)*KE (other AM802x are
+  18-20 % below); kept as printed, Km agrees with M0/I0'
+- 'AM8023-0E: torque_constant_nm_a: Km is 22-28 % below sqrt(3)*KE; kept as printed,
+  Km agrees with M0/I0'

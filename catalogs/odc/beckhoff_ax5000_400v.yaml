@@ -1,0 +1,22 @@
+kind: inverter
+family: beckhoff_ax5000_400v
+manufacturer: Beckhoff
+series: AX5000
+supply_voltage_V: 400.0
+source: Beckhoff, AX5000 Servo Drives, system manual (hardware 2), version 3.2.3 (via
+  open drive-train catalogue catalog/beckhoff/drives_ax5000.csv@174bc0035d19f7f6c350b5695ec086c94a2d2791)
+provenance:
+  default: datasheet:Beckhoff, AX5000 Servo Drives, system manual (hardware 2), version
+    3.2.3, section 6.2.2 Electrical data AX5101 - AX5140 (page 32), 6.2.3 AX52xx (pages
+    33 to 34), 6.2.4 AX5160 - AX5193 (pages 34 to 35), 3-phase connection tables (via
+    open drive-train catalogue catalog/beckhoff/drives_ax5000.csv@174bc0035d19f7f6c350b5695ec086c94a2d2791)
+  columns:
+    k_i0_W: estimated:k_i of Eq. 12 from the paper's Table 10 row I_n = 15.1 A (B&R
+      ACOPOSmulti 8BVI, 5 kHz), nearest rated current; the sheet prints no k_i
+    k_i1_WA: estimated:k_i of Eq. 12 from the paper's Table 10 row I_n = 15.1 A (B&R
+      ACOPOSmulti 8BVI, 5 kHz), nearest rated current; the sheet prints no k_i
+    k_i2_WA2: estimated:k_i of Eq. 12 from the paper's Table 10 row I_n = 15.1 A (B&R
+      ACOPOSmulti 8BVI, 5 kHz), nearest rated current; the sheet prints no k_i
+excluded:
+- 'AX5112: braking_resistor_peak_w: left empty: the table does not show whether the
+  shared 14 kW peak figure covers this drive'

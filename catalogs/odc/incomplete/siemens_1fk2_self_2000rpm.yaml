@@ -1,0 +1,32 @@
+kind: motor
+family: siemens_1fk2_self_2000rpm
+manufacturer: Siemens
+series: motors_1fk2_s120
+cooling: self
+winding: rated speed class 2000 rpm (2000-2000 rpm)
+motor_type: PMSM
+source: Siemens, 1FK2 Synchronous Motors for SINAMICS S120, Configuration Manual,
+  A5E46927724B AD (via open drive-train catalogue catalog/siemens/motors_1fk2_s120.csv@0e39a73e22849ee8b77e8c7227d5c80529a23e59)
+provenance:
+  default: datasheet:Siemens, 1FK2 Synchronous Motors for SINAMICS S120, Configuration
+    Manual, A5E46927724B AD, chapter "Data sheets and characteristics" (via open drive-train
+    catalogue catalog/siemens/motors_1fk2_s120.csv@0e39a73e22849ee8b77e8c7227d5c80529a23e59)
+completion:
+- laws
+excluded:
+- '1FK2306-2AC: row: not usable by mdsel today (left out): 1FK2306-2AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2306-4AC: row: not usable by mdsel today (left out): 1FK2306-4AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2208-3AC: row: not usable by mdsel today (left out): 1FK2208-3AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2208-4AC: row: not usable by mdsel today (left out): 1FK2208-4AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2208-5AC: row: not usable by mdsel today (left out): 1FK2208-5AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2210-3AC: row: not usable by mdsel today (left out): 1FK2210-3AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2210-4AC: row: not usable by mdsel today (left out): 1FK2210-4AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2210-5AC: row: not usable by mdsel today (left out): 1FK2210-5AC: R_ohm is not
+  given and no completion rule provides it'

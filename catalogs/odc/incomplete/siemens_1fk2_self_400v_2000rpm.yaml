@@ -1,0 +1,31 @@
+kind: motor
+family: siemens_1fk2_self_400v_2000rpm
+manufacturer: Siemens
+series: 1FK2
+cooling: self
+winding: rated speed class 2000 rpm (1500-2000 rpm)
+motor_type: PMSM
+supply_voltage_V: 400.0
+source: Siemens, catalogue D 32, SINAMICS S210 servo drive system (via open drive-train
+  catalogue catalog/siemens/motors_s210.csv@7cf547a4fbe8b5adbcdcae4060f11b1c6823359e)
+provenance:
+  default: datasheet:Siemens, catalogue D 32, SINAMICS S210 servo drive system, "Specific
+    technical specifications" of each shaft height (via open drive-train catalogue
+    catalog/siemens/motors_s210.csv@7cf547a4fbe8b5adbcdcae4060f11b1c6823359e)
+completion:
+- laws
+excluded:
+- '1FK2208-3AC: row: not usable by mdsel today (left out): 1FK2208-3AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2208-4AC: row: not usable by mdsel today (left out): 1FK2208-4AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2208-5AC: row: not usable by mdsel today (left out): 1FK2208-5AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2210-3AC: row: not usable by mdsel today (left out): 1FK2210-3AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2210-3AB: row: not usable by mdsel today (left out): 1FK2210-3AB: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2210-4AC: row: not usable by mdsel today (left out): 1FK2210-4AC: R_ohm is not
+  given and no completion rule provides it'
+- '1FK2210-4AB: row: not usable by mdsel today (left out): 1FK2210-4AB: R_ohm is not
+  given and no completion rule provides it'

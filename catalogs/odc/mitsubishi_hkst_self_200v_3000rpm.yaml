@@ -1,0 +1,18 @@
+kind: motor
+family: mitsubishi_hkst_self_200v_3000rpm
+manufacturer: Mitsubishi Electric
+series: HK-KT
+cooling: self
+winding: rated speed class 3000 rpm (3000-3000 rpm)
+motor_type: PMSM
+supply_voltage_V: 200.0
+source: Mitsubishi Electric, AC Servo System MELSERVO-J5 catalogue, L(NA)03179ENG-L;
+  Mitsubishi Electric, MELSERVO-J5 Series Rotary Servo Motor Combinations (web page),
+  Combinations with 1-Axis Servo Amplifiers (via open drive-train catalogue catalog/mitsubishi/motors_j5.csv@fa845870c34394e1f0a86e4d6793e971973d48f6)
+provenance:
+  default: 'datasheet:Mitsubishi Electric, AC Servo System MELSERVO-J5 catalogue,
+    L(NA)03179ENG-L, Rotary Servo Motors: HK-KT_W specifications pp. 4-9 to 4-11,
+    HK-KT_W/HK-KT_4_W at 400 V pp. 4-13 to 4-15, HK-ST_W specifications pp. 4-47 to
+    4-49, HK-ST_4_W at 400 V pp. 4-53 to 4-55 (via open drive-train catalogue catalog/mitsubishi/motors_j5.csv@fa845870c34394e1f0a86e4d6793e971973d48f6)'
+completion:
+- laws

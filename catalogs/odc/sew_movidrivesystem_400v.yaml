@@ -1,0 +1,28 @@
+kind: inverter
+family: sew_movidrivesystem_400v
+manufacturer: SEW-Eurodrive
+series: MOVIDRIVE system
+supply_voltage_V: 400.0
+source: SEW-EURODRIVE, product manual Application Inverter MOVIDRIVE modular, 31984061/EN;
+  SEW-EURODRIVE, product manual Application Inverter MOVIDRIVE system, 23061715/EN;
+  SEW-EURODRIVE, product manual Application Inverter MOVIDRIVE system, 31986765/EN
+  (via open drive-train catalogue catalog/sew/drives_movic.csv@fa845870c34394e1f0a86e4d6793e971973d48f6)
+provenance:
+  default: datasheet:SEW-EURODRIVE, product manual Application Inverter MOVIDRIVE
+    system, 31986765/EN, chapter 4.4 "Technical data of the MDX9.A.. basic device
+    3 x AC 380 - 500 V", 4.4.1 sizes 1 - 2 and 4.4.2 sizes 3 - 5 (pages 43 to 46),
+    tables Output and Brake chopper (via open drive-train catalogue catalog/sew/drives_movic.csv@fa845870c34394e1f0a86e4d6793e971973d48f6)
+  columns:
+    k_i0_W: estimated:k_i of Eq. 12 from the paper's Table 10 row I_n = 7.6 A (B&R
+      ACOPOSmulti 8BVI, 5 kHz), nearest rated current; the sheet prints no k_i
+    k_i1_WA: estimated:k_i of Eq. 12 from the paper's Table 10 row I_n = 7.6 A (B&R
+      ACOPOSmulti 8BVI, 5 kHz), nearest rated current; the sheet prints no k_i
+    k_i2_WA2: estimated:k_i of Eq. 12 from the paper's Table 10 row I_n = 7.6 A (B&R
+      ACOPOSmulti 8BVI, 5 kHz), nearest rated current; the sheet prints no k_i
+notes:
+- 'MDX90A-0095-5E3-4-S00: row: 2017 type list prints type 0950; its technical data
+  and the 2025 manual show 0095 / 9.5 A, which is used'
+- 'MDX90A-0460-503-4-S00: rated_output_current_a: 2017 type list gives 45 A; technical
+  data and the 2025 manual give 46 A, which is used'
+- 'MDX90A sizes 6-8 (types 0910-5880): row: excluded: overload capacity differs by
+  type and merged minimum-resistance cells cannot be separated'

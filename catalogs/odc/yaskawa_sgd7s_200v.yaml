@@ -1,0 +1,19 @@
+kind: inverter
+family: yaskawa_sgd7s_200v
+manufacturer: Yaskawa
+series: SGD7S
+supply_voltage_V: 200.0
+source: Yaskawa Europe, Sigma-7 200V Catalog, YEU_MuC_Sigma7_200V_Cat_EN_v9; Yaskawa
+  Europe, Sigma-7 400V Product Catalog, YEU_MuC_Sigma7_400V_Cat_EN_v12 (via open drive-train
+  catalogue catalog/yaskawa/drives_sigma7.csv@fa845870c34394e1f0a86e4d6793e971973d48f6)
+provenance:
+  default: datasheet:Yaskawa Europe, Sigma-7 200V Catalog, YEU_MuC_Sigma7_200V_Cat_EN_v9,
+    SGD7S Analog Voltage / Pulse Train, Ratings and Specifications, tables Three-phase
+    200 VAC (pp. 302-304) (via open drive-train catalogue catalog/yaskawa/drives_sigma7.csv@fa845870c34394e1f0a86e4d6793e971973d48f6)
+  columns:
+    k_i0_W: estimated:k_i of Eq. 12 from the paper's Table 10 row I_n = 1.9 A (B&R
+      ACOPOSmulti 8BVI, 5 kHz), nearest rated current; the sheet prints no k_i
+    k_i1_WA: estimated:k_i of Eq. 12 from the paper's Table 10 row I_n = 1.9 A (B&R
+      ACOPOSmulti 8BVI, 5 kHz), nearest rated current; the sheet prints no k_i
+    k_i2_WA2: estimated:k_i of Eq. 12 from the paper's Table 10 row I_n = 1.9 A (B&R
+      ACOPOSmulti 8BVI, 5 kHz), nearest rated current; the sheet prints no k_i
