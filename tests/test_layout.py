@@ -22,7 +22,7 @@ own layer. The layers, lowest first::
 A new top-level module or package must be placed in :data:`LAYERS` (and in the docs).
 
 Within a package, modules must not import each other in a loop; checked for the packages
-in :data:`ACYCLIC`. In :data:`SHORT` (select/, pairs/, assign/, continuous/, case.py) a
+in :data:`ACYCLIC`. In :data:`SHORT` (select/, pairs/, assign/, continuous/, catalog/, case.py) a
 function's code, after its signature and docstring, stays within :data:`MAX_BODY` lines
 unless its docstring says why (``Long because ...``). Loops left elsewhere (outside the
 reach of this change): catalog (checks <-> io), study (cluster <-> uncertainty, both lazy).
@@ -54,7 +54,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 )
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}
 ACYCLIC = ("model", "assign", "load", "continuous", "pairs", "select", "report", "commands")
-SHORT = ("select", "pairs", "assign", "continuous", "case")
+SHORT = ("select", "pairs", "assign", "continuous", "case", "catalog")
 MAX_BODY = 80
 
 

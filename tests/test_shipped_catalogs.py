@@ -4,7 +4,9 @@ Walks ``catalogs/``: each family passes ``catalog show`` and ``catalog check``; 
 family, in a small case of its own (a cycloidal rise-dwell-return of a constant inertia
 scaled to the family, through the 8GP40 reducers or direct drive, ACOPOSmulti inverters),
 runs through ``evaluate``, ``axis`` and a two-axis ``machine``, all via the CLI entry point
-``mdsel.cli.main`` (the same code a shell runs, in-process). ``catalogs/incomplete/`` holds
+``mdsel.cli.main`` (the same code a shell runs, in-process). The families imported from the
+open drive-train catalogue (``catalogs/odc/``, issue 19) are walked too. ``catalogs/incomplete/``
+and ``catalogs/odc/incomplete/`` hold
 the families that cannot be used yet: each must fail with one clear line, not a traceback.
 """
 
@@ -21,9 +23,11 @@ from mdsel.catalog.io import load_catalog, read_sidecar
 from mdsel.cli import main
 
 CATALOGS = Path(__file__).resolve().parents[1] / "catalogs"
-FAMILIES = sorted(CATALOGS.glob("*.csv"))
+FAMILIES = sorted(CATALOGS.glob("*.csv")) + sorted((CATALOGS / "odc").glob("*.csv"))
 MOTORS = [p for p in FAMILIES if read_sidecar(p)["kind"] == "motor"]
-INCOMPLETE = sorted((CATALOGS / "incomplete").glob("*.csv"))
+INCOMPLETE = sorted((CATALOGS / "incomplete").glob("*.csv")) + sorted(
+    (CATALOGS / "odc" / "incomplete").glob("*.csv")
+)
 
 
 def run(capsys, *argv) -> tuple[int, str, str]:
@@ -56,13 +60,13 @@ def _case(tmp_path: Path, motors: Path, n_axes: int) -> tuple[Path, str]:
     J_L = 3 * J_m
     T = math.sqrt(2 * math.pi * (J_m + J_L) / (0.5 * M_n))
     seg = (
-        f"        - {{kind: rise, duration_s: {T:.6g}, stroke_rad: 1.0, law: cycloidal}}\n"
-        f"        - {{kind: dwell, duration_s: {T:.6g}}}\n"
-        f"        - {{kind: return, duration_s: {T:.6g}, stroke_rad: 1.0, law: cycloidal}}\n"
-        f"        - {{kind: dwell, duration_s: {T:.6g}}}\n"
+        f"        - {{kind: rise, duration_s: {T:.6e}, stroke_rad: 1.0, law: cycloidal}}\n"
+        f"        - {{kind: dwell, duration_s: {T:.6e}}}\n"
+        f"        - {{kind: return, duration_s: {T:.6e}, stroke_rad: 1.0, law: cycloidal}}\n"
+        f"        - {{kind: dwell, duration_s: {T:.6e}}}\n"
     )
     axes = "".join(
-        f"  - name: a{i}\n    load:\n      type: motion\n      J_kgm2: {J_L:.6g}\n"
+        f"  - name: a{i}\n    load:\n      type: motion\n      J_kgm2: {J_L:.6e}\n"
         f"      segments:\n{seg}"
         for i in range(n_axes)
     )

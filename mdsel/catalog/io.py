@@ -425,6 +425,35 @@ def load_catalog(path: str | Path, *, partial: bool = False) -> Catalog:
         if c not in raw.columns:
             raise CatalogError(f"provenance given for unknown column {c!r}", where)
 
+    data, prov, file_col = _read_columns(raw, lines, where, col_prov, default_prov)
+    df = pd.DataFrame(data, index=pd.Index(names, name="name"))
+    pv = pd.DataFrame(prov, index=df.index)
+    if kind == "reducer" and "eta_r" in df:
+        # one efficiency for both directions (Table 8/9 captions)
+        for target in ("eta_dir", "eta_inv"):
+            if target not in df:
+                df[target] = df["eta_r"]
+                pv[target] = pv["eta_r"]
+        df = df.drop(columns="eta_r")
+        pv = pv.drop(columns="eta_r")
+    file_col.setdefault("eta_dir", file_col.get("eta_r", "eta_dir"))
+    file_col.setdefault("eta_inv", file_col.get("eta_r", "eta_inv"))
+    _validate_values(df, kind, where, lines, file_col, required=not partial)
+    check_physics(df, kind, where, lines, file_col)
+    if kind == "reducer":
+        _mount(df, pv, meta, where, lines)
+    labels = raw["index"].str.strip() if "index" in raw.columns else pd.Series("", index=raw.index)
+    labels.index = df.index
+    cat = Catalog(kind, str(meta.get("family", path.stem)), meta, df, pv, path, labels, lines)
+    if meta.get("sorted", True) and not partial:
+        _check_order(cat, where, lines)
+    return cat
+
+
+def _read_columns(raw: pd.DataFrame, lines: list[int], where: str, col_prov: dict,
+                  default_prov: str) -> tuple[dict, dict, dict]:  # fmt: skip
+    """The value columns of a catalog file in SI: values, provenance of each value and the
+    file column of each SI column (names the file's line and column on a bad cell)."""
     data: dict[str, np.ndarray] = {}  # SI column -> values
     prov: dict[str, np.ndarray] = {}  # SI column -> provenance of each value
     file_col: dict[str, str] = {}  # SI column -> the file's column it came from
@@ -477,28 +506,7 @@ def load_catalog(path: str | Path, *, partial: bool = False) -> Catalog:
         if col.endswith(".prov") and col[:-5] not in raw.columns:
             raise CatalogError(f"column {col!r} has no value column {col[:-5]!r}", where)
 
-    df = pd.DataFrame(data, index=pd.Index(names, name="name"))
-    pv = pd.DataFrame(prov, index=df.index)
-    if kind == "reducer" and "eta_r" in df:
-        # one efficiency for both directions (Table 8/9 captions)
-        for target in ("eta_dir", "eta_inv"):
-            if target not in df:
-                df[target] = df["eta_r"]
-                pv[target] = pv["eta_r"]
-        df = df.drop(columns="eta_r")
-        pv = pv.drop(columns="eta_r")
-    file_col.setdefault("eta_dir", file_col.get("eta_r", "eta_dir"))
-    file_col.setdefault("eta_inv", file_col.get("eta_r", "eta_inv"))
-    _validate_values(df, kind, where, lines, file_col, required=not partial)
-    check_physics(df, kind, where, lines, file_col)
-    if kind == "reducer":
-        _mount(df, pv, meta, where, lines)
-    labels = raw["index"].str.strip() if "index" in raw.columns else pd.Series("", index=raw.index)
-    labels.index = df.index
-    cat = Catalog(kind, str(meta.get("family", path.stem)), meta, df, pv, path, labels, lines)
-    if meta.get("sorted", True) and not partial:
-        _check_order(cat, where, lines)
-    return cat
+    return data, prov, file_col
 
 
 def _mount(df: pd.DataFrame, pv: pd.DataFrame, meta: dict, where: str, lines) -> None:

@@ -345,6 +345,81 @@ class _Builder:
         return Catalog(kind, family, meta, df, pv, None, pd.Series("", index=index, dtype=object))
 
 
+def _no_load(b: _Builder, k_t, x: dict, no_load: str) -> None:
+    """The no-load torque k_t I_nl (at the no-load speed) as friction (``damping``), as iron
+    loss (``iron``) or not at all (``none``): d_m, k_f1, k_f2 of the motors."""
+    M_nl = k_t * x["I_nl"]
+    has_nl = _positive(M_nl) & _positive(x["omega_nl"])
+    if no_load == "damping":
+        b.put(
+            "d_m",
+            np.where(has_nl, M_nl / x["omega_nl"], 0.0),
+            np.where(
+                has_nl, "estimated:no-load-current(d_m=k_t I_nl/w_nl)", "estimated:no-friction-data"
+            ),
+        )
+        b.put("k_f1", 0.0, "estimated:no-iron-loss-data")
+    elif no_load == "iron":
+        b.put("d_m", 0.0, "estimated:no-load-as-iron-loss(d_m=0)")
+        b.put(
+            "k_f1",
+            np.where(has_nl, M_nl, 0.0),
+            np.where(
+                has_nl, "estimated:no-load-current(k_f1=k_t I_nl)", "estimated:no-iron-loss-data"
+            ),
+        )
+    else:
+        b.put("d_m", 0.0, "estimated:no-friction(no_load=none)")
+        b.put("k_f1", 0.0, "estimated:no-iron-loss-data")
+    b.put("k_f2", 0.0, "estimated:no-iron-loss-data")
+
+
+def _stall(b: _Builder, no_load: str, d_r, R, I_n, k_f1, w_n, has_in):
+    """The thermal limit: the stall current and P* (Eq. 16-17); returns I_0."""
+    if no_load == "iron":
+        P = d_r * R * I_n**2 + k_f1 * w_n  # Eq. 16 at the rated point (k_f2 = 0)
+        b.put("P_star_W", P, "derived:Eq.16(rated point on the limit curve)")
+        I_0 = np.sqrt(P / (d_r * R))  # Eq. 17
+        b.put("I_0_A", I_0, "derived:Eq.17")
+    else:
+        I_0 = I_n
+        b.put(
+            "I_0_A", I_0, np.where(has_in, "estimated:I_0=I_nom(flat limit curve)", "derived:Eq.17")
+        )
+        b.put(
+            "P_star_W",
+            d_r * R * I_0**2,
+            np.where(
+                has_in, "derived:Eq.17", f"estimated:thermal-resistance(dT_eff={DT_EFF_K:g} K)"
+            ),
+        )
+    return I_0
+
+
+def _rated(b: _Builder, x: dict, rth, d_r, w_max, ds: str, path: Path, notes):
+    """The continuous current and the rated speed (and M_n = k_t I_n); returns I_n, w_n and
+    where I_nom is given."""
+    k_t, R = x["k_t"], x["R"]
+    has_in = _positive(x["I_nom"])
+    P_rth = DT_EFF_K / rth
+    I_n = np.where(has_in, x["I_nom"], np.sqrt(P_rth / (d_r * R)))
+    b.put(
+        "I_n_A", I_n, np.where(has_in, ds, f"estimated:thermal-resistance(dT_eff={DT_EFF_K:g} K)")
+    )
+    notes[f"{path.stem}: I_n from Rth1+Rth2 (no I_nom)"] += int(np.sum(~has_in))
+    w_line = x["omega_nl"] - R * I_n / k_t  # Maxon's nominal speed: speed-torque line at V_n
+    has_wc = _positive(x["max_cont_speed"])
+    w_n = np.where(has_wc, x["max_cont_speed"], w_line)
+    p_wn = np.where(has_wc, ds, "estimated:speed-torque-line(w_nl - R I_n/k_t)")
+    capped = w_n > w_max
+    w_n = np.where(capped, w_max, w_n)
+    p_wn = np.where(capped, "estimated:n_n capped at n_max", p_wn)
+    notes[f"{path.stem}: n_n capped at n_max"] += int(capped.sum())
+    b.put("omega_n_rad_s", w_n, p_wn)
+    b.put("M_n_Nm", k_t * I_n, "derived:Eq.6(linear; M_n=k_t I_n)")
+    return I_n, w_n, has_in
+
+
 def _motors(path, vendor, *, supply_voltage, peak_factor, no_load, notes):
     lines, txt, x = _read_table(path, MOTOR_FIELDS)
     rows = _Rows(path, lines, txt["key"])
@@ -405,70 +480,11 @@ def _motors(path, vendor, *, supply_voltage, peak_factor, no_load, notes):
         notes[f"{path.stem}: n_max lowered to the no-load speed at the supply"] += int(lower.sum())
     b.put("omega_max_rad_s", w_max, p_wmax)
 
-    # no-load torque k_t I_nl (at the no-load speed)
-    M_nl = k_t * x["I_nl"]
-    has_nl = _positive(M_nl) & _positive(x["omega_nl"])
-    if no_load == "damping":
-        b.put(
-            "d_m",
-            np.where(has_nl, M_nl / x["omega_nl"], 0.0),
-            np.where(
-                has_nl, "estimated:no-load-current(d_m=k_t I_nl/w_nl)", "estimated:no-friction-data"
-            ),
-        )
-        b.put("k_f1", 0.0, "estimated:no-iron-loss-data")
-    elif no_load == "iron":
-        b.put("d_m", 0.0, "estimated:no-load-as-iron-loss(d_m=0)")
-        b.put(
-            "k_f1",
-            np.where(has_nl, M_nl, 0.0),
-            np.where(
-                has_nl, "estimated:no-load-current(k_f1=k_t I_nl)", "estimated:no-iron-loss-data"
-            ),
-        )
-    else:
-        b.put("d_m", 0.0, "estimated:no-friction(no_load=none)")
-        b.put("k_f1", 0.0, "estimated:no-iron-loss-data")
-    b.put("k_f2", 0.0, "estimated:no-iron-loss-data")
+    _no_load(b, k_t, x, no_load)  # d_m, k_f1, k_f2 from the no-load current
     k_f1 = b.data["k_f1"]
 
-    # continuous current and rated speed
-    has_in = _positive(x["I_nom"])
-    P_rth = DT_EFF_K / rth
-    I_n = np.where(has_in, x["I_nom"], np.sqrt(P_rth / (d_r * R)))
-    b.put(
-        "I_n_A", I_n, np.where(has_in, ds, f"estimated:thermal-resistance(dT_eff={DT_EFF_K:g} K)")
-    )
-    notes[f"{path.stem}: I_n from Rth1+Rth2 (no I_nom)"] += int(np.sum(~has_in))
-    w_line = x["omega_nl"] - R * I_n / k_t  # Maxon's nominal speed: speed-torque line at V_n
-    has_wc = _positive(x["max_cont_speed"])
-    w_n = np.where(has_wc, x["max_cont_speed"], w_line)
-    p_wn = np.where(has_wc, ds, "estimated:speed-torque-line(w_nl - R I_n/k_t)")
-    capped = w_n > w_max
-    w_n = np.where(capped, w_max, w_n)
-    p_wn = np.where(capped, "estimated:n_n capped at n_max", p_wn)
-    notes[f"{path.stem}: n_n capped at n_max"] += int(capped.sum())
-    b.put("omega_n_rad_s", w_n, p_wn)
-    b.put("M_n_Nm", k_t * I_n, "derived:Eq.6(linear; M_n=k_t I_n)")
-
-    # thermal limit: stall point and P* (Eq. 16-17)
-    if no_load == "iron":
-        P = d_r * R * I_n**2 + k_f1 * w_n  # Eq. 16 at the rated point (k_f2 = 0)
-        b.put("P_star_W", P, "derived:Eq.16(rated point on the limit curve)")
-        I_0 = np.sqrt(P / (d_r * R))  # Eq. 17
-        b.put("I_0_A", I_0, "derived:Eq.17")
-    else:
-        I_0 = I_n
-        b.put(
-            "I_0_A", I_0, np.where(has_in, "estimated:I_0=I_nom(flat limit curve)", "derived:Eq.17")
-        )
-        b.put(
-            "P_star_W",
-            d_r * R * I_0**2,
-            np.where(
-                has_in, "derived:Eq.17", f"estimated:thermal-resistance(dT_eff={DT_EFF_K:g} K)"
-            ),
-        )
+    I_n, w_n, has_in = _rated(b, x, rth, d_r, w_max, ds, path, notes)
+    I_0 = _stall(b, no_load, d_r, R, I_n, k_f1, w_n, has_in)  # Eq. 16-17
     b.put("M_0_Nm", k_t * I_0, "derived:Eq.6(linear)")
 
     # peak
