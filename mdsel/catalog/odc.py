@@ -174,7 +174,7 @@ def prepare(table: Table) -> tuple[list[dict], list[Misprint]]:
             continue
         r: dict = {c: ("" if c in gone else v) for c, v in row.items()}
         r["_key"] = key
-        src = row.get("_from", {})  # columns a companion table added (_merge_companions)
+        src: dict = row.get("_from", {})  # type: ignore[assignment]  # columns a companion table added (_merge_companions)
         r["_prov"] = {
             c: provenance(src.get(c, table), source_of(src.get(c, table), row, c))
             for c in table.header
@@ -261,7 +261,7 @@ def _families(rows: _Rows, kind: str, base: str, size: str, strict: bool = True)
     return out, len(v) - len(ok)
 
 
-Converter = Callable[[Table, OdcReport], list[Catalog]]
+Converter = Callable[[Table, OdcReport, dict], list[Catalog]]
 CONVERTERS: dict[str, Converter] = {}
 
 
@@ -586,7 +586,7 @@ def _merge_companions(tables: list[Table]) -> list[Table]:
                 for c, v in r.items():
                     if v and not target.get(c):
                         target[c] = v
-                        target.setdefault("_from", {})[c] = t
+                        target.setdefault("_from", {})[c] = t  # type: ignore[arg-type,index]
         base.header += [c for c in t.header if c not in base.header]
     return out
 
