@@ -2,23 +2,28 @@
 
 The paper's catalogs (Tables 4-7) lack, per motor, several quantities the model needs
 (R, stall and peak points, n_max, mass). Each rule below is named; every value it fills
-carries the provenance ``estimated:<rule>(<what>)``; values computed by the paper's
+carries a typed record (:class:`~mdsel.catalog.estimate.Estimate`: law, inputs, stated
+error, extrapolation) and the provenance ``estimated:<rule>(<what>)`` rendered from it;
+values computed by the paper's
 equations from others carry ``derived:Eq.N``. How well each rule reproduces the values
 that are known is in ``docs/validation.md`` (and tested in ``tests/catalog``).
 
 Rules (named in a family's sidecar ``completion:`` list):
 
-``laws``             the datasheet laws of :mod:`mdsel.catalog.laws` (fitted over the real
-                     sheets, leave-one-out errors in docs/validation.md) for every needed
-                     value not given: torque law by Eq. 7 from the given points; n_max by
-                     ``nmax_voltage`` (families with a supply voltage) or ``nmax_ratio``;
-                     M_max by ``peak_ratio``; mass by ``mass_J``; k_f1 by ``kf1_J``
-                     (k_f2 = 0, footnote 5). Without R: R and the stall point from the P*
-                     law ``pstar_M0`` and Eq. 16-17 (:func:`stall_from_pstar_law`), within
-                     the stall torques the law was fitted on; beyond them R from the motor
-                     constant law ``km_Mn``, then P* from Eq. 16 at the rated point. With R
-                     (TECO): P* from Eq. 16 at the rated point. Used by ELAU SH self-cooled
-                     (Table 6), TECO and Yaskawa.
+``laws``             the stored datasheet laws of :mod:`mdsel.catalog.laws` (fitted once by
+                     tools/fit_laws.py over the shipped real sheets, in the family's cooling
+                     class where one is stored; cross-maker errors in docs/validation.md)
+                     for every needed value not given: torque law by Eq. 7 from the given
+                     points; n_max by ``nmax_voltage`` (families with a supply voltage) or
+                     ``nmax_ratio``; k_f1 by ``kf1_J`` (k_f2 = 0, footnote 5). Without R: R
+                     and the stall point from the P* law ``pstar_M0`` and Eq. 16-17
+                     (:func:`stall_from_pstar_law`), within the stall torques the law was
+                     fitted on; beyond them the motor constant law ``km_M0`` read as
+                     P* = (M_0/k_m)² in the same solve (the first law, flagged extrapolated,
+                     where neither range holds the solved M_0). With R (TECO): P* from
+                     Eq. 16 at the rated point. Then M_max by ``peak_M0`` (from the stall
+                     torque, capped at the vertex of Eq. 6) and mass by ``mass_J``. Used by
+                     ELAU SH self-cooled (Table 6), TECO and Yaskawa.
 ``br_8lsa``          Table 7 gives M_n, J_m, n_n: k_t1 by ``kt_voltage`` (k_t1 ω_n ∝ V_DC),
                      k_t2 by ``kt2_sat``, then ``laws``.
 ``elau_forced``      Table 5 motors are the forced-ventilated versions of Table 6 motors
@@ -33,7 +38,7 @@ Rules (named in a family's sidecar ``completion:`` list):
                      completed family, not on datasheets). Both windings of a frame get the
                      same k_m. k_f1 = c·m with c the ELAU SH median of k_f1/m (Steinmetz);
                      k_f2 = 0 (Sec. 4.1). P* from Eq. 16 at the rated point, I_0 from Eq. 17;
-                     M_max and n_max by the laws ``peak_ratio`` and ``nmax_ratio``.
+                     M_max and n_max by the laws ``peak_M0`` and ``nmax_ratio``.
 
 After the rules, :func:`derive` applies the paper's equations to whatever is missing:
 Eq. 6/8 between torques and currents, Eq. 7 for k_t1/k_t2, Eq. 17 for P*, Eq. 18 or
@@ -42,13 +47,16 @@ footnote 5 for k_f1/k_f2.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
+from mdsel.catalog import laws
+from mdsel.catalog.estimate import Estimate
 from mdsel.catalog.io import Catalog, load_catalog
-from mdsel.catalog.laws import fitted
 from mdsel.catalog.shipped import shipped_path
 from mdsel.exceptions import CatalogError
 from mdsel.model.motor import (
@@ -111,7 +119,7 @@ def _power_law(x, y):
 
 def _sibling(cat: Catalog, stem: str) -> Catalog:
     """A completed reference family shipped next to ``cat``'s file."""
-    return complete_motors(load_catalog(_reference_path(cat, stem)))
+    return complete_motors(load_catalog(_reference_path(cat, stem)), draw=cat.draw)
 
 
 def _reference_path(cat: Catalog, stem: str) -> Path:
@@ -146,24 +154,49 @@ def _torque_law(cat: Catalog) -> None:
     cat.set("k_t2", k2, "derived:Eq.7")
 
 
-def _speed_and_peak(cat: Catalog) -> None:
-    """n_max from the voltage law where the family has a supply voltage, else the ratio law;
-    M_max from the peak-ratio law; mass from the mass-inertia law (where not given)."""
+def _law(cat: Catalog, name: str) -> laws.StoredLaw:
+    """Law ``name`` in the class of ``cat`` (its cooling), else the pooled fit."""
+    return laws.law(name, cat.meta.get("cooling"))
+
+
+def _fill(cat: Catalog, column: str, name: str, x, rows=None, cap=None) -> None:
+    """Fill ``column`` by law ``name`` at regressors ``x`` (where empty, or ``rows``), each
+    value with its typed record; ``cap``: an upper bound applied to the law's value."""
+    f = _law(cat, name)
+    y = f(x) if cap is None else np.minimum(f(x), cap)
+    cat.set(column, y, f.estimates(x, cooling=cat.meta.get("cooling")), rows=rows)
+
+
+def _speed(cat: Catalog) -> None:
+    """n_max from the voltage law where the family has a supply voltage, else the ratio law."""
     d = cat.data
     V = _v_dc(cat)
     if np.isfinite(V) and "k_t1" in d:
-        f = fitted("nmax_voltage")
-        x = np.stack([d["omega_n_rad_s"], V / d["k_t1"]], -1)
-        cat.set("omega_max_rad_s", f(x), f.tag)
-    f = fitted("nmax_ratio")
-    cat.set("omega_max_rad_s", f(d["omega_n_rad_s"]), f.tag)
-    f = fitted("peak_ratio")
-    if "k_t1" in d and "k_t2" in d:  # no current gives more than the vertex of Eq. 6
+        _fill(
+            cat,
+            "omega_max_rad_s",
+            "nmax_voltage",
+            np.stack([d["omega_n_rad_s"], V / d["k_t1"]], -1),
+        )
+    _fill(cat, "omega_max_rad_s", "nmax_ratio", d["omega_n_rad_s"])
+
+
+def _peak_and_mass(cat: Catalog) -> None:
+    """M_max from the stall torque (law ``peak_M0``, capped at the vertex of Eq. 6: no current
+    gives more); mass from the rotor inertia (law ``mass_J``); where not given."""
+    d = cat.data
+    top = None
+    if "k_t1" in d and "k_t2" in d:
         top = torque_vertex(d["k_t1"].to_numpy(float), d["k_t2"].to_numpy(float))
-        cat.set("M_max_Nm", np.minimum(f(d["M_n_Nm"]), top), f.tag)
-    cat.set("M_max_Nm", f(d["M_n_Nm"]), f.tag)
-    f = fitted("mass_J")
-    cat.set("mass_kg", f(d["J_m_kgm2"]), f.tag)
+    if "M_0_Nm" in d:
+        _fill(cat, "M_max_Nm", "peak_M0", d["M_0_Nm"].to_numpy(float), cap=top)
+    _fill(cat, "mass_kg", "mass_J", d["J_m_kgm2"])
+
+
+def _speed_and_peak(cat: Catalog) -> None:
+    """n_max, M_max, mass by the laws (where not given)."""
+    _speed(cat)
+    _peak_and_mass(cat)
 
 
 def _bisect(h, lo, hi, n=100):
@@ -177,17 +210,16 @@ def _bisect(h, lo, hi, n=100):
     return np.where(ok, np.sqrt(lo * hi), np.nan)
 
 
-def stall_from_pstar_law(M_n, k_t1, k_t2, P_Fe_n, d_r):
+def stall_from_pstar_law(M_n, k_t1, k_t2, P_Fe_n, d_r, p_star_of_M0):
     """R and stall current of motors with a rated point and iron loss but no R (Eq. 16-17).
 
-    Unknowns I_0 and R: Eq. 17 at stall with P* from the law ``pstar_M0``,
-    d_r R I_0² = P*(g(I_0)), and Eq. 16 at the rated point, d_r R (I_0² − I_n²) = P_Fe(ω_n)
-    (footnote 5 with the given or estimated k_f1). Eliminating R,
-    h(I_0) = P_Fe I_0²/(I_0² − I_n²) − P*(g(I_0)) decreases from +∞ at I_n, so its root is
-    unique where it exists; NaN where it does not (the law's P* never exceeds the iron loss
-    at ω_n before the vertex of Eq. 6). Returns (I_0, R).
+    Unknowns I_0 and R: Eq. 17 at stall with P* from a law ``p_star_of_M0`` (``pstar_M0``,
+    or ``km_M0`` read as P* = (M_0/k_m)²), d_r R I_0² = P*(g(I_0)), and Eq. 16 at the
+    rated point, d_r R (I_0² − I_n²) = P_Fe(ω_n) (footnote 5 with the given or estimated
+    k_f1). Eliminating R, h(I_0) = P_Fe I_0²/(I_0² − I_n²) − P*(g(I_0)) decreases from +∞
+    at I_n, so its root is unique where it exists; NaN where it does not (the law's P* never
+    exceeds the iron loss at ω_n before the vertex of Eq. 6). Returns (I_0, R).
     """
-    law = fitted("pstar_M0")
     I_n = current_from_torque(M_n, k_t1, k_t2)
     with np.errstate(divide="ignore"):
         I_top = np.where(k_t2 < 0, -k_t1 / (2 * np.minimum(k_t2, -1e-300)), 20 * I_n)
@@ -195,19 +227,59 @@ def stall_from_pstar_law(M_n, k_t1, k_t2, P_Fe_n, d_r):
 
     def h(I_0):
         M_0 = torque_from_current(I_0, k_t1, k_t2)
-        return P_Fe_n * I_0**2 / (I_0**2 - I_n**2) - law(M_0)
+        return P_Fe_n * I_0**2 / (I_0**2 - I_n**2) - p_star_of_M0(M_0)
 
     I_0 = _bisect(h, I_n * (1 + 1e-9), I_top)
-    R = law(torque_from_current(I_0, k_t1, k_t2)) / (d_r * I_0**2)  # Eq. 17
+    R = p_star_of_M0(torque_from_current(I_0, k_t1, k_t2)) / (d_r * I_0**2)  # Eq. 17
     return I_0, R
+
+
+def _pstar_laws(cat: Catalog) -> list[tuple[laws.StoredLaw, Callable]]:
+    """The stall-loss laws as P*(M_0), in order of preference: ``pstar_M0``, then the motor
+    constant ``km_M0`` (P* = d_r R I_0² = (k_t1 I_0/k_m)² ≈ (M_0/k_m(M_0))²)."""
+    p, km = _law(cat, "pstar_M0"), _law(cat, "km_M0")
+    return [(p, p), (km, lambda M_0: (M_0 / km(M_0)) ** 2)]
+
+
+def _stall_by_laws(cat: Catalog, no_R, P_Fe, I_n) -> list:
+    """R and P* of the motors without R nor stall point, by the first law of
+    :func:`_pstar_laws` whose M_0 range holds the solved stall torque; the law's P* is set
+    first, R follows it by Eq. 16. Where neither range holds it (or the solve has no root),
+    R from the motor constant ``km_M0`` at M_n (M_0 ≥ M_n: a lower k_m, a higher R), P*
+    then by Eq. 16. Returns the (rows, law, regressor) groups it filled."""
+    d = cat.data
+    cooling = cat.meta.get("cooling")
+    left, out = no_R.copy(), []
+    for law, p_of in _pstar_laws(cat):
+        I_0, _ = stall_from_pstar_law(d["M_n_Nm"], d["k_t1"], d["k_t2"], P_Fe, d["d_r"], p_of)
+        M_0 = np.asarray(torque_from_current(I_0, d["k_t1"], d["k_t2"]), float)
+        rows = left & np.isfinite(M_0) & (law.beyond(np.nan_to_num(M_0, nan=1.0)) <= 1.0)
+        left &= ~rows
+        if not rows.any():
+            continue
+        cat.set("P_star_W", p_of(M_0), law.estimates(M_0, cooling=cooling), rows=rows)
+        R = (d["P_star_W"] - P_Fe) / (d["d_r"] * I_n**2)  # Eq. 16 at the rated point
+        cat.set("R_ohm", R, law.estimates(M_0, "R by Eq. 16", cooling), rows=rows)
+        out.append((rows, law, M_0))
+    if left.any():
+        km, M_n = _law(cat, "km_M0"), d["M_n_Nm"].to_numpy(float)
+        R_km = (d["k_t1"] / km(M_n)) ** 2 / d["d_r"]  # k_m = k_t1/√(d_r R), at M_0 = M_n
+        est = km.estimates(M_n, cooling=cooling)
+        cat.set("R_ohm", R_km, [replace(e, note=_join(e.note, "at M_n")) for e in est], rows=left)
+        out.append((left, km, M_n))
+    return out
+
+
+def _join(*parts: str) -> str:
+    return "; ".join(p for p in parts if p)
 
 
 def _losses_by_laws(cat: Catalog) -> None:
     """k_f1 (law), then R and the stall point (P* law, else k_m law), or, where R is given,
     the stall point from Eq. 16 at the rated point."""
     d = cat.data
-    f = fitted("kf1_J")
-    cat.set("k_f1", f(d["J_m_kgm2"]), f.tag)
+    cooling = cat.meta.get("cooling")
+    _fill(cat, "k_f1", "kf1_J", d["J_m_kgm2"])
     cat.set("k_f2", 0.0, "estimated:footnote 5 (linear iron loss, k_f2=0)")
     w_n = d["omega_n_rad_s"]
     I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])  # Eq. 8
@@ -215,32 +287,22 @@ def _losses_by_laws(cat: Catalog) -> None:
     P_Fe = iron_loss(w_n, d["k_f1"], d["k_f2"])  # Eq. 10 at the rated speed
     no_R = (~cat.has("R_ohm") & ~cat.has("M_0_Nm")).to_numpy()
     no_stall = (~cat.has("M_0_Nm") & ~cat.has("I_0_A")).to_numpy()
-    groups = [(no_stall & ~no_R, f)]  # R given (TECO): the stall point from Eq. 16-17
+    f = _law(cat, "kf1_J")
+    # R given (TECO): the stall point from Eq. 16-17, following the k_f1 law
+    groups = [(no_stall & ~no_R, f, d["J_m_kgm2"].to_numpy(float))]
     if no_R.any():
-        law = fitted("pstar_M0")
-        I_0, _ = stall_from_pstar_law(d["M_n_Nm"], d["k_t1"], d["k_t2"], P_Fe, d["d_r"])
-        M_0 = torque_from_current(I_0, d["k_t1"], d["k_t2"])
-        # the P* law is used within its data (M_0 up to the largest stall torque it was
-        # fitted on); beyond that, or without a root, R comes from the k_m law. The law's
-        # value is set first; the others follow it by Eq. 16-17 (so an uncertainty draw of
-        # P* or k_m moves them consistently)
-        inside = no_R & (M_0 <= law.x_range[1])
-        cat.set("P_star_W", law(M_0), law.tag, rows=inside)
-        R = (d["P_star_W"] - P_Fe) / (d["d_r"] * I_n**2)  # Eq. 16 at the rated point
-        cat.set("R_ohm", R, law.via("R by Eq. 16"), rows=inside)
-        groups.append((inside, law))
-        km = fitted("km_Mn")
-        R_km = (d["k_t1"] / km(d["M_n_Nm"])) ** 2 / d["d_r"]  # k_m = k_t1/√(d_r R)
-        cat.set("R_ohm", R_km, km.tag, rows=no_R & ~inside)
-        groups.append((no_R & ~inside, km))
-    for rows, src in groups:
+        groups += _stall_by_laws(cat, no_R, P_Fe, I_n)
+    for rows, src, x in groups:
         # Eq. 16 at the rated point, then Eq. 17 and Eq. 6 (rated point on the limit curve)
         P = d["d_r"] * d["R_ohm"] * I_n**2 + P_Fe
-        cat.set("P_star_W", P, src.via("P* by Eq. 16"), rows=rows & ~cat.has("P_star_W"))
+        cat.set("P_star_W", P, src.estimates(x, "P* by Eq. 16", cooling),
+                rows=rows & ~cat.has("P_star_W"))  # fmt: skip
         I_0 = np.sqrt(d["P_star_W"] / (d["d_r"] * d["R_ohm"]))  # Eq. 17
-        cat.set("I_0_A", I_0, src.via("I_0 by Eq. 17"), rows=rows & ~cat.has("I_0_A"))
+        cat.set("I_0_A", I_0, src.estimates(x, "I_0 by Eq. 17", cooling),
+                rows=rows & ~cat.has("I_0_A"))  # fmt: skip
         M_0 = torque_from_current(d["I_0_A"], d["k_t1"], d["k_t2"])  # Eq. 6
-        cat.set("M_0_Nm", M_0, src.via("M_0 by Eq. 6"), rows=rows & ~cat.has("M_0_Nm"))
+        cat.set("M_0_Nm", M_0, src.estimates(x, "M_0 by Eq. 6", cooling),
+                rows=rows & ~cat.has("M_0_Nm"))  # fmt: skip
 
 
 @rule("laws")
@@ -248,8 +310,9 @@ def _laws(cat: Catalog) -> None:
     """The datasheet laws (mdsel/catalog/laws.py) for every needed value not given."""
     cat.set("d_r", 1.5, "estimated:line-to-line R (d_r=3/2, Sec. 2.2.2)")
     _torque_law(cat)
-    _speed_and_peak(cat)
+    _speed(cat)
     _losses_by_laws(cat)
+    _peak_and_mass(cat)  # M_max from the stall torque, given or just estimated
 
 
 @rule("elau_forced")
@@ -259,7 +322,8 @@ def _elau_forced(cat: Catalog) -> None:
     missing = [n for n in cat.names if n not in ref.data.index]
     if missing:
         raise CatalogError(f"{missing[0]} has no self-cooled twin in Table 6", str(cat.path))
-    same = f"estimated:{tag}(same winding as Table 6)"
+    # forced and self-cooled windings taken as identical: drawn with a 1-σ factor 1.05
+    same = Estimate(tag, note="same winding as Table 6", sigma_log=math.log(1.05))
     for col in ("k_t1", "k_t2", "R_ohm", "d_r", "k_f1", "k_f2", "M_max_Nm", "omega_max_rad_s"):
         cat.set(col, ref.data.loc[cat.names, col].to_numpy(), same)
     d = cat.data
@@ -277,8 +341,7 @@ def _elau_forced(cat: Catalog) -> None:
     cat.set("M_0_Nm", torque_from_current(I_0, d["k_t1"], d["k_t2"]), "derived:Eq.6")
     # the forced motor keeps its peak current; a peak below the forced stall point is raised
     low = d["M_max_Nm"] < d["M_0_Nm"]
-    f = fitted("peak_ratio")
-    cat.set("M_max_Nm", f(d["M_n_Nm"]), f.tag, rows=low)
+    _fill(cat, "M_max_Nm", "peak_M0", d["M_0_Nm"].to_numpy(float), rows=low)
 
 
 def km_law(ref: Catalog, size: str = "M_n_Nm") -> tuple[float, float]:
@@ -298,19 +361,22 @@ def iron_per_mass(ref: Catalog) -> float:
 def _phase_u3(cat: Catalog) -> None:
     tag = "phase_u3"
     d = cat.data
-    cat.set("k_t1", d["k_T_NmA"], f"estimated:{tag}(linear law, k_t1=k_T)")
+    # (M_n/I_n)/k_T = 0.91 ± 5 % on real sheets: drawn with a 1-σ factor 1.05
+    cat.set(
+        "k_t1", d["k_T_NmA"], Estimate(tag, note="linear law, k_t1=k_T", sigma_log=math.log(1.05))
+    )
     cat.set("k_t2", 0.0, f"estimated:{tag}(linear law, k_t2=0)")
     cat.set("I_n_A", d["M_n_Nm"] / d["k_T_NmA"], "derived:M_n=k_T I_n")
     cat.set("d_r", 1.5, "estimated:line-to-line R (d_r=3/2, Sec. 2.2.2)")
     ref = _sibling(cat, "elau_sh_forced")
     c1, c2 = km_law(ref, "mass_kg")  # mass: the same for both windings of a frame
     k_m = c1 * d["mass_kg"] ** c2
-    cat.set(
-        "R_ohm",
-        (d["k_t1"] / k_m) ** 2 / d["d_r"],
-        f"estimated:{tag}(k_m-mass law of ELAU SH forced)",
-    )
-    cat.set("k_f1", iron_per_mass(ref) * d["mass_kg"], f"estimated:{tag}(k_f1/mass of ELAU SH)")
+    # k_m scatters ×1.16 across makes and R goes with k_m⁻²: a 1-σ factor 1.35 on R; the
+    # iron loss per mass has no sheet to validate it: 1.5
+    km_mass = Estimate(tag, note="k_m-mass law of ELAU SH forced", sigma_log=math.log(1.35))
+    cat.set("R_ohm", (d["k_t1"] / k_m) ** 2 / d["d_r"], km_mass)
+    kf1 = Estimate(tag, note="k_f1/mass of ELAU SH", sigma_log=math.log(1.5))
+    cat.set("k_f1", iron_per_mass(ref) * d["mass_kg"], kf1)
     cat.set("k_f2", 0.0, "paper:Sec. 4.1 (k_f2 = 0)")
     w_n = d["omega_n_rad_s"]
     P = d["d_r"] * d["R_ohm"] * d["I_n_A"] ** 2 + d["k_f1"] * w_n  # Eq. 16 at the rated point
@@ -324,11 +390,11 @@ def _phase_u3(cat: Catalog) -> None:
 def _br_8lsa(cat: Catalog) -> None:
     """Table 7 gives M_n, J_m, n_n: the torque law from the voltage laws, the rest as ``laws``."""
     d = cat.data
-    f = fitted("kt_voltage")
-    cat.set("k_t1", f(_v_dc(cat) / d["omega_n_rad_s"]), f.tag)
+    _fill(cat, "k_t1", "kt_voltage", _v_dc(cat) / d["omega_n_rad_s"])
     I_n_lin = d["M_n_Nm"] / d["k_t1"]
-    f = fitted("kt2_sat")
-    cat.set("k_t2", -f(d["k_t1"] / I_n_lin), f.tag)
+    f = _law(cat, "kt2_sat")
+    x = d["k_t1"] / I_n_lin
+    cat.set("k_t2", -f(x), f.estimates(x, cooling=cat.meta.get("cooling")))
     cat.set("k_f2", 0.0, "paper:Sec. 4.2")
     _laws(cat)
 
@@ -512,14 +578,17 @@ def check_complete(cat: Catalog, losses: bool = True) -> None:
     _check_limit_curve(cat, where)
 
 
-def complete_motors(cat: Catalog, losses: bool = True) -> Catalog:
+def complete_motors(cat: Catalog, losses: bool = True, draw: Callable | None = None) -> Catalog:
     """Completed copy of a motor family: named rules, then :func:`derive`, then checks.
 
     ``losses=False`` (a torque-only sizing) lets motors without loss data through
-    (:func:`allow_no_losses`)."""
+    (:func:`allow_no_losses`). ``draw``: an uncertainty study's draw of the estimated
+    values (:class:`mdsel.study.draws.Draw`; None: nominal), passed to the reference
+    families a rule completes too."""
     if cat.kind != "motor":
         raise CatalogError(f"expected a motor family, got a {cat.kind} family", str(cat.path))
     out = cat.copy()
+    out.draw = draw
     where = str(cat.path) if cat.path else cat.family
     for name in cat.meta.get("completion") or []:
         if name not in RULES:
@@ -546,6 +615,7 @@ def complete_motors(cat: Catalog, losses: bool = True) -> Catalog:
     if not losses:
         allow_no_losses(out)
     check_complete(out, losses)
+    out.draw = None  # the draw belongs to this completion only
     return out
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import csv
 import math
 import re
-from contextvars import ContextVar
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from mdsel.catalog.checks import check_physics
+from mdsel.catalog.estimate import Estimate
 from mdsel.exceptions import CatalogError
 from mdsel.keys import check_keys, closest, parse_yaml, read_text, separator_hint
 from mdsel.model.ratings import mounted_ratings
@@ -95,19 +96,17 @@ SIDECAR_KEYS = (
 PROVENANCE = re.compile(r"^(datasheet(:.+)?|paper:.+|derived:.+|estimated:.+)$")
 
 
-# An uncertainty study's draw of the estimated values (mdsel/study/draws.py): while set,
-# ``Catalog.set`` passes every value it fills with an ``estimated:`` provenance through
-# ``draw(catalog, column, values, provenance)``, so that everything completion derives from
-# an estimate follows the drawn value. None (the default): nominal values.
-ESTIMATE_DRAW: ContextVar = ContextVar("mdsel_estimate_draw", default=None)
-
-
 @dataclass
 class Catalog:
     """One family of components, in SI, with one provenance string per value.
 
     ``data`` and ``prov`` share index (component names) and columns (canonical SI names,
     ``docs/catalog_format.md``). A missing value is NaN in ``data`` and ``""`` in ``prov``.
+    ``estimates`` holds the typed record of every value a completion rule estimated, by
+    (component, column); its ``prov`` string is rendered from it. ``draw`` (None: nominal)
+    is an uncertainty study's draw (:class:`mdsel.study.draws.Draw`): every estimate set
+    while it is there passes through ``draw(catalog, column, values, records)``, so that
+    what completion derives from an estimate follows the drawn value.
     """
 
     kind: str
@@ -118,6 +117,8 @@ class Catalog:
     path: Path | None = None
     labels: pd.Series = field(default_factory=lambda: pd.Series(dtype=object))
     lines: list[int] | None = None  # the file line of each row (None: not read from a file)
+    estimates: dict[tuple[str, str], Estimate] = field(default_factory=dict)
+    draw: Callable | None = None
 
     @property
     def names(self) -> list[str]:
@@ -127,20 +128,33 @@ class Catalog:
         return len(self.data)
 
     def set(self, column: str, values, provenance, rows=None) -> None:
-        """Fill ``column`` (where ``rows`` is True, default: where empty) with a provenance."""
-        draw = ESTIMATE_DRAW.get()
-        if draw is not None and str(provenance).startswith("estimated:"):
-            values = draw(self, column, values, str(provenance))
-        values = pd.Series(np.broadcast_to(values, len(self.data)), index=self.data.index)
+        """Fill ``column`` (where ``rows`` is True, default: where empty) with a provenance:
+        a string, an :class:`Estimate`, or one Estimate per row."""
+        n = len(self.data)
+        records = _records(provenance, n)
+        estimated = records is not None or str(provenance).startswith("estimated:")
+        if self.draw is not None and estimated:
+            values = self.draw(self, column, values, records, str(provenance))
+        values = pd.Series(np.broadcast_to(values, n), index=self.data.index)
         if column not in self.data:
             self.data[column] = np.nan
             self.prov[column] = ""
         if rows is None:
             rows = self.data[column].isna()
-        rows = pd.Series(np.broadcast_to(rows, len(self.data)), index=self.data.index)
+        rows = pd.Series(np.broadcast_to(rows, n), index=self.data.index)
         rows &= values.notna()
         self.data.loc[rows, column] = values[rows].astype(float)
-        self.prov.loc[rows, column] = provenance
+        if records is None:
+            self.prov.loc[rows, column] = provenance
+            if self.estimates:
+                for name in self.data.index[rows.to_numpy()]:
+                    self.estimates.pop((name, column), None)
+        else:
+            idx = np.flatnonzero(rows.to_numpy())
+            text = {id(r): r.render() for r in records}
+            self.prov.loc[rows, column] = [text[id(records[i])] for i in idx]
+            names = self.data.index
+            self.estimates.update({(names[i], column): records[i] for i in idx})
         self.data[column] = self.data[column].astype(float)
 
     def has(self, column: str) -> pd.Series:
@@ -174,7 +188,21 @@ class Catalog:
             self.path,
             self.labels.copy(),
             None if self.lines is None else list(self.lines),
+            dict(self.estimates),
+            self.draw,
         )
+
+
+def _records(provenance, n: int) -> list[Estimate] | None:
+    """One Estimate per row, or None for a provenance string."""
+    if isinstance(provenance, Estimate):
+        return [provenance] * n
+    if isinstance(provenance, str):
+        return None
+    records = list(provenance)
+    if len(records) != n or not all(isinstance(r, Estimate) for r in records):
+        raise TypeError("provenance: a string, an Estimate or one Estimate per row")
+    return records
 
 
 def _read_text(path: Path) -> str:

@@ -9,7 +9,7 @@ motor's usable peak torque (a departure from the paper, which does not meet the 
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -183,6 +183,7 @@ def build_candidates(
     inverters: Catalog,
     direct_drive: bool = False,
     losses: bool = True,
+    draw: Callable | None = None,
 ) -> Candidates:
     """Complete the families, assign inverters, stack them, add direct drive.
 
@@ -199,6 +200,9 @@ def build_candidates(
         Add the direct drive (β = 1, lossless, no inertia) as the reducer ``direct``.
     losses : bool
         ``False``: a torque-only sizing, motors without loss data are allowed.
+    draw : callable, optional
+        An uncertainty study's draw of the estimated values (``mdsel.study.draws.Draw``),
+        passed to the completion; None: nominal values.
 
     Returns
     -------
@@ -220,7 +224,7 @@ def build_candidates(
     frames, provs, fams = [], [], {}
     mlabels: dict[str, str] = {}  # motor name -> paper label (M2, ...)
     for cat in motor_families:
-        done = complete_motors(cat, losses) if cat.meta.get("completed") is not True else cat
+        done = cat if cat.meta.get("completed") is True else complete_motors(cat, losses, draw)
         d, p = attach_inverters(done, inverters)
         d.insert(0, "family", done.family)
         p.insert(0, "family", "")

@@ -32,7 +32,7 @@ from mdsel.pairs.candidates import build_candidates
 from mdsel.pairs.stage2 import OBJECTIVE_COLUMN
 from mdsel.select.machine import axes_matrix
 from mdsel.select.problem import MachineProblem
-from mdsel.study.draws import Draw, drawn_estimates
+from mdsel.study.draws import Draw
 
 PERCENTILES = (5.0, 50.0, 95.0)
 # a draw whose completed catalog fails its physical checks (e.g. a peak torque beyond the
@@ -126,10 +126,13 @@ def drawn_problem(problem: MachineProblem, draw: Draw | None) -> MachineProblem:
             "the problem keeps no inverter family: build it with load_case(...).machine_problem()"
         )
     direct = "direct" in problem.candidates.reducers.index
-    with drawn_estimates(draw):
-        cand = build_candidates(
-            list(problem.motor_families), list(problem.reducer_families), problem.inverters, direct
-        )
+    cand = build_candidates(
+        list(problem.motor_families),
+        list(problem.reducer_families),
+        problem.inverters,
+        direct,
+        draw=draw,
+    )
     cand.compat = problem.candidates.compat
     return dataclasses.replace(problem, candidates=cand)
 
