@@ -49,8 +49,9 @@ DOC = ROOT / "docs" / "validation.md"
 BEGIN, END = "<!-- laws:begin -->", "<!-- laws:end -->"
 MIN_N = 8  # motors a class needs for a fit of its own (and at least two makers)
 
-# printed by the paper, not computable from its tables: Sec. 2.3, P* of SH100/30 (ELAU)
-PAPER_PSTAR = {"SH-10030100": 112.6}
+# printed by the paper, not computable from its tables: Sec. 2.3, P* of SH100/30 (ELAU
+# self-cooled), by (family, motor)
+PAPER_PSTAR = {("elau_sh_selfcooled", "SH-10030100"): 112.6}
 
 COLUMNS = (
     "M_n_Nm", "omega_n_rad_s", "J_m_kgm2", "mass_kg", "k_T_NmA", "k_t1", "k_t2", "I_n_A",
@@ -89,8 +90,9 @@ def _derived(df: pd.DataFrame) -> pd.DataFrame:
     """P* (Eq. 17), k_m, footnote-5 k_f1 and the voltage regressors, from sheet values."""
     k_T = df["k_T_NmA"].fillna(df["k_t1"])
     df["P_star_W"] = df["d_r"] * df["R_ohm"] * df["I_0_A"] ** 2  # Eq. 17
-    for name, p in PAPER_PSTAR.items():
-        df.loc[(df.index == name) & (df["source"] == "paper"), "P_star_W"] = p
+    for (family, name), p in PAPER_PSTAR.items():
+        at = (df.index == name) & (df["source"] == "paper") & (df["family"] == family)
+        df.loc[at, "P_star_W"] = p
     m0_over_pstar = df["M_0_Nm"] / np.sqrt(df["P_star_W"])  # k_m at stall (k_T I_0 = M_0)
     df["k_m"] = (k_T / np.sqrt(df["d_r"] * df["R_ohm"])).fillna(m0_over_pstar)
     fn5 = df["d_r"] * df["R_ohm"] * (df["I_0_A"] ** 2 - df["I_n_A"] ** 2) / df["omega_n_rad_s"]

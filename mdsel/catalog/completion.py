@@ -163,8 +163,11 @@ def _fill(cat: Catalog, column: str, name: str, x, rows=None, cap=None) -> None:
     """Fill ``column`` by law ``name`` at regressors ``x`` (where empty, or ``rows``), each
     value with its typed record; ``cap``: an upper bound applied to the law's value."""
     f = _law(cat, name)
-    y = f(x) if cap is None else np.minimum(f(x), cap)
-    cat.set(column, y, f.estimates(x, cooling=cat.meta.get("cooling")), rows=rows)
+    filled = ~cat.has(column).to_numpy() if rows is None else np.asarray(rows, bool)
+    cat.set(column, f(x), f.estimates(x, cooling=cat.meta.get("cooling")), rows=filled)
+    if cap is not None:  # after an uncertainty draw too: a drawn peak stays below the cap
+        v = cat.data[column].to_numpy(float)
+        cat.data.loc[filled, column] = np.fmin(v, cap)[filled]
 
 
 def _speed(cat: Catalog) -> None:

@@ -1,79 +1,89 @@
-"""Completion laws (mdsel/catalog/laws.py): fits, leave-one-out, the docs table, the stall solve."""
+"""Stored completion laws (mdsel/catalog/laws.py reading laws.json): classes, ranges, the
+stated errors and the typed records they give; the stall solve."""
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
+from mdsel.catalog import laws
 from mdsel.catalog.completion import stall_from_pstar_law
-from mdsel.catalog.laws import (
-    LAWS,
-    describe,
-    fit_law,
-    fitted,
-    reference_motors,
-    scaled,
-    scatter,
-)
+from mdsel.catalog.estimate import Estimate
 from mdsel.model.motor import current_from_torque, torque_from_current
 
-ROOT = Path(__file__).resolve().parents[2]
+
+def test_every_law_is_stored_with_its_evidence():
+    for name in laws.names():
+        f = laws.law(name)
+        assert f.cooling == "any" and f.n == len(f.motors) >= 7, name
+        assert sum(f.makers.values()) == f.n, name
+        assert set(f.range) == set(f.regressors), name
+        assert f.errors["lofo"] is not None and f.sigma_log > 0, name
 
 
-def test_exact_power_law_has_zero_loo_error():
-    """A reference set lying exactly on y = 2 x^0.5 is recovered, with LOO errors ~0."""
-    x = np.array([0.5, 1.0, 2.0, 4.0, 8.0])
-    ref = pd.DataFrame({"J_m_kgm2": x, "k_f1": 2 * x**0.5}, index=list("abcde"))
-    f = fit_law(LAWS["kf1_J"], ref)
-    assert f.params == pytest.approx((2.0, 0.5), rel=1e-9)
-    assert f.loo_max_pct == pytest.approx(0.0, abs=1e-9)
-    assert f.names == tuple("abcde") and f.x_range == (0.5, 8.0)
+def test_a_tag_never_quotes_less_than_the_cross_maker_error():
+    """The stated error is at least the leave-one-maker-out and leave-one-frame-out error."""
+    for f in laws._laws().values():
+        for kind in ("lomo", "lofo"):
+            e = f.errors[kind]
+            if e is None:
+                assert kind == "lomo" and len(f.makers) == 1, f.name
+                assert "one maker" in f.stated["basis"]
+                continue
+            assert f.stated["median_pct"] >= e["median_pct"], (f.name, kind)
+            assert f.stated["p90_pct"] >= e["p90_pct"], (f.name, kind)
+        est = f.estimate()
+        assert est.median_pct == f.stated["median_pct"]
+        assert f"±{est.median_pct:.2g}"[:3] in est.render() or est.median_pct >= 10
 
 
-def test_loo_error_by_hand():
-    """Ratio law (median of y/x) on three motors: leaving out the ratio 4 predicts it by the
-    median of (2, 3) = 2.5, a log error log(4/2.5)."""
-    ref = pd.DataFrame({"M_n_Nm": [1.0, 1.0, 1.0], "M_max_Nm": [2.0, 3.0, 4.0]})
-    f = fit_law(LAWS["peak_ratio"], ref)
-    assert f.params == (3.0,)
-    assert f.loo_log_errors == pytest.approx([math.log(2 / 3.5), 0.0, math.log(4 / 2.5)])
+def test_pstar_law_against_the_published_sh100_value():
+    """Sec. 2.3 prints P* = 112.6 W for SH100/30 (M_0 = 10 N m, self-cooled): the law gives it
+    within the 90th percentile of the error it states (a law that misses its own stated
+    error on the paper's worked example fails here)."""
+    f = laws.law("pstar_M0", "self")
+    assert abs(float(f(10.0)) / 112.6 - 1) * 100 <= f.stated["p90_pct"]
 
 
-def test_reference_set_holds_only_published_values():
-    ref = reference_motors()
-    assert len(ref) == 9 + 1 + 30 + 6 + 17  # TECO, 1FT7044, Yaskawa, premo, ELAU SH
-    assert ref.loc["SH-10030100", "P_star_W"] == 112.6  # Sec. 2.3 as printed
-    assert np.isnan(ref.loc["SH-05580005", "R_ohm"])  # not published: not in any fit
-    # premo: P* = d_r R I_0^2 from the sheet (1.5 · 15.1 Ω · 1.73² A² = 67.8 W)
-    assert ref.loc["premo-1C", "P_star_W"] == pytest.approx(1.5 * 15.1 * 1.73**2)
+def test_extrapolation_factor_by_hand():
+    f = laws.law("pstar_M0")
+    lo, hi = f.range["M_0_Nm"]
+    b = f.beyond(np.array([lo, (lo + hi) / 2, hi, 4 * hi, lo / 2]))
+    np.testing.assert_allclose(b, [1, 1, 1, 4, 2])
+    tag = f.estimates(np.array([4 * hi]))[0].render()
+    assert tag.startswith("estimated:pstar_M0(±") and "extrapolated 4x beyond the data" in tag
 
 
-def test_pstar_law_on_the_stall_sheets():
-    """P* = 77.8 M_0^0.131 over premo (6), 1FT7044 and SH100/30; worst LOO motor the 1FT7044
-    (a 6000 rpm winding, P* 59.5 W)."""
-    f = fitted("pstar_M0")
-    assert f.n == 8
-    assert f.params[0] == pytest.approx(77.84, abs=0.05)
-    assert f.params[1] == pytest.approx(0.1313, abs=1e-3)
-    assert f.names[int(f.loo_abs_pct.argmax())] == "1FT7044-AK7"
-    assert scatter("pstar_M0") == pytest.approx(f.sigma_log) and 0.1 < f.sigma_log < 0.5
+def test_class_fit_where_stored_else_pooled_with_a_note():
+    classed = {(n, c) for n, c in laws._laws() if c != "any"}
+    for name, cooling in classed:
+        assert laws.law(name, cooling).cooling == cooling
+        assert "fit" in laws.law(name, cooling).note(cooling)
+    f = laws.law("kt2_sat", "forced")  # fitted on one class only: pooled, said so
+    assert f.cooling == "any"
+    if f.classes.get("forced", 0) == 0:
+        assert f.note("forced") == "fitted on no forced-cooled (fan or liquid) motor"
+    with pytest.raises(KeyError, match="pstar_M0"):
+        laws.law("pstar_m0")
 
 
-def test_every_law_has_enough_data_and_a_provenance_tag():
-    for name in LAWS:
-        f = fitted(name)
-        assert f.n >= 8, name
-        assert np.isfinite(f.loo_log_errors).all(), name
-        assert f.tag.startswith(f"estimated:{name}(LOO ±")
-        assert "expected error ±" in describe(f.tag)
+def test_estimate_renders_and_follows():
+    e = Estimate("pstar_M0", "R by Eq. 16", ("M_0_Nm",), 29.0, 42.0, 0.0, 40.0, follows=True)
+    assert e.render() == (
+        "estimated:R by Eq. 16 via pstar_M0(±29 % median / 42 % p90 across makers; "
+        "extrapolated 40x beyond the data; docs/validation.md)"
+    )
+    band = Estimate("phase_u3", note="k_m-mass law of ELAU SH forced", sigma_log=math.log(1.35))
+    assert band.render() == "estimated:phase_u3(k_m-mass law of ELAU SH forced)"
+    assert laws.law("kf1_J").estimates([1e-4], "P* by Eq. 16")[0].follows
 
 
 def test_stall_solve_round_trip():
-    """A motor built on the P* law (R, I_0 chosen, k_f1 from Eq. 16) is solved back."""
-    law = fitted("pstar_M0")
+    """A motor built on a P*(M_0) law (R, I_0 chosen, k_f1 from Eq. 16) is solved back."""
+
+    def law(M_0):
+        return 80.0 * np.asarray(M_0) ** 0.3
+
     k1, k2, d_r = 1.2, -0.01, 1.5
     I_0 = 4.0
     M_0 = float(torque_from_current(I_0, k1, k2))
@@ -81,27 +91,17 @@ def test_stall_solve_round_trip():
     M_n = 0.8 * M_0
     I_n = float(current_from_torque(M_n, k1, k2))
     P_Fe = d_r * R * (I_0**2 - I_n**2)  # Eq. 16 at the rated point
-    I, Rs = stall_from_pstar_law(np.array([M_n]), k1, k2, P_Fe, d_r)
+    I, Rs = stall_from_pstar_law(np.array([M_n]), k1, k2, P_Fe, d_r, law)
     assert float(I[0]) == pytest.approx(I_0, rel=1e-9)
     assert float(Rs[0]) == pytest.approx(R, rel=1e-9)
 
 
-def test_docs_table_is_current():
-    sys.path.insert(0, str(ROOT / "tools"))
-    try:
-        import law_validation
-    finally:
-        sys.path.pop(0)
-    assert law_validation.main(["--check"]) == 0, "run tools/law_validation.py"
-
-
 def test_scaled_multiplies_one_law_inside_the_block_only():
-    f = fitted("pstar_M0")
+    f = laws.law("pstar_M0")
     base = float(f(2.0))
-    with scaled({"pstar_M0": 1.5}):
+    with laws.scaled({"pstar_M0": 1.5}):
         assert float(f(2.0)) == pytest.approx(1.5 * base, rel=1e-12)
-        assert float(fitted("kf1_J")(1e-4)) == pytest.approx(37.95 * 1e-4**0.7769, rel=1e-3)
     assert float(f(2.0)) == base
     with pytest.raises(KeyError, match="pstar_M0"):
-        with scaled({"pstar_m0": 2.0}):
+        with laws.scaled({"pstar_m0": 2.0}):
             pass

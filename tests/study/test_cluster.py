@@ -101,4 +101,4 @@ def test_machine_command_with_uncertainty_prints_one_json_object(capsys):
     u = json.loads(out)["uncertainty"]  # stdout is JSON only: no solver banner, no bar
     assert u["samples"] == 2 and u["seed"] == 3 and len(u["shortlist"]) == 2
     assert set(u["fewest_units"]) >= {"p_feasible", "p_best", "energy_J", "resolved_count"}
-    assert any(r.startswith("pstar_M0(") for r in u["drawn_rules"])  # the P* law behind R
+    assert "pstar_M0" in u["drawn_rules"]  # the P* law behind R (drawn by its law name)

@@ -1,12 +1,14 @@
 """Draws of estimated catalog values (mdsel/study/draws.py)."""
 
-import math
-
 import numpy as np
 import pytest
 
 from mdsel.case import load_case
-from mdsel.study.draws import Draw, interim_band
+from mdsel.catalog import laws
+from mdsel.catalog.completion import complete_motors
+from mdsel.catalog.io import load_catalog
+from mdsel.exceptions import CatalogError
+from mdsel.study.draws import Draw
 from mdsel.study.uncertainty import drawn_problem, valid_draw
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
@@ -49,10 +51,25 @@ def test_draws_are_reproducible_and_depend_on_seed_and_sample(ima):
     assert not np.allclose(r[0], r[2]) and not np.allclose(r[0], r[3])
 
 
-def test_the_log_factor_has_the_band_sigma(ima):
-    sigma, _ = interim_band("estimated:elau_selfcooled(M_max=3 M_n, datasheets)")
-    assert sigma == pytest.approx(math.log(1.12))
-    d = Draw(0, 0)
+def test_the_log_factor_has_the_records_sigma():
+    """B&R 8LSA's k_f1 comes from law kf1_J alone (J_m is Table 7's): drawn, it is the
+    nominal value times exp(sigma_log z), with sigma_log the law's stored LOMO scatter and z
+    the draw's normal for that value."""
+    cat = load_catalog(ROOT / "catalogs" / "br_8lsa_3000rpm.csv")
+    nominal = complete_motors(cat)
+    for attempt in range(20):  # a drawn peak beyond the vertex of Eq. 6 fails: redraw
+        d = Draw(0, 0, attempt)
+        try:
+            drawn = complete_motors(cat, draw=d)
+            break
+        except CatalogError:
+            continue
+    rec = nominal.estimates[(nominal.names[0], "k_f1")]
+    assert rec.rule == "kf1_J" and rec.sigma_log == laws.law("kf1_J", "self").sigma_log
+    z = np.array([d._normal(cat.family, "k_f1", "kf1_J", n) for n in cat.names])
+    ratio = drawn.data["k_f1"] / nominal.data["k_f1"]
+    np.testing.assert_allclose(ratio, np.exp(rec.sigma_log * z), rtol=1e-12)
+    assert "kf1_J" in d.drawn and drawn.draw is None  # the draw is not kept on the result
     z = np.array([d._normal("f", "c", "r", f"m{i}") for i in range(4000)])
     assert abs(z.mean()) < 0.05 and z.std() == pytest.approx(1.0, abs=0.05)
 
@@ -60,4 +77,4 @@ def test_the_log_factor_has_the_band_sigma(ima):
 def test_a_convention_is_held_and_listed(ima):
     _, d, _ = valid_draw(ima, 0, 3)
     assert any("d_r=3/2" in h for h in d.held)
-    assert any(r.startswith("pstar_M0(") for r in d.drawn)  # the P* law behind R (issue 9)
+    assert "pstar_M0" in d.drawn or "km_M0" in d.drawn  # the P* law behind R (issue 9)

@@ -35,8 +35,7 @@ def test_nominal_answer_is_the_machine_commands(ima, spec, machine):
 
 
 def test_without_scatter_every_sample_is_the_nominal_answer(ima, spec, machine, monkeypatch):
-    monkeypatch.setattr(draws, "INTERIM_BANDS", ())
-    monkeypatch.setattr(draws, "law_sigma", lambda p: None)
+    monkeypatch.setattr(draws.Draw, "_normal", lambda *a: 0.0)  # every factor exp(0) = 1
     s = summarise(spec, [score_sample(ima, spec, 0, k) for k in range(2)], 0)
     top = s["shortlist"][0]
     assert top["p_feasible"] == 1 and top["p_best"] == 1
@@ -45,7 +44,7 @@ def test_without_scatter_every_sample_is_the_nominal_answer(ima, spec, machine, 
     assert top["energy_J"]["p95"] == pytest.approx(e, rel=1e-12)
     f = s["fewest_units"]
     assert f["p_feasible"] == 1 and f["p_best"] == 1 and f["resolved_count"] == {"1": 2}
-    assert s["drawn_rules"] == {} and s["held_rules"]
+    assert s["drawn_rules"] and s["held_rules"]
 
 
 def test_with_scatter_the_answer_can_fail_and_the_summary_counts_it(ima, spec):
