@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from mdsel.catalog import laws
 from mdsel.catalog.completion import (
     NEEDED,
     RULES,
@@ -20,7 +21,6 @@ from mdsel.catalog.completion import (
     km_law,
 )
 from mdsel.catalog.io import load_catalog
-from mdsel.catalog import laws
 from mdsel.exceptions import CatalogError
 from mdsel.model.motor import (
     current_from_torque,
