@@ -38,6 +38,7 @@ import math
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -107,18 +108,24 @@ def _derived(df: pd.DataFrame) -> pd.DataFrame:
     return df
 
 
+@cache
 def reference_motors(root: Path | None = None) -> pd.DataFrame:
     """Every shipped motor, SI, sheet values only (``source`` datasheet) plus, as separate
     rows marked ``source`` paper, the paper's values (for the ``paper_ok`` laws)."""
     from mdsel.catalog.io import load_catalog, read_sidecar
     from mdsel.catalog.shipped import shipped_dir
+    from mdsel.exceptions import CatalogError
 
     base = root or shipped_dir()
     frames = []
     for path in sorted(base.rglob("*.csv")):
         if read_sidecar(path).get("kind") != "motor":
             continue
-        cat = load_catalog(path, partial=True)
+        try:
+            cat = load_catalog(path, partial=True)
+        except CatalogError as exc:  # a sheet that fails its own physics checks is left out
+            print(f"left out: {exc}", file=sys.stderr)
+            continue
         for source, prefixes in (("datasheet", ("datasheet",)), ("paper", ("paper:",))):
             df = _family_frame(cat, prefixes)
             if df[list(COLUMNS)].notna().to_numpy().any():
