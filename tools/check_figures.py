@@ -185,13 +185,14 @@ def section_sh100(tmp: Path) -> None:
 
 
 def section_laws(tmp: Path) -> None:
-    from mdsel.catalog.laws import LAWS, fitted
+    from mdsel.catalog import laws
 
-    for name in LAWS:
-        f = fitted(name)
-        show(f"laws.{name}", f"n {f.n}, LOO median {f.loo_median_pct:.1f} %, "
-             f"max {f.loo_max_pct:.0f} %, sigma_log {f.sigma_log:.3f}")  # fmt: skip
-    tool = ROOT / "tools" / "law_validation.py"
+    for name in laws.names():
+        f = laws.law(name)
+        s = f.stated
+        show(f"laws.{name}", f"n {f.n}, makers {len(f.makers)}, stated ±{s['median_pct']:.1f} % "
+             f"(p90 {s['p90_pct']:.0f} %), sigma_log {f.sigma_log:.3f}")  # fmt: skip
+    tool = ROOT / "tools" / "fit_laws.py"
     stale = subprocess.run([sys.executable, str(tool), "--check"], cwd=ROOT).returncode
     show("laws.table_in_docs", "stale" if stale else "current")
 

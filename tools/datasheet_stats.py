@@ -34,15 +34,18 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from mdsel.catalog.laws import DATASHEET_FAMILIES
-
 ROOT = Path(__file__).resolve().parents[1]
 CATALOGS = ROOT / "catalogs"
 RAW = ROOT.parent / "shared" / "data" / "datasheets"
 RAD_S_PER_RPM = math.pi / 30.0  # 1 rpm in rad/s
 
 # one list of the real datasheet families: the one the completion laws are fitted on
-FAMILIES = list(DATASHEET_FAMILIES)
+FAMILIES = [  # the real datasheet families transcribed before the open drive-train catalogue
+    "teco_jsma_pmb_2000rpm", "teco_jsma_pmc_3000rpm", "teco_jsma_pmh_1500rpm",
+    "siemens_1ft7044_ak7", "yaskawa_sgm7a_200v", "yaskawa_sgm7a_200v_fan",
+    "yaskawa_sgm7j_200v", "yaskawa_sgmah_100v", "yaskawa_sgmah_200v", "yaskawa_sgmsh_200v",
+    "incomplete/wittenstein_premo_320v",
+]  # fmt: skip
 NUM = [
     "M_n_Nm",
     "n_n_rpm",

@@ -1,7 +1,7 @@
 """IMA sensitivity study: which completion laws move the common unit, and by how much.
 
 For each law the IMA motor families rest on, the law's predictions are scaled by
-exp(±sigma_log) (its leave-one-out scatter, mdsel/catalog/laws.py) while the case is loaded
+exp(±sigma_log) (its stored leave-one-maker-out scatter, mdsel/catalog/laws.json) while the case is loaded
 and completed; the machine is then solved for the common unit (Eq. 32): the continuous
 optimum with free β and with β = 1 (stage 1) and the commercial common unit (stage 2,
 every pair feasible on all 8 axes, least summed energy). Prints a markdown table.
@@ -18,14 +18,14 @@ from pathlib import Path
 import numpy as np
 
 from mdsel.case import load_case
-from mdsel.catalog.laws import fitted, scaled
+from mdsel.catalog.laws import law, scaled
 from mdsel.results import Optimum
 from mdsel.select.axis import best_optimum, continuous_optima
 from mdsel.select.machine import axes_matrix
 
 ROOT = Path(__file__).resolve().parents[1]
 # the laws behind ELAU SH self-cooled and B&R 8LSA values that enter the energy or a limit
-LAWS = ("pstar_M0", "km_Mn", "kf1_J", "peak_ratio", "nmax_voltage", "kt_voltage", "kt2_sat")
+LAWS = ("pstar_M0", "km_M0", "kf1_J", "peak_M0", "nmax_voltage", "kt_voltage", "kt2_sat")
 
 
 def common_unit(path: Path) -> dict:
@@ -66,7 +66,7 @@ def main(argv: list[str]) -> int:
         print("|---|---|---|---|")
         print(row("laws as fitted", common_unit(path)))
         for name in LAWS:
-            s = fitted(name).sigma_log
+            s = law(name, "self").sigma_log
             for sign in (-1, 1):
                 with scaled({name: math.exp(sign * s)}):
                     r = common_unit(path)

@@ -36,7 +36,7 @@ VALUE_WORDS = {
     "M_idle_Nm": "idle torque T012",
     "omega_idle_rad_s": "idle-torque speed",
 }
-# the laws and their leave-one-out table (tools/law_validation.py writes it)
+# the laws and their cross-maker error table (tools/fit_laws.py writes it)
 DOCS = "docs/validation.md"
 WHERE = f"laws and their leave-one-out errors: {DOCS}"
 _ERROR = re.compile(r"(LOO|leave-one-out|±)\s*[^;,)]*", re.IGNORECASE)
