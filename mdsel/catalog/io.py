@@ -181,11 +181,11 @@ class Catalog:
                 for name in self.data.index[rows.to_numpy()]:
                     self.estimates.pop((name, column), None)
         else:
-            idx = np.flatnonzero(rows.to_numpy())
+            idx = np.flatnonzero(rows.to_numpy()).tolist()
             text = {id(r): r.render() for r in records}
             self.prov.loc[rows, column] = [text[id(records[i])] for i in idx]
-            names = self.data.index
-            self.estimates.update({(names[i], column): records[i] for i in idx})
+            names = list(self.data.index)
+            self.estimates.update({(str(names[i]), column): records[i] for i in idx})
         self.data[column] = self.data[column].astype(float)
 
     def has(self, column: str) -> pd.Series:
