@@ -223,6 +223,7 @@ def stall_from_pstar_law(M_n, k_t1, k_t2, P_Fe_n, d_r, p_star_of_M0):
     at I_n, so its root is unique where it exists; NaN where it does not (the law's P* never
     exceeds the iron loss at ω_n before the vertex of Eq. 6). Returns (I_0, R).
     """
+    M_n, k_t1, k_t2, P_Fe_n, d_r = (np.asarray(v, float) for v in (M_n, k_t1, k_t2, P_Fe_n, d_r))
     I_n = current_from_torque(M_n, k_t1, k_t2)
     with np.errstate(divide="ignore"):
         I_top = np.where(k_t2 < 0, -k_t1 / (2 * np.minimum(k_t2, -1e-300)), 20 * I_n)

@@ -211,11 +211,10 @@ def test_energy_sizing_still_needs_the_loss_data():
 
 def test_laws_recover_sh100_resistance_stall_point_and_speed(raw):
     """SH100/30 with its Sec. 2.3 values (R, M_0, n_max, second point) removed, completed by
-    the stored laws from Table 6's k_t1, k_t2, k_f1: the P* law and Eq. 16-17 give R = 1.91 Ω
-    (true 1.81 Ω, +6 %) and M_0 = 9.80 N m (true 10, −2 %), within the P* law's stated error.
-    The voltage law gives n_max = 4049 rpm (true 6000 rpm, −33 %): it is fitted on Yaskawa
-    alone (one maker, cross-maker error unknown) and its 9 % leave-one-frame-out error does
-    not hold on ELAU (docs/validation.md)."""
+    the stored laws (self-cooled fits over 9 makers) from Table 6's k_t1, k_t2, k_f1: the P*
+    law and Eq. 16-17 give R = 2.34 Ω (true 1.81 Ω, +29 %: beyond the law's median error
+    of 22 %, within its p90 of 40 %) and M_0 = 9.48 N m (true 10, −5 %); the voltage law
+    gives n_max = 6643 rpm (true 6000 rpm, +11 %, within its stated ±29 %)."""
     cat = raw["elau_sh_selfcooled"].copy()
     for col in ("R_ohm", "M_0_Nm", "omega_max_rad_s", "M_2_Nm", "omega_2_rad_s"):
         cat.data.loc["SH-10030100", col] = np.nan
@@ -225,12 +224,12 @@ def test_laws_recover_sh100_resistance_stall_point_and_speed(raw):
     assert p["P_star_W"].startswith("estimated:pstar_M0(")
     assert p["R_ohm"].startswith("estimated:R by Eq. 16 via pstar_M0(")
     assert p["omega_max_rad_s"].startswith("estimated:nmax_voltage(")
-    stated = cat.estimates[("SH-10030100", "P_star_W")].p90_pct
-    assert r["R_ohm"] / SH100_SEC23["R"] - 1 == pytest.approx(0.058, abs=0.01)
-    assert r["M_0_Nm"] / SH100_SEC23["M_0"] - 1 == pytest.approx(-0.020, abs=0.01)
-    assert 100 * abs(r["R_ohm"] / SH100_SEC23["R"] - 1) < stated
+    stated = cat.estimates[("SH-10030100", "P_star_W")]
+    assert r["R_ohm"] / SH100_SEC23["R"] - 1 == pytest.approx(0.292, abs=0.01)
+    assert r["M_0_Nm"] / SH100_SEC23["M_0"] - 1 == pytest.approx(-0.052, abs=0.01)
+    assert stated.median_pct < 100 * (r["R_ohm"] / SH100_SEC23["R"] - 1) < stated.p90_pct
     assert r["omega_max_rad_s"] / (SH100_SEC23["n_max"] * RAD_S_PER_RPM) - 1 == pytest.approx(
-        -0.325, abs=0.01
+        0.107, abs=0.01
     )
     # the rated point lies on the limit curve: Eq. 16 holds at ω_n with the Table 6 k_f1
     args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], r["k_t1"], r["k_t2"])
@@ -380,7 +379,7 @@ def test_phase_u3_linear_law_and_rated_current(done):
     d = done["phase_u3_2000rpm"].data
     assert (d["k_t2"] == 0).all() and (d["k_t1"] == d["k_T_NmA"]).all()
     assert d["I_n_A"].to_numpy() == pytest.approx((d["M_n_Nm"] / d["k_T_NmA"]).to_numpy())
-    assert d.loc["U307F30", "R_ohm"] == pytest.approx(1.4425, abs=0.002)  # stored laws (issue 19)
+    assert d.loc["U307F30", "R_ohm"] == pytest.approx(0.8395, abs=0.002)  # stored laws (issue 19)
 
 
 # --- a convex Eq. 7 fit: the refitted line reaches everything derived from it (issue 11) ------

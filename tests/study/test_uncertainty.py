@@ -58,9 +58,11 @@ def test_with_scatter_the_answer_can_fail_and_the_summary_counts_it(ima, spec):
     assert top["p_best"] == pytest.approx(
         sum(r.best_unit == spec.shortlist[0] for r in samples) / 5
     )
-    # with the datasheet laws (issue 9) SH100/30 direct stays feasible in every draw, but the
-    # scatter of the laws makes another unit the best in some of them
-    assert top["p_feasible"] == 1 and 0 < top["p_best"] < 1
+    # with the stored laws (issue 19) the nominal best, SH140/30-200 direct, rests on an
+    # estimated R (Eq. 16 from the P* law, amplified by its large iron loss) and stays
+    # feasible in every draw, but the scatter makes another unit (SH100/30 direct, whose R
+    # the paper prints, in 2 of these 5) the best in most of them
+    assert top["p_feasible"] == 1 and top["p_best"] < 1
     e = sorted(r.unit_energy_J[0] for r in samples)
     assert (
         e[0] <= top["energy_J"]["p5"] <= top["energy_J"]["p50"] <= top["energy_J"]["p95"] <= e[-1]
