@@ -14,6 +14,11 @@ from the local solver by a direct search algorithm". :func:`multistart` does tha
 4. SLSQP from every other start; every endpoint is re-evaluated and its constraint
    violation checked explicitly; feasible endpoints closer than ``dedup_tol`` are one
    local minimum;
+   a run whose iterate and scaled objective stop moving (``|Δu| ≤ 10·eps`` and ``|Δf| ≤
+   ftol`` over ``STALL_ITERS`` iterations; at a kink of the objective, e.g. a catalog point
+   of an interpolated family, SLSQP's line search keeps failing there and it would run to
+   ``maxiter``) is stopped and counted as converged: ``ftol`` is met, and the endpoint is
+   checked for feasibility like every other;
 5. if the best feasible endpoint is not a strictly converged SLSQP point (or nothing is
    feasible), it is polished by Nelder–Mead on an exact-penalty merit inside the box,
    followed by SLSQP from there;
@@ -36,6 +41,9 @@ from scipy.optimize import OptimizeResult, minimize
 
 from mdsel.continuous.starts import latin_hypercube, sobol
 from mdsel.exceptions import InputError
+
+STALL_ITERS = 5
+"""SLSQP iterations without progress (iterate and objective unchanged) that end a run."""
 
 
 class MultistartResult(OptimizeResult):
@@ -541,12 +549,44 @@ def _skipped(i: int, x0_i, u0, minimum: int) -> OptimizeResult:
     )  # fmt: skip
 
 
+class _Stall:
+    """SLSQP callback: stops the run once the iterate and the scaled objective have not moved
+    (``|Δu| ≤ xtol``, ``|Δf| ≤ ftol``) for :data:`STALL_ITERS` iterations in a row."""
+
+    def __init__(self, xtol: float, ftol: float):
+        self.xtol, self.ftol = xtol, ftol
+        self.last: tuple[np.ndarray, float] | None = None
+        self.quiet = 0
+        self.stalled = False
+
+    def __call__(self, intermediate_result) -> None:
+        x, f = np.array(intermediate_result.x, dtype=float), float(intermediate_result.fun)
+        if self.last is not None:
+            x0, f0 = self.last
+            still = np.max(np.abs(x - x0), initial=0.0) <= self.xtol and abs(f - f0) <= self.ftol
+            self.quiet = self.quiet + 1 if still else 0
+        self.last = (x, f)
+        if self.quiet >= STALL_ITERS:
+            self.stalled = True
+            raise StopIteration
+
+
 def _local_run(P, i: int, u0, x0_i, jac, box, cons, opts, feas_tol: float) -> OptimizeResult:
     """One SLSQP run from start ``i`` (``u0`` scaled, ``x0_i`` as given), its record."""
     n_before = P.nfev
+    stall = _Stall(10 * opts["eps"], opts["ftol"])
     try:
-        r = _minimize(P.f, u0, method="SLSQP", jac=jac, bounds=box, constraints=cons, options=opts)
+        r = _minimize(
+            P.f, u0, method="SLSQP", jac=jac, bounds=box, constraints=cons, options=opts,
+            callback=stall,
+        )  # fmt: skip
         u, status, message, nit = np.clip(r.x, 0, 1), int(r.status), str(r.message), r.nit
+        if stall.stalled:
+            status = 0
+            message = (
+                f"Optimization terminated: iterate and objective unchanged for {STALL_ITERS} "
+                "iterations (|du| <= 10 eps, |df| <= ftol)"
+            )
     except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
         u, status, message, nit = u0.copy(), -1, f"SLSQP raised {exc!r}", 0
     f, cv, feasible = _endpoint(P, u, feas_tol)
