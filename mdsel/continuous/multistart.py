@@ -123,6 +123,7 @@ class _Problem:
                     f"'fun': g}}, got {c!r}"
                 )
         self.f_scale = 1.0
+        self.eps: float | None = None  # set: SLSQP's gradients are batched with this step
         self.nfev = 0
         self._fcache: dict[bytes, float] = {}
         self._gcache: dict[bytes, tuple] = {}
@@ -149,7 +150,7 @@ class _Problem:
     def f_raw(self, u) -> float:
         key = np.asarray(u, dtype=float).tobytes()
         if self.batch is not None and key not in self._fcache:
-            self.prefetch([np.asarray(u, dtype=float)])  # f and g of a point in one call
+            self.prefetch(self._with_stencil(u))  # f and g of a point in one call
         if key not in self._fcache:
             self.nfev += 1
             try:
@@ -169,7 +170,7 @@ class _Problem:
     def g(self, u) -> tuple[list[np.ndarray], list[np.ndarray]]:
         key = np.asarray(u, dtype=float).tobytes()
         if self.batch is not None and key not in self._gcache:
-            self.prefetch([np.asarray(u, dtype=float)])
+            self.prefetch(self._with_stencil(u))
         if key not in self._gcache:
             x = self.to_x(u)
             out = []
@@ -209,6 +210,13 @@ class _Problem:
             key = np.asarray(u, dtype=float).tobytes()
             self._fcache[key] = float(fk) if math.isfinite(fk) else math.inf
             self._gcache[key] = ([_sanitize(gk, self.bad, -1.0)], [])
+
+    def _with_stencil(self, u) -> list[np.ndarray]:
+        """``u`` and, when gradients are batched (``self.eps`` set), its forward-difference
+        points: SLSQP asks for the gradient at most points it evaluates, so they share
+        one batch call (a rejected line-search point costs d points more, not a call)."""
+        u = np.asarray(u, dtype=float)
+        return self._steps(u, self.eps)[0] if self.eps is not None else [u]
 
     def _steps(self, u, eps: float) -> tuple[list[np.ndarray], np.ndarray]:
         """Forward-difference points u + h_i e_i (h_i < 0 at the upper bound)."""
@@ -402,6 +410,8 @@ def multistart(
         raise InputError("no start points (n_starts = 0, centre = False and no x0)")
     run_order = _scale_and_order(P, starts_u, f_scale, order, feas_tol, batch is not None)
 
+    if batch is not None:
+        P.eps = eps
     cons = P.scipy_constraints(eps)
     opts = {"maxiter": maxiter, "ftol": ftol, "eps": eps}
     jac = (lambda u: P.jac_f(u, eps)) if batch is not None else None

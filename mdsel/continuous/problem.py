@@ -19,6 +19,7 @@ from mdsel.continuous.fit import ContinuousFamily, fit_family
 from mdsel.continuous.multistart import multistart
 from mdsel.continuous.starts import sobol
 from mdsel.load.profile import Profile
+from mdsel.model.cycle_moments import StackedLoad, score_stacked
 from mdsel.model.limits import scaled_margins
 from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, EvalSettings, score_pairs
 from mdsel.model.reducer import DIRECT_DRIVE
@@ -69,6 +70,7 @@ class ContinuousProblem:
     settings: EvalSettings = field(default_factory=EvalSettings)
     objective: str = "energy"
     fit: str = "interpolation"
+    _stacked: StackedLoad | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def alpha_bounds(self) -> tuple[float, float]:
@@ -81,13 +83,11 @@ class ContinuousProblem:
     def params(self, alpha, beta) -> tuple[dict, dict]:
         alpha = np.atleast_1d(np.asarray(alpha, float))
         beta = np.broadcast_to(np.atleast_1d(np.asarray(beta, float)), alpha.shape)
-        mc = [c for c in MOTOR_KEYS if c in self.motors.columns]
-        m = self.motors(alpha, mc)
+        m = self.motors(alpha, [c for c in MOTOR_KEYS if c in self.motors.curves])
         if self.reducers is None:
             r = {k: np.full(alpha.shape, v) for k, v in DIRECT_DRIVE.items()}
         else:
-            rc = [c for c in REDUCER_KEYS if c in self.reducers.columns]
-            r = self.reducers(beta, rc)
+            r = self.reducers(beta, [c for c in REDUCER_KEYS if c in self.reducers.curves])
         return m, r
 
     def evaluate(self, alpha, beta) -> dict:
@@ -108,6 +108,25 @@ class ContinuousProblem:
         margins = scaled_margins(per_axis, self.settings.thermal)  # Eq. 26, normalised
         out["margins"] = margins
         return out
+
+    def evaluate_batch(self, alpha, beta) -> tuple[np.ndarray, dict]:
+        """The objective (k,) and the normalised margins {check: (k,)} at k (α, β) points,
+        every axis of every point in one call (:func:`mdsel.model.cycle_moments.score_stacked`,
+        closed-form cycle moments where exact): what the seeds and SLSQP read. The same
+        values as :meth:`evaluate` (the one path, which the reported optimum is re-checked
+        by) to rounding (``tests/continuous/test_problem.py``)."""
+        if self._stacked is None:
+            self._stacked = StackedLoad.of(self.profiles)
+        m, r = self.params(alpha, beta)
+        res = score_stacked(self._stacked, m, r, self.settings)
+        cols = {
+            "energy_J": res["energy_J"].sum(axis=1),  # Eq. 32 (Eq. 27 for one axis)
+            "mass_kg": res["mass_kg"][:, 0],  # Eq. 28
+            "M_rms_Nm": res["M_rms_Nm"].max(axis=1),
+            "M_n_Nm": np.asarray(m["M_n_Nm"], float),
+        }
+        margins = scaled_margins(res, self.settings.thermal)  # Eq. 26, normalised
+        return cols[OBJECTIVES[self.objective][0]], margins
 
     def seed_points(self, grid_seed: int, n_sobol: int, seed: int) -> np.ndarray:
         """(k, 2) points: a log-spaced ``grid_seed``² grid of (α, β) and ``n_sobol``
@@ -132,9 +151,9 @@ class ContinuousProblem:
         log-scaled unit box) from those taken — distinct valleys, not one valley twice."""
         k = LOCAL_RUNS if k is None else k
         X = self.seed_points(grid_seed, n_sobol, seed)
-        e = self.evaluate(X[:, 0], X[:, 1])
-        ok = np.all([m >= 0 for m in e["margins"].values()], axis=0)
-        f = np.where(ok & np.isfinite(e["objective"]), e["objective"], np.inf)
+        obj, margins = self.evaluate_batch(X[:, 0], X[:, 1])
+        ok = np.all([m >= 0 for m in margins.values()], axis=0)
+        f = np.where(ok & np.isfinite(obj), obj, np.inf)
         U = np.column_stack([_unit(X[:, j], *b) for j, b in enumerate(self._bounds())])
         taken: list[int] = []
         for i in np.argsort(f, kind="stable"):
@@ -168,16 +187,13 @@ class ContinuousProblem:
             if key not in cache:
                 if len(cache) > 4096:
                     cache.clear()
-                e = self.evaluate([key[0]], [key[1]])
-                cache[key] = (
-                    float(e["objective"][0]),
-                    np.array([g[0] for g in e["margins"].values()]),
-                )
+                obj, margins = self.evaluate_batch([key[0]], [key[1]])
+                cache[key] = (float(obj[0]), np.array([g[0] for g in margins.values()]))
             return cache[key]
 
         def batch(X):
-            e = self.evaluate(X[:, 0], X[:, 1])
-            return e["objective"], np.stack(list(e["margins"].values()), axis=1)
+            obj, margins = self.evaluate_batch(X[:, 0], X[:, 1])
+            return obj, np.stack(list(margins.values()), axis=1)
 
         a_lo, a_hi = self.alpha_bounds
         b_lo, b_hi = self.beta_bounds

@@ -123,16 +123,26 @@ def scaled_margins(per_axis: list[dict], thermal: str, cap: float = 10.0) -> dic
     Checks the catalog never bounds (all NaN) are left out. NaN (no current at all) counts
     as a violation (−1); +inf (no such limit, e.g. the vertex of a linear law) is capped at
     ``cap`` so that the solver sees finite margins.
+
+    ``per_axis`` is a list of result dicts (one per axis, arrays (k,)) or one dict whose
+    columns have the axes on their last dimension ((k, A) or (k, 1), as
+    :func:`mdsel.model.cycle_moments.score_stacked` gives).
     """
     margins = {}
-    for name, c in active_limits(thermal).items():
-        if not c.stage1:
-            continue
-        with np.errstate(invalid="ignore"):
-            g = np.min([(a[c.limit] - a[c.value]) / a[c.scale] for a in per_axis], axis=0)
-        if np.all(np.isnan(g)):
-            continue  # the catalog has no such limit
-        margins[name] = np.minimum(np.where(np.isnan(g), -1.0, g), cap)
+    stacked = isinstance(per_axis, dict)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        for name, c in active_limits(thermal).items():
+            if not c.stage1:
+                continue
+            if stacked:
+                a = per_axis
+                g = ((a[c.limit] - a[c.value]) / a[c.scale]).min(axis=-1)
+            else:
+                g = np.min([(a[c.limit] - a[c.value]) / a[c.scale] for a in per_axis], axis=0)
+            nan = np.isnan(g)
+            if nan.all():
+                continue  # the catalog has no such limit
+            margins[name] = np.minimum(np.where(nan, -1.0, g), cap)
     return margins
 
 

@@ -246,7 +246,7 @@ def limit_columns(
 ) -> dict:
     """The result columns that need no per-sample work: limits (Eq. 19-20, 26), speeds,
     load figures, mass (Eq. 28), the inertia ratio. Shared by :func:`score_pairs` and the
-    fast path.
+    fast path (:func:`limit_values` on the profile's :func:`load_constants`).
 
     The inertia ratio is the vendors' J_load/J_motor at the motor shaft,
     (J_r + J_l/β²)/J_m, with J_l the load's inertia at the load shaft when the profile
@@ -254,9 +254,38 @@ def limit_columns(
     (typically 5-30x for stable tuning); ``inertia_ratio_max`` (None: no bound) makes it
     a check, ``margin_inertia_ratio``.
     """
-    omega_m_rms = r["beta"] * profile.omega_l_rms  # ω_m = β ω_l
-    J_l = getattr(profile, "J_l", None)
-    J_l = np.nan if J_l is None else float(J_l)
+    return limit_values(load_constants(profile), m, r, n, inertia_ratio_max)
+
+
+def load_constants(profile: ProfileLike) -> dict:
+    """The load figures the limits read, cached on the profile: ``omega_l_rms``,
+    ``omega_l_peak`` = max|ω_l| [rad/s], ``L_peak`` = max|L|, ``L_rms``, ``L_cubic`` (the
+    gearbox rating's cubic mean) [N·m], ``omega_mean`` = ∫|ω_l| dt / t_c [rad/s], ``E_m``
+    [J], ``J_l`` [kg·m²] (NaN when the profile does not know it)."""
+    cache = profile.__dict__.setdefault("_ratings", {})
+    if "L_cubic" not in cache:
+        cache["L_cubic"] = float(cubic_mean_torque(profile.L, profile.omega_l, profile.w))
+        cache["omega_mean"] = float(mean_speed(profile.omega_l, profile.w, profile.t_c))
+    if "omega_l_peak" not in cache:
+        J_l = getattr(profile, "J_l", None)
+        cache["omega_l_peak"] = float(np.abs(profile.omega_l).max())
+        cache["L_peak"] = float(np.abs(profile.L).max())
+        cache["J_l"] = np.nan if J_l is None else float(J_l)
+    return {
+        "omega_l_rms": profile.omega_l_rms,
+        "L_rms": profile.L_rms,
+        "E_m": profile.E_m,
+        **{k: cache[k] for k in ("omega_l_peak", "L_peak", "J_l", "L_cubic", "omega_mean")},
+    }
+
+
+def limit_values(
+    consts: dict, m: dict, r: dict, shape, inertia_ratio_max: float | None = None
+) -> dict:
+    """:func:`limit_columns` from the load figures ``consts`` (:func:`load_constants`;
+    floats, or arrays (A,) of A axes against parameters of shape (k, 1): columns (k, A)).
+    ``shape`` is that of the columns that depend on the load only (n, or (k, A))."""
+    omega_m_rms = r["beta"] * consts["omega_l_rms"]  # ω_m = β ω_l
     ratio_max = np.nan if inertia_ratio_max is None else float(inertia_ratio_max)
     lim_args = (omega_m_rms, m["P_star_W"], m["R_ohm"], m["d_r"], m["k_f1"], m["k_f2"])
     M_lim = limit_torque(*lim_args, m["k_t1"], m["k_t2"])  # Eq. 19-20
@@ -264,13 +293,16 @@ def limit_columns(
     # is concave in ω (k_f2 ≥ 0) and Eq. 6 concave increasing (k_t2 ≤ 0), so the chord lies
     # below the curve: conservative (a departure from the paper, docs/model.md)
     no_loss = ~np.isfinite(m["R_ohm"] + m["P_star_W"] + m["k_f1"] + m["k_f2"])
-    M_0 = m.get("M_0_Nm", m["M_n_Nm"])
-    x = omega_m_rms / m["omega_n_rad_s"]
-    M_lim = np.where(no_loss, np.maximum(M_0 + (m["M_n_Nm"] - M_0) * x, 0.0), M_lim)
-    # the same chord in current for the I_RMS check, from the law's currents at the stall
-    # and rated torques (Eq. 8): Eq. 19 is concave in ω, so it lies below it too
-    I_0, I_n = (current_from_torque(M, m["k_t1"], m["k_t2"]) for M in (M_0, m["M_n_Nm"]))
-    I_lim = np.where(no_loss, np.maximum(I_0 + (I_n - I_0) * x, 0.0), limit_current(*lim_args))
+    I_lim = limit_current(*lim_args)  # Eq. 19
+    if np.any(no_loss):
+        M_0 = m.get("M_0_Nm", m["M_n_Nm"])
+        x = omega_m_rms / m["omega_n_rad_s"]
+        M_lim = np.where(no_loss, np.maximum(M_0 + (m["M_n_Nm"] - M_0) * x, 0.0), M_lim)
+        # the same chord in current for the I_RMS check, from the law's currents at the
+        # stall and rated torques (Eq. 8): Eq. 19 is concave in ω, so it lies below it too
+        I_0, I_n = (current_from_torque(M, m["k_t1"], m["k_t2"]) for M in (M_0, m["M_n_Nm"]))
+        I_lim = np.where(no_loss, np.maximum(I_0 + (I_n - I_0) * x, 0.0), I_lim)
+    zeros = np.zeros(shape)
     return {
         "M_n_Nm": m["M_n_Nm"],
         "beta": r["beta"],
@@ -281,22 +313,23 @@ def limit_columns(
         "M_max_capped_Nm": m["M_max_eff_Nm"],  # M_max capped by the inverter (Sec. 3.1)
         "M_vertex_Nm": torque_vertex(m["k_t1"], m["k_t2"]),
         "I_inv_max_A": m["I_inv_max_A"],
-        "omega_m_peak_rad_s": r["beta"] * np.abs(profile.omega_l).max(),
+        "omega_m_peak_rad_s": r["beta"] * consts["omega_l_peak"],
         "omega_m_max_rad_s": m["omega_max_rad_s"],
         "omega_n_rad_s": m["omega_n_rad_s"],
         "omega_in_max_rad_s": r["omega_in_max_rad_s"],
-        "L_peak_Nm": np.full(n, np.abs(profile.L).max()),
-        "L_rms_Nm": np.full(n, profile.L_rms),
+        "L_peak_Nm": zeros + consts["L_peak"],
+        "L_rms_Nm": zeros + consts["L_rms"],
         "M_out_max_Nm": r["M_out_max_Nm"],
         "M_out_cont_Nm": r["M_out_cont_Nm"],
-        **rating_columns(profile, r, n),
+        **rating_values(consts, r, zeros),
         "P_star_W": m["P_star_W"],
-        "E_load": np.full(n, profile.E_m),
+        "E_load": zeros + consts["E_m"],
         # Eq. 28: m_mot + m_inv + m_gear (a part without a mass adds none)
         "mass_kg": m["mass_kg"] + np.nan_to_num(m["m_inv_kg"]) + np.nan_to_num(r["mass_kg"]),
         # load inertia at the motor shaft over the motor's: (J_r + J_l/β²)/J_m
-        "inertia_ratio": (np.nan_to_num(r["J_r_kgm2"]) + J_l / r["beta"] ** 2) / m["J_m_kgm2"],
-        "inertia_ratio_max": np.full(n, ratio_max),
+        "inertia_ratio": (np.nan_to_num(r["J_r_kgm2"]) + consts["J_l"] / r["beta"] ** 2)
+        / m["J_m_kgm2"],
+        "inertia_ratio_max": zeros + ratio_max,
     }
 
 
@@ -305,16 +338,18 @@ def rating_columns(profile: ProfileLike, r: dict, n: int) -> dict:
     output torque compared with T2N by the sheet's definition (speed-weighted cubic mean
     where ``rating_cubic`` = 1, else L_RMS), the peak-torque limit (T2B, else the
     emergency-stop torque) and the mean input speed compared with n1N."""
-    cache = profile.__dict__.setdefault("_ratings", {})
-    if not cache:
-        cache["L_cubic"] = float(cubic_mean_torque(profile.L, profile.omega_l, profile.w))
-        cache["omega_mean"] = float(mean_speed(profile.omega_l, profile.w, profile.t_c))
+    return rating_values(load_constants(profile), r, np.zeros(n))
+
+
+def rating_values(consts: dict, r: dict, zeros) -> dict:
+    """:func:`rating_columns` from the load figures (:func:`load_constants`); ``zeros``
+    has the shape of the load-only columns."""
     cubic = r["rating_cubic"] == 1.0
     T2B = r["M_out_max_Nm"]
     return {
-        "L_rating_Nm": np.where(cubic, cache["L_cubic"], profile.L_rms) + np.zeros(n),
-        "M_out_peak_lim_Nm": np.where(np.isnan(T2B), r["M_out_em_Nm"], T2B) + np.zeros(n),
-        "omega_m_mean_rad_s": r["beta"] * cache["omega_mean"],  # ω_m = β ω_l
+        "L_rating_Nm": np.where(cubic, consts["L_cubic"], consts["L_rms"]) + zeros,
+        "M_out_peak_lim_Nm": np.where(np.isnan(T2B), r["M_out_em_Nm"], T2B) + zeros,
+        "omega_m_mean_rad_s": r["beta"] * consts["omega_mean"],  # ω_m = β ω_l
         "omega_in_n_rad_s": r["omega_in_n_rad_s"],
     }
 
@@ -328,6 +363,9 @@ __all__ = [
     "ProfileLike",
     "efficiency_classes",
     "limit_columns",
+    "limit_values",
+    "load_constants",
     "rating_columns",
+    "rating_values",
     "score_pairs",
 ]
