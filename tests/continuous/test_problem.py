@@ -53,3 +53,32 @@ def test_ideal_drive_stage1_equals_unlimited_inverter():
     # the peak-torque cap of stage 1 is the motor's own M_max (Sec. 3.1, ideal inverter)
     m = cand.motors
     assert np.array_equal(m["M_max_eff_Nm"].to_numpy(), m["M_max_Nm"].to_numpy())
+
+
+def _case_problem(name, axes=None):
+    case = load_case(CASE.parent / name)
+    profiles = [a.profile for a in case.axes][: axes or None]
+    red = case.reducer_families[0].family if case.reducer_families else None
+    return build_problem(case.candidates, case.motor_families[0].family, red, profiles,
+                         case.settings)  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "name, axes",
+    [("winch_phase_3000.yaml", None), ("ima.yaml", None), ("belt_axis.yaml", None)],
+)
+def test_batch_equals_the_model_at_sample_points(name, axes):
+    """evaluate_batch (every axis in one call, closed forms where exact: the winch's Phase
+    U3 law is linear; the IMA's ELAU SH is not, over 8 axes) gives the objective and every
+    margin of evaluate (score_pairs per axis) at 30 random points of the box."""
+    prob = _case_problem(name, axes)
+    rng = np.random.default_rng(3)
+    (a_lo, a_hi), (b_lo, b_hi) = prob.alpha_bounds, prob.beta_bounds
+    a = a_lo * (a_hi / a_lo) ** rng.uniform(0, 1, 30)
+    b = b_lo * (b_hi / b_lo) ** rng.uniform(0, 1, 30) if b_hi > b_lo else np.full(30, b_lo)
+    exact = prob.evaluate(a, b)
+    obj, margins = prob.evaluate_batch(a, b)
+    np.testing.assert_allclose(obj, exact["objective"], rtol=1e-10)
+    assert list(margins) == list(exact["margins"])
+    for k, g in exact["margins"].items():
+        np.testing.assert_allclose(margins[k], g, rtol=1e-10, atol=1e-12, err_msg=k)

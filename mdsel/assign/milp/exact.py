@@ -6,12 +6,15 @@ from __future__ import annotations
 import time
 import warnings
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import cvxpy as cp
 import numpy as np
 import scipy.sparse as sp
 
 from mdsel.assign.milp.parts import MOTOR, REDUCER, Structure
+
+if TYPE_CHECKING:  # cvxpy (0.6-0.9 s to import) is loaded when a MILP is built
+    import cvxpy as cp
 
 #: HiGHS's default stopping gap is 1e-4; machine energies are compared closer than that.
 DEFAULT_MIP_REL_GAP = 1e-7
@@ -33,6 +36,8 @@ def highs_start(problem: cp.Problem, start) -> bool:
     here the "previous solution" is ours, laid out in cvxpy's column order. This uses cvxpy
     internals (``_solver_cache``, the stuffing's ``var_offsets``); if they are not there, the
     start is skipped (slower, never wrong)."""
+    import cvxpy as cp
+
     try:
         import highspy
 
@@ -85,6 +90,8 @@ def quiet_highs_banner() -> None:
 def run_highs(problem: cp.Problem, y, n_groups, opts, verbose, start=None) -> Solve:
     """Solve ``problem`` with HiGHS (``opts``: HiGHS options, ``start``: an incumbent);
     the stocked parts are read from the boolean ``y`` (None: no part variable)."""
+    import cvxpy as cp
+
     t0 = time.perf_counter()
     if not verbose:
         quiet_highs_banner()
@@ -129,6 +136,8 @@ def highs_options(deadline, rel_gap, abs_gap) -> dict:
 
 def cap_constraints(y, group_kind, caps: dict):
     """``caps``: {"total": K, MOTOR: K_m, REDUCER: K_r}, each optional."""
+    import cvxpy as cp
+
     cons = []
     if caps.get("total") is not None:
         cons.append(cp.sum(y) <= caps["total"])
@@ -143,6 +152,8 @@ def cap_constraints(y, group_kind, caps: dict):
 def min_parts(st: Structure, caps: dict, objective: np.ndarray, deadline, verbose) -> Solve:
     """Count stage: least ``objective @ y`` with every row covered (set-cover MILP, module
     docstring). Rows that a column needing no part covers are covered for free."""
+    import cvxpy as cp
+
     G = st.n_groups
     fin = np.isfinite(st.cost)
     pr, pc = np.nonzero(fin)
@@ -200,6 +211,8 @@ def solve_energy_milp(
 
     Parts no kept pair touches are dropped. Returns the solve (its gap in units of ``D``)
     and the indices of the parts it decided (``Solve.open_groups`` is over those)."""
+    import cvxpy as cp
+
     n = D.shape[0]
     pr, pc = np.nonzero(keep_pair)
     used = np.unique(np.r_[st.p1[pc], st.p2[pc]])
