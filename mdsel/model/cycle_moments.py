@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mdsel.model.axis import power_terms
+from mdsel.model.motor import current_from_torque
 from mdsel.model.pair import (
     MOTOR_KEYS,
     REDUCER_KEYS,
@@ -83,11 +84,6 @@ def mechanical_energy(v: np.ndarray, beta, m: np.ndarray) -> np.ndarray:
 def iron_energy(beta, k_f1, k_f2, int_abs_omega_l, int_omega_l2) -> np.ndarray:
     """∫ (k_f1 |ω_m| + k_f2 ω_m²) dt [J] (Eq. 10-11) with ω_m = β ω_l (β > 0)."""
     return k_f1 * beta * int_abs_omega_l + k_f2 * beta**2 * int_omega_l2
-
-
-def copper_energy_linear(int_M2, R, d_r, k_t1) -> np.ndarray:
-    """∫ d_r R I² dt [J] (Eq. 9) for a linear law, k_t2 = 0: I = |M|/k_t1 (Eq. 8)."""
-    return d_r * R * int_M2 / k_t1**2
 
 
 def inverter_energy(t_c, int_I, int_I2, k_i0, k_i1, k_i2) -> np.ndarray:
@@ -183,9 +179,10 @@ def score_stacked(load: StackedLoad, m: dict, r: dict, settings: EvalSettings) -
 
     ``m`` and ``r`` hold :data:`~mdsel.model.pair.MOTOR_KEYS` and
     :data:`~mdsel.model.pair.REDUCER_KEYS` arrays of shape (k,) (missing keys: NaN). The
-    closed forms of the module docstring are used where they are exact (k_t2 = 0 and
-    k_t1 > 0 at every point, net energy); otherwise the model's own per-sample terms
-    (:func:`mdsel.model.axis.power_terms`) on the concatenated samples. Points are taken
+    closed forms of the module docstring are used where they are exact: with net energy
+    the mechanical and iron terms always, the current terms when k_t2 = 0 and k_t1 > 0 at
+    every point (else Eq. 8 on the samples); without regeneration (∫ max(P_el, 0) dt) the
+    model's own per-sample terms (:func:`mdsel.model.axis.power_terms`). Points are taken
     in chunks of at most ``settings.chunk_values`` point × samples.
     """
     k = np.asarray(r["beta"]).size
@@ -217,13 +214,13 @@ def _score_chunk(load: StackedLoad, m: dict, r: dict, settings: EvalSettings) ->
     v = torque_coefficients(beta, m["J_m_kgm2"], r["J_r_kgm2"], m["d_m"], r["eta_dir"],
                             r["eta_inv"], idle)  # fmt: skip  # (k, 1, 5)
     mode = "net" if settings.regeneration == "shared_bus" else settings.regeneration
-    linear = bool(np.all(m["k_t2"] == 0) and np.all(m["k_t1"] > 0)) and mode == "net"
+    linear = bool(np.all(m["k_t2"] == 0) and np.all(m["k_t1"] > 0))
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         int_M2 = mean_square_torque(v, load.S, 1.0)  # (k, A): ∫ M² dt = vᵀ S v
         M = torque_samples(v[:, 0, :], load.x)  # (k, N): Eq. 22 on every axis's samples
         out = {"M_rms_Nm": np.sqrt(int_M2 / t_c), "M_peak_Nm": load.peak(M)}  # Eq. 25
-        if linear:
-            out.update(_energy_linear(load, m, r, v, M, int_M2))
+        if mode == "net":
+            out.update(_energy_net(load, m, r, v, M, int_M2, linear))
         else:
             out.update(_energy_samples(load, m, r, idle, mode))
         res = limit_values(load.constants, m, r, (k, t_c.size), settings.inertia_ratio_max)
@@ -232,14 +229,21 @@ def _score_chunk(load: StackedLoad, m: dict, r: dict, settings: EvalSettings) ->
     return res
 
 
-def _energy_linear(load: StackedLoad, m: dict, r: dict, v, M, int_M2) -> dict:
-    """Eq. 27 (net) for k_t2 = 0 from the closed forms; ∫|M| dt on the samples (k_i1)."""
+def _energy_net(load: StackedLoad, m: dict, r: dict, v, M, int_M2, linear: bool) -> dict:
+    """Eq. 27 (net): the mechanical and iron terms in closed form; the current terms from
+    ∫ M² dt when k_t2 = 0 (I = |M|/k_t1, Eq. 8), else from Eq. 8 on every sample."""
     beta, t_c, k_t1 = r["beta"], load.t_c, m["k_t1"]
     E_mech = mechanical_energy(v, beta, load.m)  # ∫ M ω_m dt = β v · m
-    E_cu = copper_energy_linear(int_M2, m["R_ohm"], m["d_r"], k_t1)  # Eq. 9 with Eq. 8
     E_fe = iron_energy(beta, m["k_f1"], m["k_f2"], load.int_abs_omega, load.S[:, 1, 1])  # Eq. 10
-    int_I = load.integrate(np.abs(M)) / k_t1 if np.any(m["k_i1"] != 0) else 0.0  # I = |M|/k_t1
-    E_inv = inverter_energy(t_c, int_I, int_M2 / k_t1**2, m["k_i0"], m["k_i1"], m["k_i2"])
+    if linear:
+        int_I2 = int_M2 / k_t1**2  # ∫ I² dt, I = |M|/k_t1 (Eq. 8 with k_t2 = 0)
+        int_I = load.integrate(np.abs(M)) / k_t1 if np.any(m["k_i1"] != 0) else 0.0
+    else:
+        I = current_from_torque(M, k_t1, m["k_t2"])  # Eq. 8 / Eq. 23; NaN beyond the vertex
+        I = np.where(np.isnan(I), np.inf, I)
+        int_I2, int_I = load.integrate(I * I), load.integrate(I)
+    E_cu = m["d_r"] * m["R_ohm"] * int_I2  # Eq. 9
+    E_inv = inverter_energy(t_c, int_I, int_I2, m["k_i0"], m["k_i1"], m["k_i2"])  # Eq. 12
     return {"energy_J": E_mech + E_cu + E_fe + E_inv, "E_copper": E_cu, "E_iron": E_fe}  # Eq. 27
 
 
@@ -258,7 +262,6 @@ def _energy_samples(load: StackedLoad, m: dict, r: dict, idle, mode: str) -> dic
 __all__ = [
     "N_SIGNALS",
     "StackedLoad",
-    "copper_energy_linear",
     "inverter_energy",
     "iron_energy",
     "load_signals",

@@ -117,7 +117,7 @@ def mark_feasible(res: dict, thermal: str, n: int) -> None:
     res["feasible"] = feasible
 
 
-def scaled_margins(per_axis: list[dict], thermal: str, cap: float = 10.0) -> dict:
+def scaled_margins(per_axis: list[dict] | dict, thermal: str, cap: float = 10.0) -> dict:
     """Stage 1's form of the checks: per check, min over the axes of (limit − value)/scale.
 
     Checks the catalog never bounds (all NaN) are left out. NaN (no current at all) counts
@@ -129,12 +129,11 @@ def scaled_margins(per_axis: list[dict], thermal: str, cap: float = 10.0) -> dic
     :func:`mdsel.model.cycle_moments.score_stacked` gives).
     """
     margins = {}
-    stacked = isinstance(per_axis, dict)
     with np.errstate(invalid="ignore", divide="ignore"):
         for name, c in active_limits(thermal).items():
             if not c.stage1:
                 continue
-            if stacked:
+            if isinstance(per_axis, dict):
                 a = per_axis
                 g = ((a[c.limit] - a[c.value]) / a[c.scale]).min(axis=-1)
             else:
