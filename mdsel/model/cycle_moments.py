@@ -187,12 +187,14 @@ def score_stacked(load: StackedLoad, m: dict, r: dict, settings: EvalSettings) -
     """
     k = np.asarray(r["beta"]).size
 
+    nan = np.full(k, np.nan)
+
     def vec(v):
         a = np.asarray(v, dtype=float)
         return a if a.shape == (k,) else np.broadcast_to(a, (k,))
 
-    m = {c: vec(m.get(c, np.nan)) for c in MOTOR_KEYS}
-    r = {c: vec(r.get(c, np.nan)) for c in REDUCER_KEYS}
+    m = {c: vec(m[c]) if c in m else nan for c in MOTOR_KEYS}
+    r = {c: vec(r[c]) if c in r else nan for c in REDUCER_KEYS}
     step = max(1, settings.chunk_values // max(load.w.size, 1))
     if k <= step:
         return _score_chunk(load, m, r, settings)
