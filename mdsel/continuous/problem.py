@@ -213,7 +213,7 @@ class ContinuousProblem:
             log_scale="auto",
             batch=batch,
         )
-        names = list(self.evaluate([a_lo], [b_lo])["margins"])
+        names = list(self.evaluate_batch([a_lo], [b_lo])[1])
         x = np.asarray(res.x, float)
         exact = self.evaluate([x[0]], [x[1]])
         g = {k: float(v[0]) for k, v in exact["margins"].items()}
