@@ -65,7 +65,11 @@ def test_a_tab_in_a_name_leaks_no_warning():
     suite turns warnings into errors, so drawing must stay silent."""
     from mdsel.report.figures import pareto_figure
 
-    fronts = {"ax\tis": [{"motor": "M\t1", "reducer": "R\t6", "energy_J": 1.0, "mass_kg": 2.0},
-                         {"motor": "M2", "reducer": "R6", "energy_J": 2.0, "mass_kg": 1.0}]}
+    fronts = {
+        "ax\tis": [
+            {"motor": "M\t1", "reducer": "R\t6", "energy_J": 1.0, "mass_kg": 2.0},
+            {"motor": "M2", "reducer": "R6", "energy_J": 2.0, "mass_kg": 1.0},
+        ]
+    }
     fig_id, _, png = pareto_figure(fronts, title="a\ttitle")
     assert fig_id == "pareto" and png.startswith(b"\x89PNG")
