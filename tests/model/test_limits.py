@@ -100,8 +100,8 @@ def test_rms_current_chord_falls_with_speed_without_loss_data():
 
 def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
     """Issue 11 cited 8 of 1,055 IMA axis/pair combinations passing M_RMS ≤ M_lim but
-    failing I_RMS ≤ I_lim (k_t2 < 0). With today's catalogs (221 units × 8 axes) it is 11 of
-    1,768, the worst I_RMS 3.7 % above I_lim: each is infeasible, with thermal_current (not
+    failing I_RMS ≤ I_lim (k_t2 < 0). With today's catalogs (221 units × 8 axes, completed by
+    the stored laws of issue 19) it is 10 of 1,768, the worst I_RMS 4.6 % above I_lim: each is infeasible, with thermal_current (not
     thermal) named as the binding check, in the fast path and in the exact one alike."""
     from pathlib import Path
 
@@ -131,5 +131,5 @@ def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
         )
         assert not exact["feasible"].any()
         assert (exact["margin_thermal_current"] < 0).all() and (exact["margin_thermal"] >= 0).all()
-    assert (hits, total) == (11, 1768)
+    assert (hits, total) == (10, 1768)
     assert worst - 1 == pytest.approx(0.0367, abs=5e-4)
