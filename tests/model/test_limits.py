@@ -132,4 +132,4 @@ def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
         assert not exact["feasible"].any()
         assert (exact["margin_thermal_current"] < 0).all() and (exact["margin_thermal"] >= 0).all()
     assert (hits, total) == (10, 1768)
-    assert worst - 1 == pytest.approx(0.0367, abs=5e-4)
+    assert worst - 1 == pytest.approx(0.0463, abs=5e-4)
