@@ -85,6 +85,8 @@ def test_chart_text_is_shown_literally(name, shown):
     text, is_math = title._preprocess_math(title.get_text())
     plt.close(fig)
     assert (text, is_math) == (shown, False)
+
+
 def test_a_tab_in_a_name_leaks_no_warning():
     """Issue 23: a tab (no glyph in the font) gave matplotlib's UserWarning on stderr; the
     suite turns warnings into errors, so drawing must stay silent."""
