@@ -30,8 +30,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from mdsel.model.axis import power_terms
+from mdsel.model.axis import torque_coefficients as torque_coefficients_22
+from mdsel.model.inverter import inverter_energy  # Eq. 12 over the cycle
 from mdsel.model.moments import ProfileMoments
-from mdsel.model.motor import current_from_torque
+from mdsel.model.motor import current_from_torque, iron_energy  # Eq. 8; Eq. 10-11
 from mdsel.model.pair import (
     MOTOR_KEYS,
     REDUCER_KEYS,
@@ -57,12 +59,14 @@ def load_signals(mo: ProfileMoments) -> np.ndarray:
 
 
 def torque_coefficients(beta, J_m, J_r, d_m, eta_dir, eta_inv, M_idle=0.0) -> np.ndarray:
-    """v of M = v · x (Eq. 1 / 22 with Eq. 2), shape (..., 5); arguments broadcast."""
+    """v of M = v · x (Eq. 1 / 22 with Eq. 2), shape (..., 5); arguments broadcast. Built
+    from the one form of Eq. 22, :func:`mdsel.model.axis.torque_coefficients` (a, c, b)."""
+    a, c, b = torque_coefficients_22(beta, J_m, J_r, d_m)  # Eq. 22
     parts = np.broadcast_arrays(
-        beta * (J_m + J_r),  # Eq. 22: β (J_m + J_r) ω̇_l
-        beta * d_m,  # Eq. 22: β d_m ω_l
-        1.0 / (beta * eta_dir),  # Eq. 1-2: L/(β η_dir) where the load takes power
-        eta_inv / beta,  # Eq. 1-2: L η_inv/β where it returns power
+        a,  # Eq. 22: β (J_m + J_r) ω̇_l
+        c,  # Eq. 22: β d_m ω_l
+        b / eta_dir,  # Eq. 1-2: L/(β η_dir) where the load takes power
+        b * eta_inv,  # Eq. 1-2: L η_inv/β where it returns power
         np.asarray(M_idle, float) + np.zeros_like(beta),  # gearbox idle drag (docs/model.md)
     )
     return np.stack(parts, axis=-1)
@@ -81,20 +85,6 @@ def mean_square_torque(v: np.ndarray, S: np.ndarray, t_c) -> np.ndarray:
 def mechanical_energy(v: np.ndarray, beta, m: np.ndarray) -> np.ndarray:
     """∫ M ω_m dt = β v · ∫ x ω_l dt [J] (ω_m = β ω_l; the P_mech term of Eq. 13, 24)."""
     return beta * np.einsum("...i,...i->...", v, m)
-
-
-def iron_energy(beta, k_f1, k_f2, int_abs_omega_l, int_omega_l2) -> np.ndarray:
-    """∫ (k_f1 |ω_m| + k_f2 ω_m²) dt [J] (Eq. 10-11) with ω_m = β ω_l (β > 0)."""
-    return k_f1 * beta * int_abs_omega_l + k_f2 * beta**2 * int_omega_l2
-
-
-def inverter_energy(t_c, int_I, int_I2, k_i0, k_i1, k_i2) -> np.ndarray:
-    """∫ (k_i0 + k_i1 |I| + k_i2 I²) dt [J] (Eq. 12) from ∫|I| dt and ∫I² dt; a zero
-    coefficient adds nothing, also where the current is infinite (as inverter_loss)."""
-    with np.errstate(invalid="ignore"):
-        lin = np.where(np.equal(k_i1, 0), 0.0, k_i1 * int_I)
-        quad = np.where(np.equal(k_i2, 0), 0.0, k_i2 * int_I2)
-    return k_i0 * t_c + lin + quad  # Eq. 12 integrated over the cycle
 
 
 @dataclass(frozen=True)
@@ -268,8 +258,6 @@ def _energy_samples(load: StackedLoad, m: dict, r: dict, idle, mode: str) -> dic
 __all__ = [
     "N_SIGNALS",
     "StackedLoad",
-    "inverter_energy",
-    "iron_energy",
     "load_signals",
     "mean_square_torque",
     "mechanical_energy",
