@@ -27,10 +27,10 @@ CASES = Path(__file__).resolve().parents[2] / "cases"
 # load (drag opposing the motion) in both regeneration modes of Eq. 27.
 WINCH_SEC41_PAIRS = {
     #  id            case                  motor   reducer paper   none    net
-    "fig8_M2_R6": ("winch_phase_2000", "M2", "R6", 676.2, 711.8, 632.6),
-    "fig8_M7_R6": ("winch_phase_2000", "M7", "R6", 658.5, 707.0, 659.2),
-    "fig9_M2_R9": ("winch_phase_3000", "M2", "R9", 654.0, 694.3, 615.9),
-    "fig9_M1_R9": ("winch_phase_3000", "M1", "R9", 679.8, 704.0, 624.4),
+    "fig8_M2_R6": ("winch_phase_2000", "M2", "R6", 676.2, 691.4, 610.6),
+    "fig8_M7_R6": ("winch_phase_2000", "M7", "R6", 658.5, 704.6, 656.5),
+    "fig9_M2_R9": ("winch_phase_3000", "M2", "R9", 654.0, 683.4, 604.2),
+    "fig9_M1_R9": ("winch_phase_3000", "M1", "R9", 679.8, 690.2, 609.6),
 }
 # Sec. 4.1: t_c, and β_lim = ω_m,n/ω_l,RMS (the paper prints 8.58 and 12.87)
 WINCH_SEC41_LOAD = {"t_c": 141.32, "beta_lim_2000": 8.57, "beta_lim_3000": 12.86}
@@ -84,8 +84,8 @@ def test_pair_energies_against_the_paper(cases, pair):
     """Ours vs the paper, both regeneration modes. Why we differ: R and k_f1 of every Phase
     motor are estimated (rule phase_u3: k_m law and iron loss per kg of the ELAU family), the
     paper's full dataset is not available; and the paper does not say whether regenerated
-    energy is counted. Gaps now (laws of mdsel/catalog/laws.py behind the ELAU family that
-    phase_u3 scales from): no regeneration +3.6 … +7.4 %, net −8.1 … +0.1 %."""
+    energy is counted. Gaps now (stored laws of issue 19 behind the ELAU family that
+    phase_u3 scales from): no regeneration +1.5 … +7.0 %, net −10.3 … −0.3 %."""
     stem, motor, reducer, paper, ours_none, ours_net = WINCH_SEC41_PAIRS[pair]
     r_none = energy_kJ(cases[stem], motor, reducer, "none")
     r_net = energy_kJ(cases[stem], motor, reducer, "net")
@@ -93,8 +93,8 @@ def test_pair_energies_against_the_paper(cases, pair):
     E_none, E_net = r_none["energy_J"] / 1e3, r_net["energy_J"] / 1e3
     assert E_none == pytest.approx(ours_none, rel=0.02)
     assert E_net == pytest.approx(ours_net, rel=0.02)
-    assert 0.03 < E_none / paper - 1 < 0.08  # no regeneration: above the paper
-    assert -0.09 < E_net / paper - 1 < 0.01  # net: at or below it
+    assert 0.01 < E_none / paper - 1 < 0.08  # no regeneration: above the paper
+    assert -0.11 < E_net / paper - 1 < 0.0  # net: below it
     # the two modes differ by the braking energy only
     assert r_none["energy_J"] - r_net["energy_J"] == pytest.approx(r_none["E_braking"], rel=1e-9)
 
@@ -108,19 +108,20 @@ def test_case_files_count_in_the_mode_they_declare(cases):
 
 def test_pair_differences_under_both_modes(cases):
     """The paper: M2+R6 costs 17.7 kJ more than M7+R6 (2000 rpm); M2+R9 costs 25.8 kJ less
-    than M1+R9 (3000 rpm). Without regeneration we get +4.8 / −9.7 kJ; counting
-    regenerated energy (net), −26.6 / −8.5 kJ: the 2000 rpm order flips with net
-    accounting; it rests on U313F20's estimated iron loss (k_f1 ∝ mass) and the estimated
-    Phase resistances (docs/validation.md)."""
+    than M1+R9 (3000 rpm). Without regeneration we get −13.1 / −6.8 kJ; counting
+    regenerated energy (net), −45.9 / −5.4 kJ: the 2000 rpm order is the paper's opposite in
+    both modes since the stored laws of issue 19 (before: +4.8 kJ without regeneration); it
+    rests on U313F20's estimated iron loss (k_f1 ∝ mass) and the estimated Phase
+    resistances, both scaled from the completed ELAU families (docs/validation.md)."""
     d = {}
     for mode in ("none", "net"):
         e = {k: energy_kJ(cases[v[0]], v[1], v[2], mode)["energy_J"] / 1e3
              for k, v in WINCH_SEC41_PAIRS.items()}  # fmt: skip
         d[mode] = (e["fig8_M2_R6"] - e["fig8_M7_R6"], e["fig9_M2_R9"] - e["fig9_M1_R9"])
-    assert d["none"][0] == pytest.approx(4.8, abs=1.5) and d["none"][0] > 0  # paper +17.7
-    assert d["net"][0] == pytest.approx(-26.6, abs=1.5) and d["net"][0] < 0  # wrong sign
-    assert d["none"][1] == pytest.approx(-9.7, abs=1.5)  # paper −25.8
-    assert d["net"][1] == pytest.approx(-8.5, abs=1.5)
+    assert d["none"][0] == pytest.approx(-13.1, abs=1.5) and d["none"][0] < 0  # paper +17.7
+    assert d["net"][0] == pytest.approx(-45.9, abs=1.5) and d["net"][0] < 0  # wrong sign
+    assert d["none"][1] == pytest.approx(-6.8, abs=1.5)  # paper −25.8
+    assert d["net"][1] == pytest.approx(-5.4, abs=1.5)
 
 
 def test_no_regeneration_has_a_floor_the_paper_goes_below(cases, profile):
