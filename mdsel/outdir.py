@@ -576,8 +576,29 @@ def _swap(tmp: Path, out: Path) -> None:
         _note(f"left {old} in place: it changed while it was replaced ({', '.join(left)})")
 
 
-def write_folder(out, fill: Callable[[Path], None], command: str = "") -> Path:
-    """Build a bundle with ``fill(folder)`` and put it at ``out`` safely (module docstring)."""
+class Bundle:
+    """The files of one bundle being built: the only way to put a file in it. Each file is
+    written here, by name (a plain name: no folder, no ``..``, no NUL, not hidden, once),
+    so the manifest's hashes cover exactly what the command wrote."""
+
+    def __init__(self, folder: Path) -> None:
+        self._folder = folder
+        self.names: list[str] = []
+
+    def write(self, name: str, data: bytes | str) -> None:
+        """Write ``data`` (text is written as UTF-8) as the bundle file ``name``."""
+        if not plain_name(name) or name.startswith(".") or name in (MANIFEST, BUILDING):
+            raise ValueError(f"{name!r} is not a plain file name for a bundle")
+        if name in self.names:
+            raise ValueError(f"{name!r} is written twice into one bundle")
+        raw = data.encode("utf-8") if isinstance(data, str) else bytes(data)
+        (self._folder / name).write_bytes(raw)
+        self.names.append(name)
+
+
+def write_folder(out, fill: Callable[[Bundle], None], command: str = "") -> Path:
+    """Build a bundle with ``fill(bundle)`` (:class:`Bundle`: every file through it) and put
+    it at ``out`` safely (module docstring)."""
     out = check_folder(out)
     parent = out.absolute().parent
     with _terminate_raises():
@@ -586,7 +607,7 @@ def write_folder(out, fill: Callable[[Path], None], command: str = "") -> Path:
         placed = False
         try:
             fd = _claim(tmp)
-            fill(tmp)
+            fill(Bundle(tmp))
             _write_manifest(tmp, command)
             (tmp / BUILDING).unlink()
             os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp makes it private
@@ -768,6 +789,7 @@ __all__ = [
     "HTML_SIGNATURE",
     "MANIFEST",
     "PNG_KEYWORD",
+    "Bundle",
     "Terminated",
     "check_folder",
     "check_html",

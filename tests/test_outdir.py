@@ -97,7 +97,7 @@ import sys
 from pathlib import Path
 from mdsel import outdir
 for k in range(12):
-    outdir.write_folder(Path(sys.argv[1]), lambda tmp: (tmp / "k.txt").write_text(str(k)))
+    outdir.write_folder(Path(sys.argv[1]), lambda b: b.write("k.txt", str(k)))
 """
 
 
@@ -116,12 +116,12 @@ def test_many_concurrent_writers_through_the_api(tmp_path):
 
 def test_an_older_bundle_is_replaced_and_a_failed_fill_keeps_it(tmp_path):
     out = tmp_path / "b"
-    outdir.write_folder(out, lambda tmp: (tmp / "a.txt").write_text("1"))
-    outdir.write_folder(out, lambda tmp: (tmp / "b.txt").write_text("2"))
+    outdir.write_folder(out, lambda b: b.write("a.txt", "1"))
+    outdir.write_folder(out, lambda b: b.write("b.txt", "2"))
     assert sorted(p.name for p in out.iterdir()) == ["b.txt", outdir.MANIFEST]
 
-    def boom(tmp):
-        (tmp / "c.txt").write_text("3")
+    def boom(bundle):
+        bundle.write("c.txt", "3")
         raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
@@ -249,3 +249,21 @@ def test_axis_html_refuses_a_users_page_before_any_work(tmp_path):
     out, err = p.communicate(timeout=120)
     assert p.returncode == 8 and out == "" and err.count("\n") == 1
     assert "was not written by mdsel" in err and page.read_text() == "<html>mine</html>"
+
+
+def test_a_bundle_takes_plain_names_once(tmp_path):
+    """Issue 18: every file of a bundle goes through outdir's Bundle, by a plain name."""
+    seen = []
+
+    def fill(bundle):
+        bundle.write("a.txt", "1")
+        bundle.write("b.bin", b"\x00\x01")
+        for bad in ("../x", "d/e", ".hidden", "a.txt", outdir.MANIFEST):
+            with pytest.raises(ValueError):
+                bundle.write(bad, "no")
+        seen.extend(bundle.names)
+
+    out = outdir.write_folder(tmp_path / "out", fill)
+    assert seen == ["a.txt", "b.bin"]
+    assert (out / "b.bin").read_bytes() == b"\x00\x01"
+    assert sorted(p.name for p in out.iterdir()) == ["a.txt", "b.bin", outdir.MANIFEST]

@@ -124,7 +124,7 @@ def test_a_forged_manifest_is_refused(tmp_path, files, message):
 
 def test_a_manifest_that_is_not_a_plain_json_file_is_refused(tmp_path):
     d = tmp_path / "d"
-    outdir.write_folder(d, lambda tmp: (tmp / "a.txt").write_text("1"))
+    outdir.write_folder(d, lambda b: b.write("a.txt", "1"))
     real = (d / outdir.MANIFEST).read_text()
     for bad, message in [
         ("not json {", "is not valid JSON"),
@@ -175,10 +175,10 @@ def test_a_hand_written_manifest_never_deletes_the_users_file(tmp_path, command)
 
 def test_an_older_bundle_is_removed_file_by_file(tmp_path):
     out = tmp_path / "b"
-    outdir.write_folder(out, lambda tmp: (tmp / "a.txt").write_text("1"))
+    outdir.write_folder(out, lambda b: b.write("a.txt", "1"))
     listed, why = outdir.verify(out)
     assert why is None and listed == {"a.txt": sha("1")}
-    outdir.write_folder(out, lambda tmp: (tmp / "b.txt").write_text("2"))
+    outdir.write_folder(out, lambda b: b.write("b.txt", "2"))
     assert sorted(os.listdir(out)) == ["b.txt", outdir.MANIFEST] and leftovers(tmp_path) == []
 
 

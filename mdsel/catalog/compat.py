@@ -219,10 +219,12 @@ def write_compatibility(
     motor_names: Sequence[str],
     reducer_names: Sequence[str],
     header: str | None = None,
+    sink=None,
 ) -> int:
     """Write ``matrix`` as a compatibility list (explicit names, no prefixes); one line per
     motor with at least one reducer. ``header`` becomes ``#`` comment lines. Returns the
-    number of motor lines written."""
+    number of motor lines written. ``sink(name, text)`` receives the file instead of the
+    folder of ``path`` when given (:data:`mdsel.catalog.writer.Sink`)."""
     matrix = np.asarray(matrix, dtype=bool)
     if matrix.shape != (len(motor_names), len(reducer_names)):
         raise ValueError(
@@ -238,7 +240,10 @@ def write_compatibility(
         if cols.size:
             w.writerow([m, *(reducer_names[int(j)] for j in cols)])
             n += 1
-    Path(path).write_text(buf.getvalue(), encoding="utf-8")
+    if sink is None:
+        Path(path).write_text(buf.getvalue(), encoding="utf-8")
+    else:
+        sink(Path(path).name, buf.getvalue())
     return n
 
 

@@ -86,7 +86,7 @@ import pandas as pd
 
 from mdsel.catalog.compat import Compatibility, read_compatibility, write_compatibility
 from mdsel.catalog.io import Catalog, _validate_values
-from mdsel.catalog.writer import write_catalog
+from mdsel.catalog.writer import Sink, folder_sink, write_catalog
 from mdsel.exceptions import CaseError, CatalogError
 from mdsel.keys import read_text
 
@@ -667,20 +667,22 @@ def write_mdsel(
     catalogs: Mapping[str, Catalog],
     out_dir: str | Path,
     compat: Mapping[str, Compatibility | None] | None = None,
+    sink: Sink | None = None,
 ) -> list[Path]:
     """Write imported catalogs (and their compatibility lists) in mdsel's file format.
 
     One ``<family>.csv`` + ``<family>.yaml`` per catalog; one ``<vendor>_compatibility.csv``
     per vendor (explicit names; default: ``catalogs.compat`` of an :class:`MgdbImport`).
-    Returns the files written.
+    Every file goes through ``sink`` (default: a writer into ``out_dir``). Returns the files
+    written (their paths in ``out_dir``).
     """
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    sink = folder_sink(out) if sink is None else sink
     written: list[Path] = []
     for family, cat in catalogs.items():
         cols = MOTOR_FILE_COLUMNS if cat.kind == "motor" else REDUCER_FILE_COLUMNS
         head = f"{family}: {cat.meta.get('source', '')}; imported by mdsel.catalog.mgdb"
-        written += write_catalog(cat, out / f"{family}.csv", cols, header=head)
+        written += write_catalog(cat, out / f"{family}.csv", cols, header=head, sink=sink)
     compat = getattr(catalogs, "compat", {}) if compat is None else compat
     for vendor, c in compat.items():
         if c is None:
@@ -701,6 +703,7 @@ def write_mdsel(
                 f"motors: {fams('motor')}; reducers: {fams('reducer')}\n"
                 f"from {c.source} ({MGDB_REF}): {c.n_pairs} pairs"
             ),
+            sink=sink,
         )
         written.append(path)
     return written

@@ -38,7 +38,7 @@ import pandas as pd
 
 from mdsel.catalog.io import Catalog
 from mdsel.catalog.odc_read import Misprint, Table, misprints, provenance, read_table, source_of
-from mdsel.catalog.writer import write_catalog
+from mdsel.catalog.writer import Sink, write_catalog
 from mdsel.exceptions import CatalogError
 from mdsel.units import RAD_S_PER_RPM
 
@@ -666,13 +666,14 @@ def _file_columns(cat: Catalog) -> dict[str, str]:
     return {si: f for si, f in FILE_COLUMNS.items() if si in cat.data}
 
 
-def write_odc(cats: dict[str, Catalog], out: str | Path) -> list[Path]:
-    """Write the imported families into ``out`` (``<family>.csv`` + ``.yaml`` each)."""
+def write_odc(cats: dict[str, Catalog], out: str | Path, sink: Sink | None = None) -> list[Path]:
+    """Write the imported families into ``out`` (``<family>.csv`` + ``.yaml`` each), every
+    file through ``sink`` (default: a writer into ``out``)."""
     written: list[Path] = []
     for fam, cat in sorted(cats.items()):
         cols = _file_columns(cat)
         head = f"{fam}: imported by mdsel.catalog.odc from {ODC_REF}; the values are the maker's"
-        written += write_catalog(cat, Path(out) / f"{fam}.csv", cols, header=head)
+        written += write_catalog(cat, Path(out) / f"{fam}.csv", cols, header=head, sink=sink)
     return written
 
 

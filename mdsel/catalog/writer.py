@@ -11,7 +11,7 @@ from __future__ import annotations
 import io
 import math
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 
 import pandas as pd
@@ -46,13 +46,30 @@ def _column_cells(cat: Catalog, si: str, default: str) -> tuple[list[str], str |
     return cells, (None if top == default else top), cells
 
 
+Sink = Callable[[str, str], None]
+"""Where catalog files go: ``sink(file name, text)`` (a bundle's writer, or a folder's)."""
+
+
+def folder_sink(folder: str | Path) -> Sink:
+    """A :data:`Sink` that writes into ``folder`` (made if missing)."""
+    base = Path(folder)
+
+    def write(name: str, text: str) -> None:
+        base.mkdir(parents=True, exist_ok=True)
+        (base / name).write_text(text, encoding="utf-8")
+
+    return write
+
+
 def write_catalog(
     cat: Catalog,
     csv_path: str | Path,
     columns: Mapping[str, str] | None = None,
     header: str | None = None,
+    sink: Sink | None = None,
 ) -> tuple[Path, Path]:
-    """Write one catalog as ``<family>.csv`` + ``.yaml`` sidecar (``docs/catalog_format.md``).
+    """Write one catalog as ``<family>.csv`` + ``.yaml`` sidecar (``docs/catalog_format.md``),
+    through ``sink`` (default: the folder of ``csv_path``).
 
     ``columns`` maps canonical SI columns to the file columns (with their units); columns
     not mapped are written under their canonical name. Provenance: the commonest string of
@@ -93,12 +110,11 @@ def write_catalog(
     for text in (header or "").splitlines():
         buf.write(f"# {text}\n")
     pd.DataFrame(out).to_csv(buf, index=False, lineterminator="\n")
-    csv_path.parent.mkdir(parents=True, exist_ok=True)
-    csv_path.write_text(buf.getvalue(), encoding="utf-8")
     side = csv_path.with_suffix(".yaml")
-    text = yaml.safe_dump(meta, sort_keys=False, allow_unicode=True)
-    side.write_text(text, encoding="utf-8")
+    write = folder_sink(csv_path.parent) if sink is None else sink
+    write(csv_path.name, buf.getvalue())
+    write(side.name, yaml.safe_dump(meta, sort_keys=False, allow_unicode=True))
     return csv_path, side
 
 
-__all__ = ["fmt_number", "write_catalog"]
+__all__ = ["Sink", "fmt_number", "folder_sink", "write_catalog"]

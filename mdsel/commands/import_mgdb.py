@@ -30,7 +30,7 @@ def run(args) -> Outcome:
     out = check_folder(args.out)  # before any work; checked again when it is written
     imp = import_mgdb(args.dir)
     written: list[Path] = []
-    write_folder(out, lambda tmp: written.extend(write_mdsel(imp, tmp)), "import-mgdb")
+    write_folder(out, lambda b: written.extend(write_mdsel(imp, out, sink=b.write)), "import-mgdb")
     return Outcome(f"{imp.report.summary()}\nwrote {len(written)} files to {Path(args.out)}")
 
 

@@ -31,7 +31,7 @@ def run(args) -> Outcome:
     out = check_folder(args.out)  # before any work; checked again when it is written
     cats, report = import_odc(args.dir)
     written: list[Path] = []
-    write_folder(out, lambda tmp: written.extend(write_odc(cats, tmp)), "import-odc")
+    write_folder(out, lambda b: written.extend(write_odc(cats, out, sink=b.write)), "import-odc")
     return Outcome(f"{report.summary()}\nwrote {len(written)} files to {Path(args.out)}")
 
 

@@ -9,9 +9,9 @@ from pathlib import Path
 from mdsel.case import Case, load_case
 from mdsel.commands import Outcome
 from mdsel.commands.axis import chart_figures, chart_pairs
-from mdsel.outdir import check_folder, file_name, write_folder
+from mdsel.outdir import Bundle, check_folder, file_name, write_folder
 from mdsel.pairs.stage2 import pareto
-from mdsel.report.csvout import spread_lists, write_csv
+from mdsel.report.csvout import csv_text, spread_lists
 from mdsel.report.figures import map_figure, pareto_figure, split_pair, tradeoff_figure
 from mdsel.report.jsonout import dumps
 from mdsel.report.machine import infeasible_reason, machine_text
@@ -25,8 +25,8 @@ from mdsel.select.problem import MachineProblem
 from mdsel.study.uncertainty import study_failure
 
 
-def map_figures(res: MachineResult, case: Case, folder: Path) -> list:
-    """The map of every stage-1 optimum of the common unit (PNG also saved in ``folder``)."""
+def map_figures(res: MachineResult, case: Case, bundle: Bundle) -> list:
+    """The map of every stage-1 optimum of the common unit (PNG also in ``bundle``)."""
     figs = []
     for o in res.optima:
         if not isinstance(o, Optimum) or o.problem is None:
@@ -35,18 +35,18 @@ def map_figures(res: MachineResult, case: Case, folder: Path) -> list:
         title = f"{case.name}: {o.motor_family} + {o.reducer_family}"
         fig = map_figure(o, map_grid(o.problem, case.optimizer.grid), pairs, (), title)
         name = file_name("map_", o.motor_family, o.reducer_family or "direct", suffix=".png")
-        (folder / name).write_bytes(fig[2])
+        bundle.write(name, fig[2])
         figs.append(fig)
     return figs
 
 
-def machine_figures(res: MachineResult, case: Case, folder: Path, charts=()) -> tuple:
-    """Machine figures (maps, trade-off, Pareto fronts; also saved as PNG in ``folder``)
+def machine_figures(res: MachineResult, case: Case, bundle: Bundle, charts=()) -> tuple:
+    """Machine figures (maps, trade-off, Pareto fronts; also PNG files of ``bundle``)
     and, per axis, the charts of its unit and of the ``charts`` pairs."""
-    figs = map_figures(res, case, folder)
+    figs = map_figures(res, case, bundle)
     if res.tradeoff:
         fig = tradeoff_figure(res.tradeoff, case.name)
-        (folder / "tradeoff.png").write_bytes(fig[2])
+        bundle.write("tradeoff.png", fig[2])
         figs.append(fig)
     fronts = {}
     for a, f in zip(case.axes, res.frames, strict=False):
@@ -54,7 +54,7 @@ def machine_figures(res: MachineResult, case: Case, folder: Path, charts=()) -> 
         fronts[a.name] = front[["motor", "reducer", "energy_J", "mass_kg"]].to_dict("records")
     if any(fronts.values()):
         figs.append(pareto_figure(fronts, case.name))
-        (folder / "pareto.png").write_bytes(figs[-1][2])
+        bundle.write("pareto.png", figs[-1][2])
     units = res.units
     label = (
         {f"{m}+{r}": (m, r) for m, r in zip(units["motor"], units["reducer"], strict=True)}
@@ -75,16 +75,15 @@ def write_out(res: MachineResult, case: Case, out: Path, charts=()) -> None:
     """Everything into ``out``, safely (``mdsel.outdir``: a new folder or mdsel's own)."""
     from mdsel.report.pages import machine_page
 
-    def fill(tmp: Path) -> None:
-        (tmp / "machine.json").write_text(dumps(res))
+    def fill(bundle: Bundle) -> None:
+        bundle.write("machine.json", dumps(res))
         for a, f in zip(case.axes, res.frames, strict=False):
-            write_csv(f, tmp / file_name("pairs_", a.name, suffix=".csv"))
-        write_csv(spread_lists(res.tradeoff, "units", "unit"), tmp / "tradeoff.csv")
-        write_csv(records_frame(res.shortlist), tmp / "shortlist.csv")
-        figs, per_axis = machine_figures(res, case, tmp, charts)
-        files = [*sorted(p.name for p in tmp.iterdir()), "report.html"]
-        html_text = machine_page(res, figs, per_axis, files)
-        (tmp / "report.html").write_text(html_text, encoding="utf-8")
+            bundle.write(file_name("pairs_", a.name, suffix=".csv"), csv_text(f))
+        bundle.write("tradeoff.csv", csv_text(spread_lists(res.tradeoff, "units", "unit")))
+        bundle.write("shortlist.csv", csv_text(records_frame(res.shortlist)))
+        figs, per_axis = machine_figures(res, case, bundle, charts)
+        files = [*sorted(bundle.names), "report.html"]
+        bundle.write("report.html", machine_page(res, figs, per_axis, files))
 
     write_folder(out, fill, "machine")
 

@@ -3,6 +3,8 @@ with its unit, a ``reason`` column saying why cells are empty, lists spread over
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 
@@ -98,9 +100,14 @@ def formula_free(df: pd.DataFrame) -> pd.DataFrame:
     return out
 
 
+def csv_text(df: pd.DataFrame) -> str:
+    """``clean_frame(df)`` as CSV text: empty cells for NaN, no index, no formulas."""
+    return formula_free(clean_frame(df)).to_csv(index=False, na_rep="", lineterminator="\n")
+
+
 def write_csv(df: pd.DataFrame, path) -> None:
-    """``clean_frame(df)`` to ``path``: empty cells for NaN, no index, no formulas."""
-    formula_free(clean_frame(df)).to_csv(path, index=False, na_rep="")
+    """:func:`csv_text` of ``df`` to ``path``."""
+    Path(path).write_text(csv_text(df), encoding="utf-8")
 
 
-__all__ = ["clean_frame", "csv_name", "formula_free", "spread_lists", "write_csv"]
+__all__ = ["clean_frame", "csv_name", "csv_text", "formula_free", "spread_lists", "write_csv"]
