@@ -26,28 +26,18 @@ excluded:
   and no completion rule provides it'
 - 'AKM2G-31D: row: not usable by mdsel today (left out): line 2 (AKM2G-31D): M_n_Nm
   = 1.62 N m lies outside the motor''s own continuous-service limit, M_lim(omega_n)
-  = 1.613 N m (Eq. 19-20 with P* = 69.38 W, R = 10.9 ohm, k_f1 = 0.01527 W s/rad,
+  = 1.584 N m (Eq. 19-20 with P* = 69.38 W, R = 10.9 ohm, k_f1 = 0.02166 W s/rad,
   k_f2 = 0 W s2/rad2): the iron loss at the rated speed leaves too little for the
   rated current'
 - 'AKM2G-32E: row: not usable by mdsel today (left out): line 3 (AKM2G-32E): M_n_Nm
   = 2.67 N m lies outside the motor''s own continuous-service limit, M_lim(omega_n)
-  = 2.663 N m (Eq. 19-20 with P* = 78.27 W, R = 6.9 ohm, k_f1 = 0.02523 W s/rad, k_f2
+  = 2.631 N m (Eq. 19-20 with P* = 78.27 W, R = 6.9 ohm, k_f1 = 0.03097 W s/rad, k_f2
   = 0 W s2/rad2): the iron loss at the rated speed leaves too little for the rated
   current'
-- 'AKM2G-51I: row: not usable by mdsel today (left out): line 7 (AKM2G-51I): M_n_Nm
-  = 6.38 N m lies outside the motor''s own continuous-service limit, M_lim(omega_n)
-  = 6.359 N m (Eq. 19-20 with P* = 115.5 W, R = 1.91 ohm, k_f1 = 0.06075 W s/rad,
+- 'AKM2G-41E: row: not usable by mdsel today (left out): line 3 (AKM2G-41E): M_n_Nm
+  = 2.73 N m lies outside the motor''s own continuous-service limit, M_lim(omega_n)
+  = 2.726 N m (Eq. 19-20 with P* = 77.25 W, R = 6.04 ohm, k_f1 = 0.03014 W s/rad,
   k_f2 = 0 W s2/rad2): the iron loss at the rated speed leaves too little for the
   rated current'
-- 'AKM2G-62M: row: not usable by mdsel today (left out): line 10 (AKM2G-62M): M_n_Nm
-  = 13.1 N m lies outside the motor''s own continuous-service limit, M_lim(omega_n)
-  = 12.62 N m (Eq. 19-20 with P* = 149.6 W, R = 0.468 ohm, k_f1 = 0.1647 W s/rad,
-  k_f2 = 0 W s2/rad2): the iron loss at the rated speed leaves too little for the
-  rated current'
-- 'AKM2G-71P: row: not usable by mdsel today (left out): line 12 (AKM2G-71P): M_n_Nm
-  = 19 N m lies outside the motor''s own continuous-service limit, M_lim(omega_n)
-  = 15.49 N m (Eq. 19-20 with P* = 183 W, R = 0.274 ohm, k_f1 = 0.3713 W s/rad, k_f2
-  = 0 W s2/rad2): the iron loss at the rated speed leaves too little for the rated
-  current'
 completion:
 - laws

@@ -666,11 +666,18 @@ def _file_columns(cat: Catalog) -> dict[str, str]:
     return {si: f for si, f in FILE_COLUMNS.items() if si in cat.data}
 
 
-def write_odc(cats: dict[str, Catalog], out: str | Path, sink: Sink | None = None) -> list[Path]:
+def write_odc(
+    cats: dict[str, Catalog], out: str | Path, sink: Sink | None = None, incomplete: bool = True
+) -> list[Path]:
     """Write the imported families into ``out`` (``<family>.csv`` + ``.yaml`` each), every
-    file through ``sink`` (default: a writer into ``out``)."""
+    file through ``sink`` (default: a writer into ``out``). ``incomplete``: also the
+    families no row of which mdsel can complete today, under ``incomplete/`` (a source
+    folder such as catalogs/odc/; a bundle holds plain files only, so the command leaves
+    them out and says so)."""
     written: list[Path] = []
     for fam, cat in sorted(cats.items()):
+        if "/" in fam and not incomplete:
+            continue
         cols = _file_columns(cat)
         head = f"{fam}: imported by mdsel.catalog.odc from {ODC_REF}; the values are the maker's"
         written += write_catalog(cat, Path(out) / f"{fam}.csv", cols, header=head, sink=sink)

@@ -55,7 +55,7 @@ def folder_sink(folder: str | Path) -> Sink:
     base = Path(folder)
 
     def write(name: str, text: str) -> None:
-        base.mkdir(parents=True, exist_ok=True)
+        (base / name).parent.mkdir(parents=True, exist_ok=True)
         (base / name).write_text(text, encoding="utf-8")
 
     return write

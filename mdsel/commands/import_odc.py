@@ -31,8 +31,15 @@ def run(args) -> Outcome:
     out = check_folder(args.out)  # before any work; checked again when it is written
     cats, report = import_odc(args.dir)
     written: list[Path] = []
-    write_folder(out, lambda b: written.extend(write_odc(cats, out, sink=b.write)), "import-odc")
-    return Outcome(f"{report.summary()}\nwrote {len(written)} files to {Path(args.out)}")
+
+    def fill(bundle) -> None:
+        written.extend(write_odc(cats, out, sink=bundle.write, incomplete=False))
+
+    write_folder(out, fill, "import-odc")
+    left = sorted(f.split("/", 1)[1] for f in cats if "/" in f)
+    note = (f"\nnot written ({len(left)} families no row of which mdsel can complete today): "
+            + ", ".join(left)) if left else ""  # fmt: skip
+    return Outcome(f"{report.summary()}\nwrote {len(written)} files to {Path(args.out)}{note}")
 
 
 __all__ = ["run"]

@@ -133,7 +133,7 @@ def test_shipped_odc_catalogs_equal_a_fresh_import(tmp_path):
     fresh = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*") if p.is_file())
     have = sorted(
         p.relative_to(shipped) for p in shipped.rglob("*")
-        if p.is_file() and p.name != "mdsel-manifest.json"
+        if p.is_file()
     )  # fmt: skip
     assert fresh == have
     differ = [str(p) for p in fresh if not filecmp.cmp(tmp_path / p, shipped / p, shallow=False)]
