@@ -24,8 +24,8 @@ A new top-level module or package must be placed in :data:`LAYERS` (and in the d
 Within a package, modules must not import each other in a loop; checked for the packages
 in :data:`ACYCLIC`. In :data:`SHORT` (select/, pairs/, assign/, continuous/, catalog/, case.py) a
 function's code, after its signature and docstring, stays within :data:`MAX_BODY` lines
-unless its docstring says why (``Long because ...``). Loops left elsewhere (outside the
-reach of this change): catalog (checks <-> io), study (cluster <-> uncertainty, both lazy).
+unless its docstring says why (``Long because ...``). Every package is in ACYCLIC: the
+last loops (catalog checks <-> io, study cluster <-> uncertainty) are gone (issue 18).
 """
 
 from __future__ import annotations
@@ -53,7 +53,10 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("mdsel",),
 )
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}
-ACYCLIC = ("model", "assign", "load", "continuous", "pairs", "select", "report", "commands")
+ACYCLIC = (
+    "model", "assign", "load", "catalog", "continuous", "pairs", "select", "study", "report",
+    "commands",
+)  # fmt: skip
 SHORT = ("select", "pairs", "assign", "continuous", "case", "catalog")
 MAX_BODY = 80
 

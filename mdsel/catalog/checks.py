@@ -26,6 +26,7 @@ import difflib
 import numpy as np
 import pandas as pd
 
+from mdsel.catalog.schema import BOUNDS, EFFICIENCIES, REQUIRED, UPPER
 from mdsel.exceptions import CatalogError
 
 # (smaller, larger, why): in every row where both are given, smaller <= larger
@@ -59,7 +60,6 @@ EXTRA_COLUMNS = (  # read by completion, ratings and the MGDB importer besides t
 
 
 def known_columns() -> set[str]:
-    from mdsel.catalog.io import BOUNDS, EFFICIENCIES, REQUIRED, UPPER
 
     return (
         set(BOUNDS)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from mdsel.catalog.completion import complete_inverters, complete_motors, complete_reducers
 from mdsel.catalog.io import Catalog, load_catalog
-from mdsel.catalog.shipped import format_shipped, shipped_catalogs
+from mdsel.catalog.listing import format_shipped, shipped_catalogs
 from mdsel.commands import Outcome
 from mdsel.report.catalog import catalog_json, catalog_table, check_line
 from mdsel.report.jsonout import dumps

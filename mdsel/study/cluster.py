@@ -209,14 +209,14 @@ def _quiet_dask_logs() -> Iterator[None]:
             lg.setLevel(level)
 
 
-def _batch(case, spec, seed: int, samples: list[int]) -> list:
-    """One task: score a batch of samples on a worker."""
-    from mdsel.study.uncertainty import score_sample
+def _batch(score, case, spec, seed: int, samples: list[int]) -> list:
+    """One task: score a batch of samples on a worker with ``score(case, spec, seed, k)``
+    (a module-level function, so Dask can send it)."""
     from mdsel.threads import pin_blas_threads
 
     pin_blas_threads()
     with _quiet_fd1():
-        return [score_sample(case, spec, seed, k) for k in samples]
+        return [score(case, spec, seed, k) for k in samples]
 
 
 def _scheduler_gone(client, timeout_s: float) -> bool:
@@ -243,7 +243,7 @@ def _lost_cause(client, timeout_s: float) -> str | None:
     return None
 
 
-def _collect(client, case, spec, n: int, seed: int, progress, timeout_s: float) -> Samples:
+def _collect(client, score, case, spec, n: int, seed: int, progress, timeout_s: float) -> Samples:
     """Run every batch, resubmitting those lost with their worker; the records so far."""
     from distributed import as_completed
 
@@ -253,7 +253,7 @@ def _collect(client, case, spec, n: int, seed: int, progress, timeout_s: float) 
     out = Samples(asked=n)
     [case_f] = client.scatter([case], broadcast=True)
     tries: dict[int, int] = {}
-    futures = {client.submit(_batch, case_f, spec, seed, b, pure=False): k
+    futures = {client.submit(_batch, score, case_f, spec, seed, b, pure=False): k
                for k, b in enumerate(batches)}  # fmt: skip
     pending = as_completed(list(futures))
     for fut in pending:
@@ -266,7 +266,7 @@ def _collect(client, case, spec, n: int, seed: int, progress, timeout_s: float) 
                 tries[k] = tries.get(k, 0) + 1
                 out.resubmitted += 1
                 [case_f] = client.scatter([case], broadcast=True)
-                again = client.submit(_batch, case_f, spec, seed, batches[k], pure=False)
+                again = client.submit(_batch, score, case_f, spec, seed, batches[k], pure=False)
                 futures[again] = k
                 pending.add(again)
                 continue
@@ -280,10 +280,12 @@ def _collect(client, case, spec, n: int, seed: int, progress, timeout_s: float) 
 
 
 def run_samples(
-    case, spec, n: int, seed: int, scheduler=None, workers=None, progress=None,
+    score, case, spec, n: int, seed: int, scheduler=None, workers=None, progress=None,
     timeout_s=CONNECT_TIMEOUT_S,
 ) -> Samples:  # fmt: skip
-    """Score samples 0 … n-1 on Dask; the records, in sample order (a :class:`Samples`,
+    """Score samples 0 … n-1 on Dask with ``score(case, spec, seed, k)`` (the study's
+    module-level scorer: this module knows nothing of what a sample is); the records, in
+    sample order (a :class:`Samples`,
     a list). ``timeout_s``: how long to try to reach ``scheduler`` and to wait for a
     worker. A study cut short by a lost scheduler or lost workers keeps what was done and
     says why in ``Samples.lost``."""
@@ -291,7 +293,7 @@ def run_samples(
     with _quiet_dask_logs():
         client, cluster = _client(scheduler, workers, timeout_s)
         try:
-            return _collect(client, case, spec, n, seed, progress, timeout_s)
+            return _collect(client, score, case, spec, n, seed, progress, timeout_s)
         finally:
             with contextlib.suppress(Exception):
                 client.close(timeout=timeout_s)

@@ -290,7 +290,9 @@ def uncertainty_study(
 
     check_arguments(n, seed, workers, timeout_s)  # before the nominal answer's work
     spec = nominal_spec(problem, **spec_kw)
-    samples = run_samples(problem, spec, n, seed, scheduler, workers, progress, timeout_s)
+    samples = run_samples(
+        score_sample, problem, spec, n, seed, scheduler, workers, progress, timeout_s
+    )
     return summarise(spec, samples, seed, n, getattr(samples, "lost", None))
 
 

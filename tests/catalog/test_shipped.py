@@ -13,7 +13,8 @@ import pytest
 from mdsel.case import load_case
 from mdsel.catalog.completion import complete_motors
 from mdsel.catalog.io import load_catalog
-from mdsel.catalog.shipped import shipped_catalogs, shipped_dir, shipped_path
+from mdsel.catalog.listing import shipped_catalogs
+from mdsel.catalog.shipped import shipped_dir, shipped_path
 from mdsel.exceptions import CaseError
 
 ROOT = Path(__file__).resolve().parents[2]
