@@ -38,7 +38,7 @@ def test_torque_speed_chart(curves, tmp_path):
 def test_cycle_chart_shades_braking(curves):
     fig = cycle_chart(curves)
     labels = " | ".join(_legend(fig))
-    assert "braking: 79.21 kJ per cycle" in labels  # E_braking of M2+R6, net regeneration
+    assert "braking: 80.78 kJ per cycle" in labels  # E_braking of M2+R6 (691.4 - 610.6 kJ)
     ylabels = [ax.get_ylabel() for ax in fig.axes]
     for word in ("position", "load speed", "load torque", "motor torque", "current", "power"):
         assert any(word in y for y in ylabels), word
