@@ -169,7 +169,9 @@ def section_sh100(tmp: Path) -> None:
     I = {k: float(current_from_torque(M, k1, k2)) for k, M in (("0", 10.0), ("n", 7.9), ("2", 9.0))}
     show("sh100.currents_A (I_0, I_n, I_2)", ", ".join(f"{I[k]:.4g}" for k in ("0", "n", "2")))
     P = float(p_star(R, I["0"], d_r))
-    kf1, kf2 = fit_iron_loss(P, R, d_r, [I["n"], I["2"]], [3000 * RAD_S_PER_RPM, 2000 * RAD_S_PER_RPM])
+    kf1, kf2 = fit_iron_loss(
+        P, R, d_r, [I["n"], I["2"]], [3000 * RAD_S_PER_RPM, 2000 * RAD_S_PER_RPM]
+    )
     show("sh100.P_star_W", P, ".4g")
     show("sh100.k_f1_W_per_rpm", float(kf1) * RAD_S_PER_RPM, ".4g")
     show("sh100.k_f2_W_per_rpm2", float(kf2) * RAD_S_PER_RPM**2, ".4g")

@@ -101,8 +101,9 @@ def test_rms_current_chord_falls_with_speed_without_loss_data():
 def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
     """Issue 11 cited 8 of 1,055 IMA axis/pair combinations passing M_RMS ≤ M_lim but
     failing I_RMS ≤ I_lim (k_t2 < 0). With today's catalogs (221 units × 8 axes, completed by
-    the stored laws of issue 19) it is 10 of 1,768, the worst I_RMS 4.6 % above I_lim: each is infeasible, with thermal_current (not
-    thermal) named as the binding check, in the fast path and in the exact one alike."""
+    the stored laws of issue 19) it is 10 of 1,768, the worst I_RMS 4.6 % above I_lim: each
+    is infeasible, with thermal_current (not thermal) named as the binding check, in the fast
+    path and in the exact one alike."""
     from pathlib import Path
 
     from mdsel.case import load_case

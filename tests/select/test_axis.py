@@ -27,11 +27,12 @@ def test_fig9_optimum_lies_on_the_speed_limit(winch3000):
 
 
 def test_fig9_optimum_energy_gap_as_documented(winch3000):
-    """docs/validation.md: our E* is 6.0 % below the paper's (estimated Phase U3 data);
+    """docs/validation.md: our E* is 7.2 % below the paper's (estimated Phase U3 data, scaled
+    from the ELAU families completed by the stored laws of issue 19; 6.0 % before them);
     M_n* is poorly determined (flat energy), 55 against 45.14 N m."""
     o = winch3000.continuous_optimum
     gap = o.energy_J / FIG9_OPTIMUM["energy_J"] - 1
-    assert -0.07 < gap < -0.05
+    assert -0.08 < gap < -0.06
     assert 40.0 < o.M_n_Nm < 70.0
 
 

@@ -26,17 +26,25 @@ def direct(ima):
 
 
 def test_direct_drive_common_unit_near_the_paper(direct):
+    """The energy lands within 6 % of the paper's (106.5 J against 113.03 J); the size does
+    not since the stored laws of issue 19: M_n* = 12.3 N m (SH140/30-200) against 7.50 N m,
+    the estimated R of the larger ELAU frames (self-cooled P* law over 9 makers, Eq. 16) being
+    lower than the k_m(M_n) law of issue 9 gave (docs/validation.md, "What moved")."""
     c = direct.common_unit.continuous_direct
-    assert c.M_n_Nm == pytest.approx(SEC42_DIRECT["M_n_Nm"], rel=0.05)
     assert c.energy_J == pytest.approx(SEC42_DIRECT["energy_J"], rel=0.06)
+    assert c.M_n_Nm == pytest.approx(12.3, rel=0.02)
 
 
-def test_direct_drive_commercial_answer_is_the_machine_as_built(direct):
-    assert direct.common_unit.commercial.motor == "SH-10030100"
+def test_direct_drive_commercial_answer_and_the_machine_as_built(direct):
+    """The fewest-units answer is one unit, SH140/30-200 direct (estimated R); the machine as
+    built, SH100/30 direct (R printed in the paper), is within 2.5 % of it."""
+    assert direct.common_unit.commercial.motor == "SH-14030200"
     fu = direct.fewest_units
     assert fu.count == 1 and fu.optimal
-    assert set(fu.assignment.values()) == {"SH-10030100+direct"}
+    assert set(fu.assignment.values()) == {"SH-14030200+direct"}
     assert all(s.endswith("optimal") for s in fu.solver_status)
+    built = next(p for p in direct.shortlist if (p.motor, p.reducer) == ("SH-10030100", "direct"))
+    assert 0 < built.energy_J / fu.energy_J - 1 < 0.025
 
 
 def test_tradeoff_is_monotone_and_ends_at_the_per_axis_optimum(direct):
