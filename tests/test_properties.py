@@ -186,12 +186,12 @@ def test_loss_terms_are_even_and_of_their_order(m, x):
 @given(motors(), reducers(), profiles(), st.sampled_from(["net", "none", "shared_bus"]))
 def test_cycle_losses_never_negative(m, r, prof, regeneration):
     res = score(prof, as_arrays(m), as_arrays(r), EvalSettings(regeneration=regeneration))
-    for key in ("E_copper", "E_iron", "E_inverter", "E_braking", "P_loss_mean_W"):
+    for key in ("E_copper_J", "E_iron_J", "E_inverter_J", "E_braking_J", "P_loss_mean_W"):
         v = res[key][0]
         assert not np.isnan(v) and v >= 0, key  # +inf where no current gives the torque
     # the reducer loses energy in both directions: ∫ (L/η̂ − L) ω dt >= 0
     scale = prof.integral(np.abs(prof.L * prof.omega_l)) + 1e-300
-    assert res["E_reducer"][0] >= -1e-9 * scale
+    assert res["E_reducer_J"][0] >= -1e-9 * scale
 
 
 @MODEL
@@ -199,7 +199,7 @@ def test_cycle_losses_never_negative(m, r, prof, regeneration):
 def test_energy_covers_the_load_without_regeneration(m, r, prof):
     assert np.all(prof.L * prof.omega_l >= 0)
     res = score(prof, as_arrays(m), as_arrays(r), EvalSettings(regeneration="none"))
-    E, E_load = res["energy_J"][0], res["E_load"][0]
+    E, E_load = res["energy_J"][0], res["E_load_J"][0]
     assert E_load >= 0
     beta, J = r["beta"], m["J_m_kgm2"] + r["J_r_kgm2"]
     # ∫ ω ω̇ = 0 over a period (exact for the trapezoidal rule): only round-off remains

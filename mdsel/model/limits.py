@@ -14,6 +14,7 @@ To add a check (a gearbox rating, a current limit, an inertia ratio), make the p
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -38,6 +39,8 @@ class Limit(NamedTuple):
         The fast path's closed form reproduces the value to rounding only.
     stage1 : bool
         Also a constraint of the continuous problem (stage 1).
+    words : str
+        The check in plain words, as every report (and the glossary) names it.
     """
 
     value: str  # result column of the quantity checked
@@ -47,51 +50,141 @@ class Limit(NamedTuple):
     thermal: str | None = None  # active only under this thermal criterion (None: always)
     rounded: bool = False  # the fast path's closed form reproduces the value to rounding only
     stage1: bool = True  # also a constraint of the continuous problem (stage 1)
+    words: str = ""  # the check in plain words, as every report names it
 
 
 LIMITS: dict[str, Limit] = {
     # Sec. 3.1: the assigned inverter's current. Not a stage-1 constraint: the inverter is a
     # step function of α there, and its cap already enters through M_max (M_max_eff_Nm)
-    "inverter": Limit("I_peak_A", "I_inv_max_A", "A", "I_inv_max_A", rounded=True, stage1=False),
+    "inverter": Limit(
+        "I_peak_A",
+        "I_inv_max_A",
+        "A",
+        "I_inv_max_A",
+        rounded=True,
+        stage1=False,
+        words="drive current",
+    ),
     # Eq. 26: M_RMS ≤ M_lim(ω_m,RMS) (the paper's thermal check)
-    "thermal": Limit("M_rms_Nm", "M_lim_Nm", "N m", "M_n_Nm", "rms_torque", rounded=True),
+    "thermal": Limit(
+        "M_rms_Nm",
+        "M_lim_Nm",
+        "N m",
+        "M_n_Nm",
+        "rms_torque",
+        rounded=True,
+        words="thermal (RMS torque)",
+    ),
     # Eq. 19: I_RMS ≤ I_lim(ω_m,RMS). With a linear law (k_t2 = 0) it is Eq. 20's check
     # divided by k_t1; with k_t2 < 0 the law is concave and M_RMS ≤ g(I_lim) does not imply
     # I_RMS ≤ I_lim (the copper loss, which heats the motor, goes with I², not M²). Not a
     # stage-1 constraint (stage 1 keeps the paper's Eq. 26: a relaxation there, exact here)
     "thermal_current": Limit(
-        "I_rms_A", "I_lim_A", "A", "I_lim_A", "rms_torque", rounded=True, stage1=False
+        "I_rms_A",
+        "I_lim_A",
+        "A",
+        "I_lim_A",
+        "rms_torque",
+        rounded=True,
+        stage1=False,
+        words="thermal (RMS current)",
     ),
     # mean motor losses (copper + iron) ≤ P* (Eq. 16-17): our loss-based alternative
-    "thermal_losses": Limit("P_loss_mean_W", "P_star_W", "W", "P_star_W", "losses", rounded=True),
+    "thermal_losses": Limit(
+        "P_loss_mean_W",
+        "P_star_W",
+        "W",
+        "P_star_W",
+        "losses",
+        rounded=True,
+        words="thermal (losses)",
+    ),
     # Eq. 26: max|M| ≤ M_max, the motor's peak torque capped by its inverter's current
-    "peak_torque": Limit("M_peak_Nm", "M_max_capped_Nm", "N m", "M_max_capped_Nm", rounded=True),
+    "peak_torque": Limit(
+        "M_peak_Nm", "M_max_capped_Nm", "N m", "M_max_capped_Nm", rounded=True, words="peak torque"
+    ),
     # no current gives a torque beyond the vertex of the quadratic law (Eq. 6-8)
-    "torque_current": Limit("M_peak_Nm", "M_vertex_Nm", "N m", "M_max_capped_Nm", rounded=True),
+    "torque_current": Limit(
+        "M_peak_Nm",
+        "M_vertex_Nm",
+        "N m",
+        "M_max_capped_Nm",
+        rounded=True,
+        words="torque-current law",
+    ),
     # Eq. 26: β max|ω_l| ≤ ω_m,max
-    "speed": Limit("omega_m_peak_rad_s", "omega_m_max_rad_s", "rad/s", "omega_m_max_rad_s"),
+    "speed": Limit(
+        "omega_m_peak_rad_s", "omega_m_max_rad_s", "rad/s", "omega_m_max_rad_s", words="top speed"
+    ),
     # the continuous-service curve (Eq. 19-20) is known up to the rated speed: the
     # equivalent point must lie inside it, ω_m,RMS ≤ ω_m,n (β ≤ β_lim, Sec. 4.1, Fig. 8)
-    "rms_speed": Limit("omega_m_rms_rad_s", "omega_n_rad_s", "rad/s", "omega_n_rad_s"),
+    "rms_speed": Limit(
+        "omega_m_rms_rad_s", "omega_n_rad_s", "rad/s", "omega_n_rad_s", words="rated speed"
+    ),
     "reducer_speed": Limit(
-        "omega_m_peak_rad_s", "omega_in_max_rad_s", "rad/s", "omega_in_max_rad_s"
+        "omega_m_peak_rad_s",
+        "omega_in_max_rad_s",
+        "rad/s",
+        "omega_in_max_rad_s",
+        words="gearbox input speed n1max",
     ),
     # gearbox ratings (docs/model.md, "Gearbox ratings"): max|L| ≤ T2B (the emergency-stop
     # torque where the sheet gives no T2B); the output torque by the sheet's definition
     # (speed-weighted cubic mean, or L_RMS) ≤ T2N; β mean|ω_l| ≤ n1N
-    "reducer_peak_torque": Limit("L_peak_Nm", "M_out_peak_lim_Nm", "N m", "M_out_peak_lim_Nm"),
-    "reducer_cont_torque": Limit("L_rating_Nm", "M_out_cont_Nm", "N m", "M_out_cont_Nm"),
+    "reducer_peak_torque": Limit(
+        "L_peak_Nm",
+        "M_out_peak_lim_Nm",
+        "N m",
+        "M_out_peak_lim_Nm",
+        words="gearbox peak torque T2B",
+    ),
+    "reducer_cont_torque": Limit(
+        "L_rating_Nm", "M_out_cont_Nm", "N m", "M_out_cont_Nm", words="gearbox rated torque T2N"
+    ),
     "reducer_mean_speed": Limit(
-        "omega_m_mean_rad_s", "omega_in_n_rad_s", "rad/s", "omega_in_n_rad_s"
+        "omega_m_mean_rad_s",
+        "omega_in_n_rad_s",
+        "rad/s",
+        "omega_in_n_rad_s",
+        words="gearbox mean input speed n1N",
     ),
     # vendors' load-to-motor inertia ratio (J_r + J_l/β²)/J_m, when the case bounds it;
     # not a stage-1 constraint (reported at every scored pair, checked in stage 2)
     "inertia_ratio": Limit(
-        "inertia_ratio", "inertia_ratio_max", "-", "inertia_ratio_max", stage1=False
+        "inertia_ratio",
+        "inertia_ratio_max",
+        "-",
+        "inertia_ratio_max",
+        stage1=False,
+        words="inertia ratio",
     ),
 }
 """Every check, by name. The thermal criterion of the settings picks one of the two
 thermal checks; all others are always active (unchecked where the limit is NaN)."""
+
+
+UNIT_SUFFIX = {"N m": "Nm", "A": "A", "W": "W", "rad/s": "rad_s", "-": ""}
+"""A check's unit as it ends a column name (``margin_thermal_Nm``)."""
+
+
+def margin_column(name: str) -> str:
+    """The result column of a check's margin, with its unit: ``margin_thermal_Nm``
+    (``margin_inertia_ratio`` for a ratio). One name in frames, CSV and JSON."""
+    suffix = UNIT_SUFFIX[LIMITS[name].unit]
+    return f"margin_{name}_{suffix}" if suffix else f"margin_{name}"
+
+
+MARGIN_COLUMNS: dict[str, str] = {name: margin_column(name) for name in LIMITS}
+"""Check name -> its margin column."""
+CHECK_OF_MARGIN: dict[str, str] = {col: name for name, col in MARGIN_COLUMNS.items()}
+"""Margin column -> check name."""
+
+SHOWN_ORDER = (
+    "thermal", "thermal_current", "thermal_losses", "peak_torque", "torque_current", "speed",
+    "rms_speed", "reducer_peak_torque", "reducer_cont_torque", "reducer_speed",
+    "reducer_mean_speed", "inertia_ratio", "inverter",
+)  # fmt: skip
+"""The order of the checks in a utilisation table (motor, gearbox, inertia, drive)."""
 
 
 def active_limits(thermal: str = "rms_torque") -> dict[str, Limit]:
@@ -100,14 +193,15 @@ def active_limits(thermal: str = "rms_torque") -> dict[str, Limit]:
 
 
 def mark_feasible(res: dict, thermal: str, n: int) -> None:
-    """Add ``margin_<name>`` (limit − value; NaN where the catalog has no such limit) for
-    every active check and ``feasible`` to the result columns ``res`` (arrays of ``n``)."""
+    """Add ``margin_<name>_<unit>`` (:func:`margin_column`: limit − value; NaN where the
+    catalog has no such limit) for every active check and ``feasible`` to the result
+    columns ``res`` (arrays of ``n``)."""
     feasible = np.ones(n, dtype=bool)
     with np.errstate(invalid="ignore"):
         for name, c in active_limits(thermal).items():
             margin = res[c.limit] - res[c.value]
             margin = np.where(np.isnan(res[c.limit]), np.nan, margin)  # no such limit
-            res[f"margin_{name}"] = margin
+            res[MARGIN_COLUMNS[name]] = margin
             # an unknown value fails where the check has a limit (NaN current, …); with no
             # limit the check is unchecked either way (e.g. the inertia ratio of a CSV load)
             feasible &= ~(margin < 0) & ~(np.isnan(res[c.value]) & ~np.isnan(res[c.limit]))
@@ -141,7 +235,7 @@ def violations(row) -> list[dict]:
     value, limit and margin (``None`` where not finite) and unit."""
     out = []
     for name, c in LIMITS.items():
-        key = f"margin_{name}"
+        key = MARGIN_COLUMNS[name]
         if key not in row or (not np.isfinite(row[c.limit]) and not np.isinf(row[c.value])):
             continue
         margin = row[key]
@@ -160,9 +254,62 @@ def violations(row) -> list[dict]:
     return out
 
 
+def utilisation(row, thermal: str = "rms_torque") -> list[dict]:
+    """One row per active check of one scored pair (a mapping of its result columns), in
+    :data:`SHOWN_ORDER`: ``check``, ``words``, ``value``, ``limit``, ``unit``, ``pct`` (the
+    value as a percentage of the limit, 100 value/limit) and ``status``: ``ok``,
+    ``exceeded``, ``unchecked`` (the catalog or case gives no such limit), ``no limit``
+    (the bound is unlimited, e.g. the vertex of a linear torque law) or ``no value`` (the
+    quantity could not be computed, e.g. no current gives the torque: fails where a limit
+    exists). Non-finite numbers are ``None``."""
+    active = active_limits(thermal)
+    out = []
+    for name in SHOWN_ORDER:
+        if name not in active:
+            continue
+        c = LIMITS[name]
+        value = float(row[c.value]) if c.value in row else math.nan
+        limit = float(row[c.limit]) if c.limit in row else math.nan
+        pct = None
+        if math.isnan(limit):
+            status = "unchecked"
+        elif math.isinf(limit) and limit > 0:
+            status = "no limit"
+        elif not math.isfinite(value):
+            status = "no value"
+        else:
+            pct = 100.0 * value / limit if limit != 0 else None
+            status = "ok" if value <= limit else "exceeded"
+        out.append(
+            {
+                "check": name,
+                "words": c.words,
+                "value": _finite(value),
+                "limit": _finite(limit),
+                "unit": c.unit,
+                "pct": pct,
+                "status": status,
+            }
+        )
+    return out
+
+
 def _finite(x) -> float | None:
     x = float(x)
     return x if np.isfinite(x) else None
 
 
-__all__ = ["LIMITS", "Limit", "active_limits", "mark_feasible", "scaled_margins", "violations"]
+__all__ = [
+    "CHECK_OF_MARGIN",
+    "LIMITS",
+    "MARGIN_COLUMNS",
+    "SHOWN_ORDER",
+    "UNIT_SUFFIX",
+    "Limit",
+    "active_limits",
+    "margin_column",
+    "mark_feasible",
+    "scaled_margins",
+    "utilisation",
+    "violations",
+]

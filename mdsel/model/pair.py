@@ -191,8 +191,8 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
     mode = "net" if settings.regeneration == "shared_bus" else settings.regeneration
     cls, L_hat_u, E_red_u, _ = efficiency_classes(profile, r["eta_dir"], r["eta_inv"])
 
-    keys: tuple[str, ...] = ("M_rms", "I_rms", "M_peak", "I_peak", "E_mech", "E_copper")
-    keys += ("E_iron", "E_inverter", "E", "E_b")
+    keys: tuple[str, ...] = ("M_rms", "I_rms", "M_peak", "I_peak", "E_mech", "E_copper_J")
+    keys += ("E_iron_J", "E_inverter_J", "E", "E_b")
     out = {k: np.empty(n) for k in keys}
     P_keep = np.empty((n, profile.n)) if keep_power else None
     step = max(1, settings.chunk_values // max(profile.n, 1))
@@ -210,9 +210,9 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
         out["I_peak"][s] = p["I"].max(axis=1)
         with np.errstate(invalid="ignore"):
             out["E_mech"][s] = p["P_mech"] @ w
-            out["E_copper"][s] = p["P_cu"] @ w
-            out["E_iron"][s] = p["P_fe"] @ w
-            out["E_inverter"][s] = p["P_inv"] @ w
+            out["E_copper_J"][s] = p["P_cu"] @ w
+            out["E_iron_J"][s] = p["P_fe"] @ w
+            out["E_inverter_J"][s] = p["P_inv"] @ w
             out["E"][s], out["E_b"][s] = cycle_energy(p["P_el"], w, mode)  # Eq. 27
         if P_keep is not None:
             P_keep[s] = p["P_el"]
@@ -225,16 +225,16 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
             "M_peak_Nm": out["M_peak"],
             "I_peak_A": out["I_peak"],
             "energy_J": out["E"],
-            "E_reducer": E_red_u[cls],
-            "E_inertia": out["E_mech"] - (E_red_u[cls] + profile.E_m),
-            "E_copper": out["E_copper"],
-            "E_iron": out["E_iron"],
-            "E_inverter": out["E_inverter"],
-            "E_braking": out["E_b"],
+            "E_reducer_J": E_red_u[cls],
+            "E_inertia_J": out["E_mech"] - (E_red_u[cls] + profile.E_m),
+            "E_copper_J": out["E_copper_J"],
+            "E_iron_J": out["E_iron_J"],
+            "E_inverter_J": out["E_inverter_J"],
+            "E_braking_J": out["E_b"],
         }
     )
     # mean motor losses for the loss-based thermal check (copper + iron, Eq. 11)
-    res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / t_c
+    res["P_loss_mean_W"] = (res["E_copper_J"] + res["E_iron_J"]) / t_c
     mark_feasible(res, settings.thermal, n)
     if keep_power:
         res["P_el_samples"] = P_keep
@@ -291,7 +291,7 @@ def limit_columns(
         "M_out_cont_Nm": r["M_out_cont_Nm"],
         **rating_columns(profile, r, n),
         "P_star_W": m["P_star_W"],
-        "E_load": np.full(n, profile.E_m),
+        "E_load_J": np.full(n, profile.E_m),
         # Eq. 28: m_mot + m_inv + m_gear (a part without a mass adds none)
         "mass_kg": m["mass_kg"] + np.nan_to_num(m["m_inv_kg"]) + np.nan_to_num(r["mass_kg"]),
         # load inertia at the motor shaft over the motor's: (J_r + J_l/β²)/J_m

@@ -32,6 +32,25 @@ def gather(frame: pd.DataFrame, keys, idx) -> dict:
     }
 
 
+# the energy figures of a pair (Eq. 27 and its split, the mean losses of the loss check)
+ENERGY_COLUMNS = ("energy_J", "E_load_J", "E_reducer_J", "E_inertia_J", "E_copper_J",
+                  "E_iron_J", "E_inverter_J", "E_braking_J", "P_loss_mean_W")  # fmt: skip
+
+
+def mark_not_computed(res: pd.DataFrame) -> pd.DataFrame:
+    """``res`` with the energy figures of infeasible pairs that have no finite value (±inf
+    where no current gives the torque) as NaN: one mark of "not computed" in every table
+    (a CSV cell then reads empty, with its reason)."""
+    if "feasible" not in res:
+        return res
+    bad = ~res["feasible"].to_numpy(bool)
+    for c in ENERGY_COLUMNS:
+        if c in res:
+            v = res[c].to_numpy(float)
+            res[c] = np.where(bad & np.isinf(v), np.nan, v)
+    return res
+
+
 def evaluate_pairs(
     profile: ProfileLike,
     motors: pd.DataFrame,
@@ -75,11 +94,12 @@ def evaluate_pairs(
     )
     if keep_power:
         res.attrs["P_el"] = P_el
-    return res
+    return mark_not_computed(res)
 
 
 __all__ = [
     "CONSTRAINTS",
+    "ENERGY_COLUMNS",
     "MOTOR_KEYS",
     "REDUCER_KEYS",
     "REGENERATION",
@@ -88,6 +108,7 @@ __all__ = [
     "evaluate_pairs",
     "gather",
     "limit_columns",
+    "mark_not_computed",
     "mark_feasible",
     "score",
     "violations",

@@ -22,7 +22,7 @@ handful of *efficiency classes* per catalog. Hence, exactly:
 * with a linear torque law (k_t2 = 0: every MGDB motor) I = |M|/k_t1, so copper loss and
   the k_i2 inverter term are ∝ ∫ M² (closed form), iron loss is k_f1 β∫|ω_l| + k_f2 β²∫ω_l²
   and the mechanical energy β²∫(J ω̇ + d_m ω) ω dt + ∫ L̂ ω_l dt. What needs the samples:
-  ``E_braking`` = ∫ max(−P_el, 0) dt, the energy with regeneration "none" (∫ max(P_el, 0)),
+  ``E_braking_J`` = ∫ max(−P_el, 0) dt, the energy with regeneration "none" (∫ max(P_el, 0)),
   the k_i1 |I| inverter term, and every current-dependent term when k_t2 ≠ 0.
 
 So every constraint of :data:`~mdsel.model.limits.LIMITS` is closed form (except
@@ -36,9 +36,9 @@ plain :func:`~mdsel.model.pair.score_pairs` — so ``feasible`` is decided exact
 
 Result: the frame of :func:`~mdsel.pairs.evaluate.evaluate_pairs` (same columns, order,
 values to rounding), except that **for pairs proven infeasible, the columns that would need
-per-sample work are NaN ("not computed")**: always ``E_braking``; ``energy_J`` with
-regeneration "none"; ``energy_J`` and ``E_inverter`` where k_i1 ≠ 0; ``energy_J``,
-``E_copper``, ``P_loss_mean_W`` (and ``E_inverter`` if k_i2 ≠ 0) where k_t2 ≠ 0. Every
+per-sample work are NaN ("not computed")**: always ``E_braking_J``; ``energy_J`` with
+regeneration "none"; ``energy_J`` and ``E_inverter_J`` where k_i1 ≠ 0; ``energy_J``,
+``E_copper_J``, ``P_loss_mean_W`` (and ``E_inverter_J`` if k_i2 ≠ 0) where k_t2 ≠ 0. Every
 margin and ``feasible`` are always computed. (With ``thermal="losses"`` pairs with
 k_t2 ≠ 0 are never pruned: their mean-loss margin needs the samples.) ``fill_exact``
 re-scores chosen rows (e.g. the pairs nearest the continuous optimum) the plain way when
@@ -326,16 +326,16 @@ def _closed_columns(profile, m, r, n, settings, cf: _ClosedForms, M_peak, I_peak
             "M_peak_Nm": M_peak,
             "I_peak_A": I_peak,
             "energy_J": np.full(n, np.nan),
-            "E_reducer": cf.E_red_u[cf.cls],
-            "E_inertia": cf.E_inertia,
-            "E_copper": cf.E_copper,
-            "E_iron": cf.E_iron,
-            "E_inverter": cf.E_inverter,
-            "E_braking": np.full(n, np.nan),
+            "E_reducer_J": cf.E_red_u[cf.cls],
+            "E_inertia_J": cf.E_inertia,
+            "E_copper_J": cf.E_copper,
+            "E_iron_J": cf.E_iron,
+            "E_inverter_J": cf.E_inverter,
+            "E_braking_J": np.full(n, np.nan),
         }
     )
     res = {k: np.array(v, dtype=float) for k, v in res.items()}  # own, writable columns
-    res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / profile.t_c
+    res["P_loss_mean_W"] = (res["E_copper_J"] + res["E_iron_J"]) / profile.t_c
     if mode == "net":
         res["energy_J"] = cf.E_mech + cf.E_copper + cf.E_iron + cf.E_inverter
     return res
@@ -381,24 +381,27 @@ def _score_survivors(profile, m, cf: _ClosedForms, res, surv, settings, mode, do
                 ss = sel[s0 : s0 + step]
                 par = {k: m[k][ss] for k in KERNEL_KEYS}
                 out = _kernel(profile, _torque(cf.coef[ss], X), par, cf.beta[ss], lin, mode)
-                res["E_braking"][ss] = out["E_braking"]
+                res["E_braking_J"][ss] = out["E_braking_J"]
                 if lin:
                     if "int_absM" in out:
-                        res["E_inverter"][ss] = (
+                        res["E_inverter_J"][ss] = (
                             m["k_i0"][ss] * t_c
                             + m["k_i2"][ss] * I2[ss]
                             + m["k_i1"][ss] / k_t1[ss] * out["int_absM"]
                         )
                 else:
                     res["I_rms_A"][ss] = np.sqrt(out["int_I2"] / t_c)
-                    res["E_copper"][ss] = out["E_copper"]
-                    res["E_inverter"][ss] = out["E_inverter"]
-                    res["P_loss_mean_W"][ss] = (out["E_copper"] + cf.E_iron[ss]) / t_c
+                    res["E_copper_J"][ss] = out["E_copper_J"]
+                    res["E_inverter_J"][ss] = out["E_inverter_J"]
+                    res["P_loss_mean_W"][ss] = (out["E_copper_J"] + cf.E_iron[ss]) / t_c
                 if mode == "none":
                     res["energy_J"][ss] = out["E_pos"]
                 else:
                     res["energy_J"][ss] = (
-                        cf.E_mech[ss] + res["E_copper"][ss] + cf.E_iron[ss] + res["E_inverter"][ss]
+                        cf.E_mech[ss]
+                        + res["E_copper_J"][ss]
+                        + cf.E_iron[ss]
+                        + res["E_inverter_J"][ss]
                     )
                 done += ss.size
                 if progress is not None:
@@ -468,8 +471,8 @@ def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, linear: 
         P_inv = inverter_loss(I, col["k_i0"], col["k_i1"], col["k_i2"])
         with np.errstate(invalid="ignore"):
             out["int_I2"] = _integral(I * I, w)  # ∫ I² dt, for I_RMS
-            out["E_copper"] = _integral(P_cu, w)
-            out["E_inverter"] = _integral(P_inv, w)
+            out["E_copper_J"] = _integral(P_cu, w)
+            out["E_inverter_J"] = _integral(P_inv, w)
         P = M * omega_m
         P += P_cu
         P += P_inv
@@ -483,7 +486,7 @@ def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, linear: 
         if mode == "none":
             out["E_pos"] = _integral(np.maximum(P, 0.0), w)
         np.minimum(P, 0.0, out=P)
-        out["E_braking"] = 0.0 - _integral(P, w)  # (not −0.0 where nothing is braked)
+        out["E_braking_J"] = 0.0 - _integral(P, w)  # (not −0.0 where nothing is braked)
     return out
 
 

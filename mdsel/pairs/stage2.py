@@ -8,10 +8,10 @@ import pandas as pd
 from mdsel.exceptions import InputError
 from mdsel.keys import closest
 from mdsel.load.profile import Profile
-from mdsel.model.limits import violations
+from mdsel.model.limits import CHECK_OF_MARGIN, violations
 from mdsel.objectives import OBJECTIVES
 from mdsel.pairs.candidates import Candidates
-from mdsel.pairs.evaluate import EvalSettings
+from mdsel.pairs.evaluate import EvalSettings, mark_not_computed
 from mdsel.pairs.fast import evaluate_fast
 from mdsel.results import PairViolations, Violation
 
@@ -40,7 +40,7 @@ def evaluate_all(
     The columns of :func:`~mdsel.pairs.evaluate.evaluate_pairs`, computed by
     :func:`mdsel.pairs.fast.evaluate_fast`: constraints in closed form, per-sample work only
     for pairs not proven infeasible. For pairs proven infeasible the energy columns that
-    need the samples (``E_braking``; ``energy_J`` with regeneration "none", …) are NaN,
+    need the samples (``E_braking_J``; ``energy_J`` with regeneration "none", …) are NaN,
     "not computed"; margins and ``feasible`` are always computed.
 
     ``progress``: optional callable ``progress(done, total)`` (pairs settled so far).
@@ -51,7 +51,7 @@ def evaluate_all(
     )
     res["motor_family"] = candidates.motors["family"].to_numpy()[im]
     res["reducer_family"] = candidates.reducers["family"].to_numpy()[ir]
-    return res
+    return mark_not_computed(res)
 
 
 def shortlist(
@@ -97,10 +97,10 @@ def pair_violations(res: pd.DataFrame) -> tuple[PairViolations, ...]:
 def binding(res: pd.DataFrame) -> dict[str, int]:
     """For infeasible pairs: how many fail each constraint."""
     out = {}
-    for c in [c for c in res.columns if c.startswith("margin_")]:
+    for c in [c for c in res.columns if c in CHECK_OF_MARGIN]:
         n = int((res[c] < 0).sum())
         if n:
-            out[c[len("margin_") :]] = n
+            out[CHECK_OF_MARGIN[c]] = n
     return out
 
 

@@ -8,23 +8,13 @@ import pandas as pd
 
 from mdsel.model.limits import LIMITS
 
-UNIT_SUFFIX = {"N m": "Nm", "A": "A", "W": "W", "rad/s": "rad_s", "-": ""}
-ENERGY_TERMS = ("E_load", "E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter",
-                "E_braking")  # fmt: skip
-
-
-def csv_name(col: str) -> str:
-    """The CSV column name of a result column, with its unit where the name lacks it."""
-    if col in ENERGY_TERMS:
-        return f"{col}_J"
-    if col.startswith("margin_") and col[len("margin_") :] in LIMITS:
-        suffix = UNIT_SUFFIX.get(LIMITS[col[len("margin_") :]].unit, "")
-        return f"{col}_{suffix}" if suffix else col
-    return col
+ENERGY_TERMS = ("E_load_J", "E_reducer_J", "E_inertia_J", "E_copper_J", "E_iron_J",
+                "E_inverter_J", "E_braking_J")  # fmt: skip
 
 
 # the results that need the motor's loss data (Eq. 10-18, 27): not computed without it
-LOSS_RESULTS = {"energy_J", "P_loss_mean_W", "I_lim_A2", *ENERGY_TERMS} - {"E_load", "E_reducer"}
+LOSS_RESULTS = {"energy_J", "P_loss_mean_W", "I_lim_A2", *ENERGY_TERMS}
+LOSS_RESULTS -= {"E_load_J", "E_reducer_J"}
 
 
 def _limit_columns() -> set[str]:
@@ -50,7 +40,7 @@ def _why(col: str, value: float, feasible, no_loss: bool = False) -> str:
 
 def clean_frame(df: pd.DataFrame) -> pd.DataFrame:
     """Non-finite numbers become empty cells; ``reason`` lists, per row, which columns are
-    empty and why; column names get their units."""
+    empty and why."""
     out = df.copy()
     num = [c for c in out.columns if pd.api.types.is_float_dtype(out[c])]
     values = out[num].to_numpy(float) if num else np.empty((len(out), 0))
@@ -65,13 +55,13 @@ def clean_frame(df: pd.DataFrame) -> pd.DataFrame:
             why = _why(
                 num[j], values[i, j], None if feas is None else bool(feas[i]), bool(no_loss[i])
             )
-            groups.setdefault(why, []).append(csv_name(num[j]))
+            groups.setdefault(why, []).append(num[j])
         reasons.append("; ".join(f"{w}: {' '.join(cols)}" for w, cols in groups.items()))
     for k, c in enumerate(num):
         out[c] = np.where(bad[:, k], np.nan, values[:, k])
     if bad.any():
         out["reason"] = reasons
-    return out.rename(columns=csv_name)
+    return out  # column names as the result's (they carry their units at the source)
 
 
 def spread_lists(records, key: str, prefix: str) -> pd.DataFrame:
@@ -92,4 +82,4 @@ def write_csv(df: pd.DataFrame, path) -> None:
     clean_frame(df).to_csv(path, index=False, na_rep="")
 
 
-__all__ = ["clean_frame", "csv_name", "spread_lists", "write_csv"]
+__all__ = ["clean_frame", "spread_lists", "write_csv"]

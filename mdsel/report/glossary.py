@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from mdsel.model.limits import LIMITS
+
 NOT_APPLICABLE = "n/a"
 """Mark of a value that has no meaning for this row (the energy of an infeasible pair)."""
 NOT_GIVEN = "—"
@@ -326,63 +328,58 @@ _OBJECTIVES = {
 }
 _TERMS += [_t(k, k, "", f"Objective '{k}': {m}", "objectives") for k, m in _OBJECTIVES.items()]
 
-# the checks (constraint names in "active: ..." and in the maps' legends)
-_CHECKS = {
-    "thermal": (
-        "thermal (RMS torque)",
-        "M_RMS ≤ M_lim(ω_m,RMS): the motor does not overheat (Eq. 26).",
-    ),
+# the checks (constraint names in the answer box, "binding: ..." and the maps' legends):
+# their words are the checks' own (mdsel.model.limits.LIMITS, one source), the meanings here
+_CHECK_MEANINGS = {
+    "thermal": "M_RMS ≤ M_lim(ω_m,RMS): the motor does not overheat (Eq. 26).",
     "thermal_current": (
-        "thermal (RMS current)",
         "I_RMS ≤ I_lim(ω_m,RMS) (Eq. 19): with a concave torque-current law (k_t2 < 0) "
-        "M_RMS ≤ M_lim alone would not keep the copper loss within its limit.",
+        "M_RMS ≤ M_lim alone would not keep the copper loss within its limit."
     ),
     "thermal_losses": (
-        "thermal (losses)",
-        "Mean copper + iron losses ≤ P*, the loss that heats the motor to its limit (Eq. 16-17).",
+        "Mean copper + iron losses ≤ P*, the loss that heats the motor to its limit (Eq. 16-17)."
     ),
-    "peak_torque": ("peak torque", "|M|max ≤ M_max (Eq. 26)."),
+    "peak_torque": "|M|max ≤ M_max (Eq. 26).",
     "torque_current": (
-        "torque-current law",
-        "|M|max below the vertex of the quadratic "
-        "torque-current law: beyond it no current gives the torque (Eq. 6-8).",
+        "|M|max below the vertex of the quadratic torque-current law: beyond it no "
+        "current gives the torque (Eq. 6-8)."
     ),
-    "speed": ("top speed", "β·|ω_l|max ≤ n_max (Eq. 26)."),
+    "speed": "β·|ω_l|max ≤ n_max (Eq. 26).",
     "rms_speed": (
-        "rated speed",
-        "ω_m,RMS ≤ rated speed: the RMS point must lie inside the "
-        "known continuous-service curve (β ≤ β_lim).",
+        "ω_m,RMS ≤ rated speed: the RMS point must lie inside the known continuous-"
+        "service curve (β ≤ β_lim)."
     ),
-    "inverter": ("inverter current", "I_peak ≤ the inverter's peak current."),
-    "reducer_speed": ("reducer input speed", "ω_m,max ≤ the gearbox's maximum input speed n1max."),
+    "inverter": "I_peak ≤ the inverter's peak current.",
+    "reducer_speed": "ω_m,max ≤ the gearbox's maximum input speed n1max.",
     "reducer_mean_speed": (
-        "reducer mean input speed",
-        "β·mean|ω_l| over the cycle ≤ the gearbox's nominal (mean thermal) input speed n1N.",
+        "β·mean|ω_l| over the cycle ≤ the gearbox's nominal (mean thermal) input speed n1N."
     ),
     "reducer_peak_torque": (
-        "reducer peak torque",
-        "|L|max ≤ the gearbox's maximum acceleration torque T2B (its emergency-stop torque "
-        "where the sheet gives no T2B).",
+        "|L|max ≤ the gearbox's maximum acceleration torque T2B (its emergency-stop "
+        "torque where the sheet gives no T2B)."
     ),
     "reducer_cont_torque": (
-        "reducer rated torque",
-        "The output torque by the sheet's definition (speed-weighted cubic mean, or L_RMS) "
-        "≤ the gearbox's nominal output torque T2N.",
+        "The output torque by the sheet's definition (speed-weighted cubic mean, or "
+        "L_RMS) ≤ the gearbox's nominal output torque T2N."
     ),
     "inertia_ratio": (
-        "inertia ratio",
-        "(J_r + J_l/β²)/J_m ≤ the case's inertia_ratio_max: "
-        "the vendors' load-to-motor inertia rule.",
-    ),
-    "alpha_bound": (
-        "end of motor range",
-        "The optimum sits at the smallest or largest motor of the family.",
-    ),
-    "beta_bound": (
-        "end of ratio range",
-        "The optimum sits at the smallest or largest ratio of the reducer family.",
+        "(J_r + J_l/β²)/J_m ≤ the case's inertia_ratio_max: the vendors' load-to-motor "
+        "inertia rule."
     ),
 }
+_CHECKS = {k: (LIMITS[k].words, m) for k, m in _CHECK_MEANINGS.items()}
+_CHECKS.update(
+    {
+        "alpha_bound": (
+            "end of motor range",
+            "The optimum sits at the smallest or largest motor of the family.",
+        ),
+        "beta_bound": (
+            "end of ratio range",
+            "The optimum sits at the smallest or largest ratio of the reducer family.",
+        ),
+    }
+)
 _TERMS += [_t(k, w, "", f"Check '{k}': {m}", "checks") for k, (w, m) in _CHECKS.items()]
 
 GLOSSARY: dict[str, Term] = {t.key: t for t in _TERMS}

@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from mdsel.model.limits import MARGIN_COLUMNS
 from mdsel.pairs.evaluate import evaluate_pairs, violations
 from mdsel.results import AxisLoad, EnergyTerms, PairResult, Violation, py
 from mdsel.select.problem import AxisProblem, require
@@ -69,16 +70,16 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
         thermal=settings.thermal,
         energy=EnergyTerms(
             total_J=r["energy_J"],
-            load_J=r["E_load"],
-            reducer_J=r["E_reducer"],
-            inertia_damping_J=r["E_inertia"],
-            copper_J=r["E_copper"],
-            iron_J=r["E_iron"],
-            inverter_J=r["E_inverter"],
-            braking_J=r["E_braking"],
+            load_J=r["E_load_J"],
+            reducer_J=r["E_reducer_J"],
+            inertia_damping_J=r["E_inertia_J"],
+            copper_J=r["E_copper_J"],
+            iron_J=r["E_iron_J"],
+            inverter_J=r["E_inverter_J"],
+            braking_J=r["E_braking_J"],
         ),
         feasible=bool(r["feasible"]),
-        margins={k[len("margin_") :]: v for k, v in r.items() if k.startswith("margin_")},
+        margins={c[len("margin_") :]: r[c] for c in MARGIN_COLUMNS.values() if c in r},
         violations=tuple(Violation(**v) for v in violations(r)),
         estimated=tuple(cand.estimated(im, ir)),
         unchecked=tuple(cand.unchecked(ir)),

@@ -110,7 +110,7 @@ def test_pair_beyond_the_vertex_is_infeasible_and_reports_no_nan():
     assert row["M_peak_Nm"] > row["M_vertex_Nm"]
     names = [v["constraint"] for v in violations(row)]
     assert "torque_current" in names and "inverter" in names
-    assert row["margin_torque_current"] < 0
+    assert row["margin_torque_current_Nm"] < 0
     text = dumps({k: row[k] for k in row.index})
     data = strict_json(text)
     assert data["energy_J"] is None and data["I_peak_A"] is None  # undefined, not NaN
@@ -153,8 +153,8 @@ def test_idle_profile_costs_only_the_constant_inverter_loss(regeneration):
     prof = Profile(T, 0 * T, 0 * T, 0 * T)
     row = one(prof, EvalSettings(regeneration=regeneration))
     assert row["energy_J"] == pytest.approx(MOTOR["k_i0"] * prof.t_c)
-    assert row["E_inverter"] == pytest.approx(MOTOR["k_i0"] * prof.t_c)
-    for k in ("E_load", "E_reducer", "E_inertia", "E_copper", "E_iron", "E_braking"):
+    assert row["E_inverter_J"] == pytest.approx(MOTOR["k_i0"] * prof.t_c)
+    for k in ("E_load_J", "E_reducer_J", "E_inertia_J", "E_copper_J", "E_iron_J", "E_braking_J"):
         assert row[k] == 0.0, k
     assert row["M_rms_Nm"] == 0.0 and row["I_peak_A"] == 0.0
     assert row["feasible"]
@@ -166,7 +166,7 @@ def test_standing_load_has_finite_energies():
     I = float(current_from_torque(5 / (5 * 0.9), MOTOR["k_t1"], MOTOR["k_t2"]))
     P = 1.5 * 1.0 * I**2 + 20.0 + 1.0 * I + 0.1 * I**2
     assert row["energy_J"] == pytest.approx(P * prof.t_c)
-    assert row["E_load"] == 0.0 and row["E_iron"] == 0.0 and row["E_inertia"] == 0.0
+    assert row["E_load_J"] == 0.0 and row["E_iron_J"] == 0.0 and row["E_inertia_J"] == 0.0
     assert row["feasible"]
     for k in row.index:  # NaN only where the catalog gives no such limit (reducer limits)
         if k.startswith(("E_", "energy", "M_rms", "M_lim", "M_peak", "I_", "P_", "omega_m_rms")):

@@ -36,7 +36,7 @@ def test_rms_current_binds_when_rms_torque_passes():
     np.testing.assert_allclose(res["M_lim_Nm"], 1.6, rtol=1e-12)
     np.testing.assert_allclose(res["I_rms_A"], I_RMS, rtol=1e-12)
     np.testing.assert_allclose(res["I_lim_A"], 2.0, rtol=1e-12)
-    assert res["margin_thermal"][0] > 0
+    assert res["margin_thermal_Nm"][0] > 0
     assert not res["feasible"][0]
     row = {k: v[0] for k, v in res.items()}
     (v,) = violations(row)
@@ -47,7 +47,7 @@ def test_rms_current_binds_when_rms_torque_passes():
 def test_rms_current_check_only_under_rms_torque_and_in_the_fast_path():
     r = {k: np.array([v]) for k, v in REDUCER.items()}
     res = score_pairs(PROFILE, MOTOR, r, EvalSettings(thermal="losses"))
-    assert "margin_thermal_current" not in res
+    assert "margin_thermal_current_A" not in res
     motors = pd.DataFrame({k: [v] for k, v in MOTOR.items()}, index=["M1"])
     reducers = pd.DataFrame({k: [v] for k, v in REDUCER.items()}, index=["R1"])
     fast = evaluate_fast(PROFILE, motors, reducers, np.array([0]), np.array([0]))
@@ -66,7 +66,7 @@ def test_rms_current_checked_without_loss_data():
     res = score_pairs(PROFILE, {k: np.array([v]) for k, v in m.items()}, r)
     np.testing.assert_allclose(res["M_lim_Nm"], 1.6, rtol=1e-12)
     np.testing.assert_allclose(res["I_lim_A"], 2.0, rtol=1e-12)
-    assert res["margin_thermal"][0] > 0 and not res["feasible"][0]
+    assert res["margin_thermal_Nm"][0] > 0 and not res["feasible"][0]
     (v,) = violations({k: val[0] for k, val in res.items()})
     assert v["constraint"] == "thermal_current"
     assert math.isclose(v["margin"], 2.0 - I_RMS, rel_tol=1e-12)
@@ -116,7 +116,7 @@ def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
     hits, total, worst = 0, 0, 0.0
     for axis in prob.axes:
         res = evaluate_all(axis.profile, cand, prob.settings)
-        hit = ((res["margin_thermal"] >= 0) & (res["margin_thermal_current"] < 0)).to_numpy()
+        hit = ((res["margin_thermal_Nm"] >= 0) & (res["margin_thermal_current_A"] < 0)).to_numpy()
         total += len(res)
         if not hit.any():
             continue
@@ -130,6 +130,7 @@ def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
             axis.profile, cand.motors, cand.reducers, im[hit], ir[hit], prob.settings
         )
         assert not exact["feasible"].any()
-        assert (exact["margin_thermal_current"] < 0).all() and (exact["margin_thermal"] >= 0).all()
+        assert (exact["margin_thermal_current_A"] < 0).all()
+        assert (exact["margin_thermal_Nm"] >= 0).all()
     assert (hits, total) == (11, 1768)
     assert worst - 1 == pytest.approx(0.0367, abs=5e-4)

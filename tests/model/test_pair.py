@@ -111,15 +111,15 @@ HOIST_REDUCER = {"beta": np.array([8.4]), "J_r_kgm2": 4.264e-4, "eta_dir": 0.96,
 #   P_inv = 60 + 1.3 I + 0.6 I²: 311.34919 W, 261.92948 W
 #   P_el = M ω_m + the three:  2618.27867 + … = 3962.82717 W; −2335.888 + … = −1251.91929 W
 HOIST_HAND = {
-    "E_load": 250 * 10 * 3 - 250 * 10 * 2,  # ∫ L ω_l dt = 7500 − 5000 = 2500 J
+    "E_load_J": 250 * 10 * 3 - 250 * 10 * 2,  # ∫ L ω_l dt = 7500 − 5000 = 2500 J
     # ∫ (L/η̂ − L) ω_l dt = (250/0.96 − 250)·10·3 + (250·0.94 − 250)·(−10)·2 = 312.5 + 300
-    "E_reducer": 612.5,
-    "E_inertia": 2e-3 * 8.4**2 * 10**2 * 5,  # ω̇ = 0: d_m β² ω_l² t_c = 70.56 J
-    "E_copper": 1023.15964 * 3 + 811.99954 * 2,  # 4693.4780 J
-    "E_iron": 10.03968 * 5,  # 50.1984 J
-    "E_inverter": 311.34919 * 3 + 261.92948 * 2,  # 1457.9065 J
+    "E_reducer_J": 612.5,
+    "E_inertia_J": 2e-3 * 8.4**2 * 10**2 * 5,  # ω̇ = 0: d_m β² ω_l² t_c = 70.56 J
+    "E_copper_J": 1023.15964 * 3 + 811.99954 * 2,  # 4693.4780 J
+    "E_iron_J": 10.03968 * 5,  # 50.1984 J
+    "E_inverter_J": 311.34919 * 3 + 261.92948 * 2,  # 1457.9065 J
     "energy_J": 3962.82717 * 3 - 1251.91929 * 2,  # net (Eq. 27): 9384.6429 J
-    "E_braking": 1251.91929 * 2,  # 2503.8386 J returned while lowering
+    "E_braking_J": 1251.91929 * 2,  # 2503.8386 J returned while lowering
     # √((31.169984²·3 + 27.808190²·2)/5), √((19.412738²·3 + 17.293901²·2)/5)
     "M_rms_Nm": 29.870704,
     "I_rms_A": 18.594199,
@@ -145,9 +145,9 @@ def test_loss_based_thermal_check_by_hand():
     losses = EvalSettings(thermal="losses")
     for P_star, margin in ((1000.0, 51.26472), (900.0, -48.73528)):
         res = score_pairs(HOIST, {**HOIST_MOTOR, "P_star_W": P_star}, HOIST_REDUCER, losses)
-        assert res["margin_thermal_losses"][0] == pytest.approx(margin, rel=1e-6)
+        assert res["margin_thermal_losses_W"][0] == pytest.approx(margin, rel=1e-6)
         assert res["feasible"][0] == (margin > 0)
-        assert "margin_thermal" not in res and "margin_thermal_current" not in res
+        assert "margin_thermal_Nm" not in res and "margin_thermal_current_A" not in res
 
 
 def test_violations_of_an_overloaded_hoist_by_hand():
@@ -200,15 +200,15 @@ def test_direct_drive_moves_an_inertia_without_reducer_loss():
     # M = (J_m + J_l) ω̇_l = ±0.012·4: M_RMS = M_peak = 0.048 N·m
     assert res["M_rms_Nm"][0] == pytest.approx(0.048, rel=1e-12)
     assert res["M_peak_Nm"][0] == pytest.approx(0.048, rel=1e-12)
-    assert res["E_reducer"][0] == 0.0 and res["E_load"][0] == pytest.approx(0.0, abs=1e-15)
+    assert res["E_reducer_J"][0] == 0.0 and res["E_load_J"][0] == pytest.approx(0.0, abs=1e-15)
     # nothing regenerated: the kinetic energy ½ (J_m + J_l) ω_peak² = ½·0.012·2² = 0.024 J is
     # drawn to accelerate and all of it dumped while braking
     assert res["energy_J"][0] == pytest.approx(0.024, rel=1e-12)
-    assert res["E_braking"][0] == pytest.approx(0.024, rel=1e-12)
+    assert res["E_braking_J"][0] == pytest.approx(0.024, rel=1e-12)
     assert score_pairs(MOVE, LOSSLESS, DIRECT_DRIVE)["energy_J"][0] == pytest.approx(0, abs=1e-15)
     # a β = 1 gearbox of η = 0.9 both ways loses, of the load's ½ J_l ω² = 0.02 J,
     # 0.02 (1/0.9 − 1) = 0.0022222 J accelerating and 0.02 (1 − 0.9) = 0.002 J braking
     geared = {**DIRECT_DRIVE, "eta_dir": 0.9, "eta_inv": 0.9}
-    assert score_pairs(MOVE, LOSSLESS, geared)["E_reducer"][0] == pytest.approx(
+    assert score_pairs(MOVE, LOSSLESS, geared)["E_reducer_J"][0] == pytest.approx(
         0.02 / 0.9 - 0.02 + 0.002, rel=1e-12
     )

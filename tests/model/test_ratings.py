@@ -159,10 +159,10 @@ def test_rating_columns_by_hand():
     res = score_pairs(prof, IDEAL_MOTOR, reducer(M_out_cont_Nm=14.0, omega_in_n_rad_s=60.0))
     # T_2m = ∛((10·20³ + 30·10³)/40) = 14.01 N m > T2N = 14: fails by 0.01 N m
     assert res["L_rating_Nm"][0] == pytest.approx(14.0102, abs=1e-4)
-    assert res["margin_reducer_cont_torque"][0] == pytest.approx(-0.0102, abs=1e-4)
+    assert res["margin_reducer_cont_torque_Nm"][0] == pytest.approx(-0.0102, abs=1e-4)
     # mean input speed 4·(10 + 30 + 0)/3 = 53.3 rad/s <= n1N = 60
     assert res["omega_m_mean_rad_s"][0] == pytest.approx(53.333, abs=1e-3)
-    assert res["margin_reducer_mean_speed"][0] > 0
+    assert res["margin_reducer_mean_speed_rad_s"][0] > 0
     assert not res["feasible"][0]
     names = [v["constraint"] for v in violations({k: v[0] for k, v in res.items()})]
     assert names == ["reducer_cont_torque"]
@@ -207,7 +207,7 @@ def test_flipped_gearbox_fails_at_its_motor_side_rating():
     r = {k: np.atleast_1d(row[k]) for k in row.index if k != "flipped"}
     ok = score_pairs(step_profile([5.0], [14.0]), IDEAL_MOTOR, r)
     bad = score_pairs(step_profile([5.0], [15.0]), IDEAL_MOTOR, r)
-    assert ok["margin_reducer_peak_torque"][0] > 0 > bad["margin_reducer_peak_torque"][0]
+    assert ok["margin_reducer_peak_torque_Nm"][0] > 0 > bad["margin_reducer_peak_torque_Nm"][0]
 
 
 def test_idle_loss_adds_the_drag_work_by_hand():

@@ -96,7 +96,7 @@ def test_pair_energies_against_the_paper(cases, pair):
     assert 0.03 < E_none / paper - 1 < 0.08  # no regeneration: above the paper
     assert -0.09 < E_net / paper - 1 < 0.01  # net: at or below it
     # the two modes differ by the braking energy only
-    assert r_none["energy_J"] - r_net["energy_J"] == pytest.approx(r_none["E_braking"], rel=1e-9)
+    assert r_none["energy_J"] - r_net["energy_J"] == pytest.approx(r_none["E_braking_J"], rel=1e-9)
 
 
 def test_case_files_count_in_the_mode_they_declare(cases):
@@ -153,7 +153,7 @@ def test_drag_as_printed_breaks_the_paper_m1_r9(cases):
     prof = winch_profile(drag="as_printed")
     case = cases["winch_phase_3000"]
     r = energy_kJ(case, "M1", "R9", "none", prof)
-    assert not r["feasible"] and r["margin_thermal"] < 0
+    assert not r["feasible"] and r["margin_thermal_Nm"] < 0
     assert r["M_rms_Nm"] == pytest.approx(28.88, abs=0.05)
     assert energy_kJ(case, "M1", "R9", "none")["M_rms_Nm"] == pytest.approx(23.55, abs=0.05)
 
@@ -272,8 +272,8 @@ def test_thermal_setting_picks_one_check(cases, profile):
     args = (profile, c.motors, c.reducers, [1], [5])
     rms = evaluate_pairs(*args, EvalSettings(thermal="rms_torque")).iloc[0]
     loss = evaluate_pairs(*args, EvalSettings(thermal="losses")).iloc[0]
-    assert "margin_thermal" in rms and "margin_thermal_losses" not in rms
-    assert "margin_thermal_losses" in loss and "margin_thermal" not in loss
+    assert "margin_thermal_Nm" in rms and "margin_thermal_losses_W" not in rms
+    assert "margin_thermal_losses_W" in loss and "margin_thermal_Nm" not in loss
     # the loss check by hand: tests/model/test_pair.py::test_loss_based_thermal_check_by_hand
 
 

@@ -20,7 +20,7 @@ import mdsel.pairs.fast as fast
 from mdsel.case import load_case
 from mdsel.exceptions import CaseError, CatalogError
 from mdsel.load.profile import Profile
-from mdsel.model.limits import LIMITS
+from mdsel.model.limits import LIMITS, margin_column
 from mdsel.pairs.candidates import Candidates
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
 from mdsel.pairs.fast import evaluate_fast, fill_exact
@@ -29,10 +29,10 @@ from mdsel.report.progress import make_progress
 from mdsel.report.text import table
 
 CASES = Path(__file__).resolve().parents[2] / "cases"
-ENERGY = ("energy_J", "E_load", "E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter",
-          "E_braking")  # fmt: skip
+ENERGY = ("energy_J", "E_load_J", "E_reducer_J", "E_inertia_J", "E_copper_J", "E_iron_J",
+          "E_inverter_J", "E_braking_J")  # fmt: skip
 # columns the fast path may leave NaN on pairs it proved infeasible
-NOT_COMPUTED = {"energy_J", "E_copper", "E_inverter", "E_braking", "P_loss_mean_W"}
+NOT_COMPUTED = {"energy_J", "E_copper_J", "E_inverter_J", "E_braking_J", "P_loss_mean_W"}
 
 
 def assert_same(ref: pd.DataFrame, res: pd.DataFrame):
@@ -42,7 +42,7 @@ def assert_same(ref: pd.DataFrame, res: pd.DataFrame):
     feas = ref["feasible"].to_numpy()
     np.testing.assert_array_equal(res["feasible"].to_numpy(), feas)
     ok_e = np.isfinite(ref["energy_J"].to_numpy(float))
-    e_scale = np.abs(ref.loc[ok_e, ["energy_J", "E_load", "E_reducer"]].to_numpy(float)).max(
+    e_scale = np.abs(ref.loc[ok_e, ["energy_J", "E_load_J", "E_reducer_J"]].to_numpy(float)).max(
         initial=1.0
     )
     for col in ref.columns[2:]:
@@ -70,7 +70,7 @@ def assert_same(ref: pd.DataFrame, res: pd.DataFrame):
         assert not bad.any(), f"{col}: {yy[fin][bad][:3]} != {xx[fin][bad][:3]}"
 
 
-CONSTRAINT_LIMITS = {f"margin_{k}": c.limit for k, c in LIMITS.items()}
+CONSTRAINT_LIMITS = {margin_column(k): c.limit for k, c in LIMITS.items()}
 
 
 # --- synthetic catalog ------------------------------------------------------------------
@@ -257,7 +257,7 @@ def test_evaluate_all_and_consumers_never_show_nan(synthetic):
     for df in (shortlist(res, "energy"), shortlist(res, "mass"), pareto(res)):
         assert len(df) and df["energy_J"].notna().all()
     near = nearest(res, 0.2, 10.0, top=len(res))
-    text = table(near[["motor", "reducer", "energy_J", "E_braking"]])
+    text = table(near[["motor", "reducer", "energy_J", "E_braking_J"]])
     assert "nan" not in text.lower() and "-" in text
     # fill_exact computes the energy of chosen infeasible rows the plain way
     rows = res.index[~res["feasible"]][:5]

@@ -5,7 +5,7 @@ import io
 import numpy as np
 import pandas as pd
 
-from mdsel.report.csvout import clean_frame, csv_name, spread_lists, write_csv
+from mdsel.report.csvout import clean_frame, spread_lists, write_csv
 
 
 def test_non_finite_cells_become_empty_with_reasons(tmp_path):
@@ -13,9 +13,9 @@ def test_non_finite_cells_become_empty_with_reasons(tmp_path):
         {
             "motor": ["M1", "M2"],
             "M_vertex_Nm": [np.inf, 5.0],  # a linear torque law: no vertex
-            "margin_reducer_speed": [np.nan, 1.0],  # catalog gives no input-speed rating
-            "margin_inverter": [-np.inf, 2.0],
-            "E_braking": [np.nan, 3.0],
+            "margin_reducer_speed_rad_s": [np.nan, 1.0],  # catalog gives no input-speed rating
+            "margin_inverter_A": [-np.inf, 2.0],
+            "E_braking_J": [np.nan, 3.0],
             "feasible": [False, True],
         }
     )
@@ -39,7 +39,6 @@ def test_non_finite_cells_become_empty_with_reasons(tmp_path):
 def test_clean_frame_without_gaps_adds_no_reason():
     out = clean_frame(pd.DataFrame({"energy_J": [1.0, 2.0]}))
     assert list(out.columns) == ["energy_J"]
-    assert csv_name("E_copper") == "E_copper_J" and csv_name("energy_J") == "energy_J"
 
 
 def test_lists_spread_over_columns():
@@ -55,7 +54,7 @@ def test_energies_without_loss_data_are_empty_with_their_reason():
             "motor": ["no R", "with R"],
             "feasible": [True, True],
             "energy_J": [np.nan, 165.9],
-            "E_copper": [np.nan, 40.0],
+            "E_copper_J": [np.nan, 40.0],
             "P_star_W": [np.nan, 80.0],
         }
     )

@@ -169,6 +169,6 @@ def test_yaskawa_position_case_selects_the_vendors_motor():
     feasible = res[res["feasible"]].sort_values("M_n_Nm")
     assert feasible["motor"].iloc[0] == "SGM7J-01A"
     a5a = res[res["motor"] == "SGM7J-A5A"].iloc[0]
-    assert not a5a["feasible"] and a5a["margin_thermal"] < 0  # too small: RMS torque
+    assert not a5a["feasible"] and a5a["margin_thermal_Nm"] < 0  # too small: RMS torque
     ratio = feasible["inertia_ratio"].iloc[0]
     assert ratio == pytest.approx(1.25e-4 / 0.0659e-4, rel=2e-3)  # Yaskawa's J_L / J_M
