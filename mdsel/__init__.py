@@ -78,6 +78,8 @@ __all__ = ["__version__", *_EXPORTS]
 
 def __getattr__(name: str):
     if name in _EXPORTS:
+        # results show their answer box (repr, notebook HTML) once the formatter is loaded
+        importlib.import_module("mdsel.report.answer")
         value = getattr(importlib.import_module(_EXPORTS[name]), name)
         globals()[name] = value
         return value

@@ -81,6 +81,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--reducer", required=True, help="reducer name, label (R6) or 'direct'")
     e.add_argument("--axis", help="axis name (needed when the case has several)")
     e.add_argument("--json", action="store_true", help="print one JSON object")
+    e.add_argument("--verbose", action="store_true", help="add the method detail")
     e.set_defaults(func=_evaluate)
 
     objectives = list(OBJECTIVES)
@@ -97,6 +98,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="also chart this pair (torque-speed, cycle) in the HTML report; repeatable",
     )
     a.add_argument("--json", action="store_true")
+    a.add_argument("--verbose", action="store_true", help="add the method detail")
     a.add_argument("--top", type=int, default=10, help="shortlist length")
     a.set_defaults(func=_axis)
 
@@ -119,6 +121,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="also chart this pair on every axis in the --out report; repeatable",
     )
     m.add_argument("--json", action="store_true")
+    m.add_argument("--verbose", action="store_true", help="add the method detail")
     m.add_argument("--top", type=int, default=10, help="shortlist length")
     m.add_argument(
         "--uncertainty",

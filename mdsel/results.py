@@ -61,6 +61,12 @@ def py(v: Any) -> Any:
     return v.item() if isinstance(v, np.generic) else v
 
 
+RENDERERS: dict[str, Any] = {}
+"""How results show themselves: ``"text"`` and ``"html"`` -> a function of a result with an
+``answer`` (its answer box). Filled by :mod:`mdsel.report.answer` when it is imported (``import
+mdsel`` does so on first use of the API); without it a result shows a one-line summary."""
+
+
 class Result:
     """Base of the result dataclasses: ``to_dict`` and ``to_frame``."""
 
@@ -81,12 +87,152 @@ class Result:
                 out.update(to_json(v))
             else:
                 out[f.name] = to_json(v)
+        if "answer" in out:  # the answer box comes first
+            out = {"answer": out.pop("answer"), **out}
         return out
 
     def to_frame(self) -> pd.DataFrame:
         """One row of the scalar entries of :meth:`to_dict`."""
         d = self.to_dict()
         return pd.DataFrame([{k: v for k, v in d.items() if not isinstance(v, dict | list)}])
+
+
+class ShowsAnswer:
+    """A result whose ``repr`` is its answer box (text, and HTML in a notebook)."""
+
+    answer: Any
+
+    def __repr__(self) -> str:
+        render = RENDERERS.get("text")
+        if render is not None and getattr(self, "answer", None) is not None:
+            return render(self)
+        a = getattr(self, "answer", None)
+        units = ", ".join(f"{x.axis}: {x.unit}" for x in a.axes) if a else "no answer"
+        return f"<{type(self).__name__} {getattr(self, 'case', '')}: {units}>"
+
+    def _repr_html_(self) -> str | None:
+        render = RENDERERS.get("html")
+        if render is None or getattr(self, "answer", None) is None:
+            return None
+        return render(self)
+
+
+# --- the answer box ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Check(Result):
+    """One row of a utilisation table: a check of :data:`mdsel.model.limits.LIMITS` at the
+    chosen unit (:func:`mdsel.model.limits.utilisation`).
+
+    Attributes
+    ----------
+    check : str
+        Name of the check (a key of ``LIMITS``).
+    words : str
+        The check in plain words.
+    value, limit : float or None
+        The quantity checked and its bound, in ``unit`` (None: not finite or not given).
+    unit : str
+        Their unit (SI; ``-`` for a ratio).
+    pct : float or None
+        The value as a percentage of the limit, 100 value/limit [%] (None: unchecked).
+    status : str
+        ``ok``, ``exceeded``, ``unchecked`` (no such limit given), ``no limit`` (unlimited
+        bound) or ``no value`` (the quantity could not be computed).
+    """
+
+    check: str
+    words: str
+    value: float | None
+    limit: float | None
+    unit: str
+    pct: float | None
+    status: str
+
+
+@dataclass(frozen=True)
+class Part(Result):
+    """One line of a bill of materials.
+
+    Attributes
+    ----------
+    role : str
+        ``motor``, ``gearbox``, ``drive`` or ``braking resistor``.
+    part : str or None
+        The catalog name (part number); None: not selected.
+    family : str or None
+        The catalog (family) it comes from.
+    note : str, optional
+        In words, why a part is not selected or what it carries.
+    """
+
+    role: str
+    part: str | None
+    family: str | None
+    note: str | None = field(default=None, metadata=OPTIONAL)
+
+
+@dataclass(frozen=True)
+class AxisAnswer(Result):
+    """The chosen unit of one axis: bill of materials, energy and utilisation.
+
+    Attributes
+    ----------
+    axis : str
+        Name of the axis.
+    unit : str
+        The unit as ``motor+reducer`` (``direct``: direct drive).
+    feasible : bool
+        Every active check passes.
+    energy_J : float or None
+        Energy per cycle (Eq. 27) [J] (None: not computed).
+    inertia_ratio : float or None
+        (J_r + J_l/β²)/J_m at this unit [-].
+    braking_J : float or None
+        Energy per cycle the axis returns while braking (what a resistor burns) [J].
+    parts : tuple of Part
+        Motor, gearbox, drive, braking resistor.
+    checks : tuple of Check
+        One row per active check, value, limit and % of limit.
+    binding : tuple of str
+        The checks that fail, in words (empty when feasible).
+    estimated : tuple of str
+        The estimated catalog values the unit rests on (provenance entries).
+    basis : str
+        How the unit was chosen, in words.
+    """
+
+    axis: str
+    unit: str
+    feasible: bool
+    energy_J: float | None
+    inertia_ratio: float | None
+    braking_J: float | None
+    parts: tuple[Part, ...]
+    checks: tuple[Check, ...]
+    binding: tuple[str, ...]
+    estimated: tuple[str, ...]
+    basis: str
+
+
+@dataclass(frozen=True)
+class Answer(Result):
+    """The answer box: per axis the chosen unit, and the energy of them all.
+
+    Attributes
+    ----------
+    axes : tuple of AxisAnswer
+        One per axis.
+    energy_J : float or None
+        Energy per cycle of every axis together [J] (None: not computed).
+    feasible : bool
+        Every axis's unit passes every check.
+    """
+
+    axes: tuple[AxisAnswer, ...]
+    energy_J: float | None
+    feasible: bool
 
 
 # --- one pair ------------------------------------------------------------------------------
@@ -213,8 +359,8 @@ class Infeasible(Result):
     pairs: tuple[PairViolations, ...]
 
 
-@dataclass(frozen=True)
-class PairResult(Result):
+@dataclass(frozen=True, repr=False)
+class PairResult(ShowsAnswer, Result):
     """One motor-reducer pair scored exactly on one axis (``mdsel evaluate``).
 
     Attributes
@@ -277,6 +423,8 @@ class PairResult(Result):
         Reducer maximum input speed n1max [rad/s].
     omega_m_mean_rad_s, omega_in_n_rad_s : float, optional
         Mean input speed and its limit n1N [rad/s].
+    answer : Answer, optional
+        The answer box: bill of materials, energy, utilisation per check (first in JSON).
     """
 
     case: str
@@ -319,6 +467,7 @@ class PairResult(Result):
     omega_in_max_rad_s: float | None = None  # n1max
     omega_m_mean_rad_s: float | None = None  # mean input speed, checked against n1N
     omega_in_n_rad_s: float | None = None  # n1N
+    answer: Answer | None = field(default=None, metadata=OPTIONAL)
 
 
 @dataclass(frozen=True)
@@ -349,6 +498,8 @@ class PairRecord(Result):
         Distance to the optimum in (log M_n, log β) [-].
     estimated, unchecked : tuple of str, optional
         Estimated catalog values and unchecked gearbox ratings, in words.
+    binding : str, optional
+        For an infeasible pair, the checks it fails, in words ("" when feasible).
     """
 
     motor: str
@@ -364,6 +515,7 @@ class PairRecord(Result):
     distance: float | None = field(default=None, metadata=OPTIONAL)  # in (log M_n, log β)
     estimated: tuple[str, ...] | None = field(default=None, metadata=OPTIONAL)
     unchecked: tuple[str, ...] | None = field(default=None, metadata=OPTIONAL)
+    binding: str | None = field(default=None, metadata=OPTIONAL)  # failed checks, in words
 
     @classmethod
     def from_frame(cls, df: pd.DataFrame, columns=None) -> tuple[PairRecord, ...]:
@@ -565,8 +717,8 @@ class Sensitivity(Result):
 # --- one axis ------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class AxisResult(Result):
+@dataclass(frozen=True, repr=False)
+class AxisResult(ShowsAnswer, Result):
     """Both stages on one axis (``mdsel axis``).
 
     Attributes
@@ -594,6 +746,9 @@ class AxisResult(Result):
     infeasible : Infeasible, optional
         When no pair is feasible: per check the pairs it rules out, and every pair's failed
         checks.
+    answer : Answer, optional
+        The answer box: the best pair's bill of materials, energy and utilisation per check
+        (first in JSON).
     pairs : DataFrame or None
         Every scored catalog pair (the columns of :func:`mdsel.model.pair.score_pairs` plus
         names and families); ``to_frame()`` returns it (not in JSON).
@@ -614,6 +769,7 @@ class AxisResult(Result):
     sensitivity: Sensitivity | None = field(default=None, metadata=OPTIONAL)
     nearest: tuple[PairRecord, ...] | None = field(default=None, metadata=OPTIONAL)
     infeasible: Infeasible | None = field(default=None, metadata=OPTIONAL)
+    answer: Answer | None = field(default=None, metadata=OPTIONAL)
     pairs: pd.DataFrame | None = field(default=None, repr=False, compare=False, metadata=NOT_JSON)
 
     @property
@@ -840,8 +996,8 @@ class SharedBus(Result):
     peak_regenerated_W: float
 
 
-@dataclass(frozen=True)
-class MachineResult(Result):
+@dataclass(frozen=True, repr=False)
+class MachineResult(ShowsAnswer, Result):
     """Everything ``mdsel machine`` reports.
 
     Attributes
@@ -864,6 +1020,9 @@ class MachineResult(Result):
         Energy with one DC bus.
     uncertainty : dict, optional
         The uncertainty study (:mod:`mdsel.study.uncertainty`), when asked for.
+    answer : Answer, optional
+        The answer box: per axis the unit of the fewest-units machine, its bill of
+        materials, energy and utilisation per check (first in JSON).
     frames : tuple of DataFrame
         Per axis, every unit scored on it (rows as ``units``; not in JSON);
         ``to_frame()`` stacks them with an ``axis`` column.
@@ -886,6 +1045,7 @@ class MachineResult(Result):
     shared_bus: SharedBus | Failure | None = field(default=None, metadata=OPTIONAL)
     # the uncertainty study (mdsel.study.uncertainty), when asked for
     uncertainty: dict | None = field(default=None, metadata=OPTIONAL)
+    answer: Answer | None = field(default=None, metadata=OPTIONAL)
     frames: tuple[pd.DataFrame, ...] = field(
         default=(), repr=False, compare=False, metadata=NOT_JSON
     )
@@ -906,8 +1066,12 @@ class MachineResult(Result):
 
 __all__ = [
     "OBJECTIVES",
+    "RENDERERS",
+    "Answer",
+    "AxisAnswer",
     "AxisLoad",
     "AxisResult",
+    "Check",
     "CommercialUnit",
     "CommonUnit",
     "EnergyTerms",
@@ -920,9 +1084,11 @@ __all__ = [
     "PairRecord",
     "PairResult",
     "PairViolations",
+    "Part",
     "Result",
     "Sensitivity",
     "SharedBus",
+    "ShowsAnswer",
     "StageOneFailure",
     "StartRecord",
     "TradeoffPoint",

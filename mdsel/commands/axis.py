@@ -78,7 +78,7 @@ def run(args) -> Outcome:
         write_png(args.plot, map_fig[2])
     if args.html:
         write_report(res, case, args.html, map_fig, args.chart or ())
-    text = dumps(res) if args.json else axis_text(res, case.name)
+    text = dumps(res) if args.json else axis_text(res, case.name, getattr(args, "verbose", False))
     return Outcome.of(text, infeasible_reason(res))
 
 

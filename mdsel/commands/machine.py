@@ -128,7 +128,7 @@ def run(args) -> Outcome:
     res = solve_machine(
         problem, args.objective, args.max_units, args.count, args.direct_drive, args.top, bar
     )
-    text = "" if args.json else machine_text(res)
+    text = "" if args.json else machine_text(res, getattr(args, "verbose", False))
     if getattr(args, "uncertainty", None):
         from mdsel.report.uncertainty import uncertainty_text
 

@@ -108,8 +108,8 @@ __all__ = [
     "evaluate_pairs",
     "gather",
     "limit_columns",
-    "mark_not_computed",
     "mark_feasible",
+    "mark_not_computed",
     "score",
     "violations",
 ]

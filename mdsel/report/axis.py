@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+from mdsel.report.answer import answer_lines, wrap
 from mdsel.report.numbers import OBJECTIVE_SHOWN, fmt, fmt_energy, fmt_pct
 from mdsel.report.text import (
     PAIR_TABLE_COLUMNS,
@@ -13,6 +14,7 @@ from mdsel.report.text import (
     unchecked_text,
 )
 from mdsel.report.words import (
+    REGENERATION_WORDS,
     energy_sentence,
     estimated_sentences,
     infeasible_line,
@@ -21,20 +23,23 @@ from mdsel.report.words import (
 from mdsel.results import AxisResult, Optimum, PairRecord, Sensitivity, StageOneFailure
 
 
-def optimum_line(o: Optimum | StageOneFailure, objective: str) -> str:
-    """One stage-1 combination: its optimum, active constraints and solver word."""
+def optimum_line(o: Optimum | StageOneFailure, objective: str, verbose: bool = True) -> str:
+    """One stage-1 combination: its optimum; ``verbose`` adds the active constraints, the
+    solver word and the starts."""
     if isinstance(o, StageOneFailure):
         return f"  {o.motor_family} + {family_label(o)}: {o.error}"
     _, s, u = OBJECTIVE_SHOWN[objective]
-    state = "optimal" if o.feasible else f"NOT feasible/converged ({o.message})"
     value = fmt_energy(o.value) if objective == "energy" else f"{fmt(o.value * s)} {u}"
     also = "" if objective == "energy" else f", E = {fmt_energy(o.energy_J)}"
-    starts = sum(not s_.skipped for s_ in o.starts or ())
-    return (
+    line = (
         f"  {o.motor_family} + {family_label(o)}: M_n* = {fmt(o.M_n_Nm)} N m, "
-        f"β* = {fmt(o.beta)}, {objective} = {value}{also}; active: "
-        f"{', '.join(o.active_constraints) or 'none'}; {state}; {starts} starts"
+        f"β* = {fmt(o.beta)}, {objective} = {value}{also}"
     )
+    if not verbose:
+        return line + ("" if o.feasible else " (not feasible)")
+    state = "optimal" if o.feasible else f"NOT feasible/converged ({o.message})"
+    starts = sum(not s_.skipped for s_ in o.starts or ())
+    return f"{line}; active: {', '.join(o.active_constraints) or 'none'}; {state}; {starts} starts"
 
 
 def beta_lim_text(res: AxisResult) -> str:
@@ -45,9 +50,11 @@ def beta_lim_text(res: AxisResult) -> str:
     return fmt(b)
 
 
-def pairs_table(records) -> str:
-    """A table of pair records (shortlist, nearest) with glossary headers."""
-    return glossary_table(records_frame(records), PAIR_TABLE_COLUMNS)
+def pairs_table(records, marked: bool = False) -> str:
+    """A table of pair records (shortlist, nearest) with glossary headers; ``marked`` adds
+    whether each is feasible and, if not, the checks it fails in words."""
+    cols = (*PAIR_TABLE_COLUMNS, "feasible", "binding") if marked else PAIR_TABLE_COLUMNS
+    return glossary_table(records_frame(records), cols)
 
 
 def sensitivity_line(s: Sensitivity) -> str:
@@ -78,39 +85,51 @@ def infeasible_reason(res: AxisResult) -> str | None:
     return infeasible_line(res.infeasible.binding_constraints, what)
 
 
-def axis_text(res: AxisResult, case_name: str) -> str:
-    """The terminal report of ``mdsel axis``: load figures, stage-1 optima, shortlist,
-    nearest pairs and, in words, what the best pair rests on."""
-    lines = [
-        f"{case_name} — axis {res.axis} ({res.regeneration} regeneration)",
+def axis_text(res: AxisResult, case_name: str, verbose: bool = False) -> str:
+    """The terminal report of ``mdsel axis``: the answer box, then the details (load
+    figures, theoretical optima, shortlist, nearest pairs and, in words, what the best pair
+    rests on); ``verbose`` adds the method detail (solver, active constraints, β_lim)."""
+    lines = answer_lines(res.answer, case_name) if res.answer else []
+    blim = f", β_lim = {beta_lim_text(res)}" if verbose else ""
+    stage = ", stage 1" if verbose else ""
+    lines += [
+        "",
+        f"details — axis {res.axis} ({REGENERATION_WORDS.get(res.regeneration, res.regeneration)})",
         f"  t_c = {fmt(res.load.cycle_time_s)} s, ω_l,RMS = {fmt(res.load.omega_l_rms_rad_s)} "
-        f"rad/s, L_RMS = {fmt(res.load.L_rms_Nm)} N m, β_lim = {beta_lim_text(res)}",
-        f"theoretical optimum ({res.objective}, stage 1):",
-        *[optimum_line(o, res.objective) for o in res.continuous_optima],
+        f"rad/s, L_RMS = {fmt(res.load.L_rms_Nm)} N m{blim}",
+        f"theoretical optimum ({res.objective}{stage}):",
+        *[optimum_line(o, res.objective, verbose) for o in res.continuous_optima],
         *no_component_lines(res.continuous_optima),
     ]
     if res.sensitivity is not None:
         lines.append(sensitivity_line(res.sensitivity))
+    stage = " (stage 2)" if verbose else ""
     lines += [
-        f"commercial pairs (stage 2): {res.pairs_feasible} of {res.pairs_total} feasible",
+        f"commercial pairs{stage}: {res.pairs_feasible} of {res.pairs_total} feasible",
         "shortlist (best feasible):",
         pairs_table(res.shortlist),
     ]
     if res.nearest:
-        lines += ["nearest the optimum:", pairs_table(res.nearest)]
+        lines += ["nearest the optimum (feasible or not):", pairs_table(res.nearest, True)]
     if res.infeasible:
         lines += infeasible_sentences(res.infeasible.binding_constraints, res.pairs_total)
     best = res.shortlist[0] if res.shortlist else None
-    if best is not None and best.estimated:
+    if verbose and best is not None and best.estimated:
         lines.append(f"~ the best pair {best.motor}+{best.reducer} rests on estimated values:")
         lines += [f"  {x}" for x in estimated_sentences(best.estimated)]
     if best is not None and (energy := energy_sentence(best)):
         lines.append(energy)
-    lines += unchecked_lines([*res.shortlist, *(res.nearest or ())])
+    lines += unchecked_lines(reported_records(res))
     n_est = sum(bool(r.estimated) for r in res.shortlist)
     if n_est:
         lines.append(f"({n_est} shortlisted pairs rest on estimated values; --json lists them)")
-    return "\n".join(lines)
+    return "\n".join(wrap(lines))
+
+
+def reported_records(res: AxisResult) -> list[PairRecord]:
+    """The pairs an axis report shows (shortlist, then nearest): text and HTML list the
+    unchecked ratings of the same pairs."""
+    return [*res.shortlist, *(res.nearest or ())]
 
 
 __all__ = ["axis_text", "infeasible_reason", "optimum_line", "pairs_table"]

@@ -204,7 +204,16 @@ _TERMS = [
         "gap",
         "%",
         "How much worse than the theoretical optimum (stage 1) the "
-        "pair's objective is: (value − optimum) / optimum.",
+        "pair's objective is: (value − optimum) / optimum. A machine's common unit is "
+        "measured against the optimum of its own kind (direct drive or geared); an "
+        "infeasible pair can lie below the optimum.",
+    ),
+    _t(
+        "binding",
+        "fails",
+        "",
+        "For an infeasible pair, the checks it fails, in words (empty when feasible).",
+        "identifiers",
     ),
     _t("distance", "distance", "-", "Distance from the theoretical optimum in (log M_n, log β)."),
     _t(

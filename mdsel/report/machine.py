@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from mdsel.report.answer import answer_lines, wrap
 from mdsel.report.numbers import fmt, fmt_energy
 from mdsel.report.text import (
     family_label,
@@ -13,7 +14,12 @@ from mdsel.report.text import (
     records_frame,
     unchecked_text,
 )
-from mdsel.report.words import estimated_sentences, infeasible_line, infeasible_sentences
+from mdsel.report.words import (
+    REGENERATION_WORDS,
+    estimated_sentences,
+    infeasible_line,
+    infeasible_sentences,
+)
 from mdsel.results import CommonUnit, Failure, FewestUnits, MachineResult, SharedBus
 
 AXIS_COLUMNS = (
@@ -26,9 +32,11 @@ AXIS_COLUMNS = (
     "opt_energy_J",
     "best_pair",
     "best_energy_J",
+    "inertia_ratio",
 )
-SHORTLIST_COLUMNS = ("motor", "reducer", "M_n_Nm", "beta", "energy_J", "gap_pct")
-TRADEOFF_COLUMNS = ("max_units", "energy_J", "count", "status")
+SHORTLIST_COLUMNS = ("motor", "reducer", "M_n_Nm", "beta", "energy_J", "inertia_ratio", "gap_pct")
+TRADEOFF_COLUMNS = ("max_units", "energy_J", "count")
+TRADEOFF_COLUMNS_VERBOSE = (*TRADEOFF_COLUMNS, "status")
 
 
 def axis_rows(res: MachineResult) -> pd.DataFrame:
@@ -47,23 +55,26 @@ def axis_rows(res: MachineResult) -> pd.DataFrame:
                 "opt_energy_J": o.energy_J if o else None,
                 "best_pair": f"{b.motor}+{b.reducer}" if b else "none feasible",
                 "best_energy_J": b.energy_J if b else None,
+                "inertia_ratio": b.inertia_ratio if b else None,
             }
         )
     return pd.DataFrame(rows)
 
 
-def common_unit_lines(cu: CommonUnit) -> list[str]:
-    """The common unit (Eq. 32): continuous, continuous without reducer, commercial."""
+def common_unit_lines(cu: CommonUnit, verbose: bool = True) -> list[str]:
+    """The common unit (Eq. 32): continuous, continuous without reducer, commercial;
+    ``verbose`` adds the active constraints."""
     lines = []
     for c, title in (
-        (cu.continuous, "common unit, continuous"),
-        (cu.continuous_direct, "common unit, continuous, β = 1"),
+        (cu.continuous, "common unit, theoretical optimum"),
+        (cu.continuous_direct, "common unit, theoretical optimum, direct drive"),
     ):
         if c is not None:
+            active = f"; active: {', '.join(c.active_constraints) or 'none'}" if verbose else ""
             lines.append(
                 f"{title}: M_n* = {fmt(c.M_n_Nm)} N m, β* = {fmt(c.beta)}, "
                 f"E~ = {fmt_energy(c.energy_J)} ({c.motor_family} + "
-                f"{family_label(c)}); active: {', '.join(c.active_constraints) or 'none'}"
+                f"{family_label(c)}){active}"
             )
             lines += no_component_lines([c])
     u = cu.commercial
@@ -77,20 +88,24 @@ def common_unit_lines(cu: CommonUnit) -> list[str]:
     return lines
 
 
-def fewest_units_lines(fu: FewestUnits | Failure | None) -> list[str]:
-    """The fewest distinct units (MILP): count, energy, solver word, assignment, and what
-    each unit rests on."""
+def fewest_units_lines(fu: FewestUnits | Failure | None, verbose: bool = True) -> list[str]:
+    """The fewest distinct units (MILP): count, energy, the axes each unit drives and
+    what it rests on; ``verbose`` adds the solver word and the long estimated note."""
     if fu is None:
         return []
     if isinstance(fu, Failure):
         return [f"fewest distinct units: {fu.error}"]
+    solver = f", solver: {', '.join(fu.solver_status)}" if verbose else ""
     lines = [
         f"fewest distinct units ({fu.count_kind}): {fu.count}, E = "
-        f"{fmt_energy(fu.energy_J)}, solver: {', '.join(fu.solver_status)}"
+        f"{fmt_energy(fu.energy_J)}{solver}"
     ]
-    lines += [f"  {ax}: {u}" for ax, u in fu.assignment.items()]
+    by_unit: dict[str, list[str]] = {}
+    for ax, u in fu.assignment.items():
+        by_unit.setdefault(u, []).append(ax)
+    lines += [f"  {u}: axes {', '.join(axes)}" for u, axes in by_unit.items()]
     for unit, est in fu.estimated.items():
-        if est:
+        if est and verbose:
             lines.append(f"  ~ {unit} rests on {len(est)} estimated catalog values:")
             lines += [f"    {x}" for x in estimated_sentences(est)]
     for unit, miss in fu.unchecked.items():
@@ -108,24 +123,23 @@ def shared_bus_line(sb: SharedBus) -> str:
     )
 
 
-def machine_text(res: MachineResult) -> str:
-    """The terminal report of ``mdsel machine``."""
-    lines = [f"{res.case} ({res.regeneration} regeneration, objective {res.objective})"]
-    lines += [
-        "per axis (theoretical optimum, best commercial pair):",
-        glossary_table(axis_rows(res), AXIS_COLUMNS),
-    ]
-    for a in res.axes:
-        lines += no_component_lines([a.continuous_optimum], f"  axis {a.name} optimum: ")
-    lines += common_unit_lines(res.common_unit)
-    lines += fewest_units_lines(res.fewest_units)
+def machine_text(res: MachineResult, verbose: bool = False) -> str:
+    """The terminal report of ``mdsel machine``: the answer box, the machine summary
+    (fewest units, trade-off, shared bus, common unit), then the details per axis;
+    ``verbose`` adds the method detail (solver words, active constraints)."""
+    lines = answer_lines(res.answer, res.case) if res.answer else []
+    regen = REGENERATION_WORDS.get(res.regeneration, res.regeneration)
+    lines += ["", f"machine — {regen}, objective {res.objective}"]
+    lines += fewest_units_lines(res.fewest_units, verbose)
     if res.tradeoff:
+        cols = TRADEOFF_COLUMNS_VERBOSE if verbose else TRADEOFF_COLUMNS
         lines += [
             "trade-off (at most K distinct units -> least machine energy):",
-            glossary_table(records_frame(res.tradeoff), TRADEOFF_COLUMNS),
+            glossary_table(records_frame(res.tradeoff), cols),
         ]
     if isinstance(res.shared_bus, SharedBus):
         lines.append(shared_bus_line(res.shared_bus))
+    lines += common_unit_lines(res.common_unit, verbose)
     for u in res.uncovered_axes:
         lines.append(f"axis {u.axis}: no unit can drive it.")
         lines += [f"  {x}" for x in infeasible_sentences(u.binding_constraints)]
@@ -134,7 +148,14 @@ def machine_text(res: MachineResult) -> str:
             "shortlist of common units:",
             glossary_table(records_frame(res.shortlist), SHORTLIST_COLUMNS),
         ]
-    return "\n".join(lines)
+    lines += [
+        "",
+        "details — per axis (theoretical optimum, best commercial pair):",
+        glossary_table(axis_rows(res), AXIS_COLUMNS),
+    ]
+    for a in res.axes:
+        lines += no_component_lines([a.continuous_optimum], f"  axis {a.name} optimum: ")
+    return "\n".join(wrap(lines))
 
 
 def infeasible_reason(res: MachineResult) -> str | None:

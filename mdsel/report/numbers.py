@@ -83,6 +83,8 @@ def fmt_energy(value, scale: float | None = None) -> str:
 
 
 def fmt_pct(x, **kw) -> str:
+    """A percentage; residues (below 1e-9 of 100 %) as 0."""
+    kw.setdefault("scale", 100.0)
     return fmt_unit(x, "%", **kw)
 
 

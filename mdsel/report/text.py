@@ -7,6 +7,7 @@ from dataclasses import asdict
 import numpy as np
 import pandas as pd
 
+from mdsel.report.answer import fit_table
 from mdsel.report.glossary import header, term
 from mdsel.report.numbers import energy_scale, fmt
 from mdsel.report.words import estimated_sentences
@@ -72,20 +73,9 @@ def glossary_table(df: pd.DataFrame, keys, indent: str = "  ") -> str:
     cols = columns_shown(df, keys)
     if not cols or not len(df):
         return f"{indent}(none)"
-    widths = [max(len(h), *(len(c) for c in cells)) for h, cells, _ in cols]
-
-    def line(cells, nums):
-        return (
-            indent
-            + "  ".join(
-                c.rjust(w) if n else c.ljust(w) for c, w, n in zip(cells, widths, nums, strict=True)
-            ).rstrip()
-        )
-
-    nums = [n for _, _, n in cols]
-    rows = [line([h for h, _, _ in cols], nums)]
-    rows += [line([cells[i] for _, cells, _ in cols], nums) for i in range(len(df))]
-    return "\n".join(rows)
+    headers = [h for h, _, _ in cols]
+    rows = [[cells[i] for _, cells, _ in cols] for i in range(len(df))]
+    return "\n".join(fit_table(headers, rows, [n for _, _, n in cols], indent))
 
 
 def pair_summary(r: PairResult) -> str:

@@ -90,6 +90,62 @@ def estimated_sentences(estimated) -> list[str]:
     return out
 
 
+# the same values in plain words for the short note (symbols are in the glossary)
+PLAIN_WORDS = {
+    "M_0_Nm": "stall torque", "I_0_A": "stall current", "M_max_Nm": "peak torque",
+    "I_max_A": "peak current", "omega_max_rad_s": "top speed", "R_ohm": "winding resistance",
+    "d_r": "resistance convention", "k_t1": "torque constant", "k_t2": "torque curvature",
+    "k_f1": "iron losses", "k_f2": "iron losses", "P_star_W": "admissible loss",
+    "k_i0": "drive losses", "k_i1": "drive losses", "k_i2": "drive losses",
+    "I_inv_max_A": "drive current", "m_inv_kg": "drive mass", "M_max_eff_Nm": "peak torque",
+    "M_out_cont_Nm": "T2N", "M_out_max_Nm": "T2B", "M_out_em_Nm": "emergency-stop torque",
+    "omega_in_n_rad_s": "n1N", "omega_in_max_rad_s": "n1max", "M_idle_Nm": "idle torque",
+    "omega_idle_rad_s": "idle torque",
+}  # fmt: skip
+_MAX = re.compile(r"max\s*([0-9.]+)\s*%")
+_PM = re.compile(r"±\s*([0-9.]+)\s*%")
+
+
+def stated_error(rule: str) -> str | None:
+    """The error a provenance rule states, as written there: its worst case ("up to 283 %")
+    where it gives one, else its ± figure; None when it states none."""
+    m = _MAX.search(rule)
+    if m:
+        return f"up to {m.group(1)} %"
+    m = _PM.search(rule)
+    return f"±{m.group(1)} %" if m else None
+
+
+def estimated_short(estimated) -> list[str]:
+    """One short sentence per component: which values are estimated, each with the error
+    its rule states (the provenance record's own figure), and those assumed without one."""
+    by: dict[str, dict[str, str | None]] = {}
+    for e in estimated:
+        name, col, rule = _split(e)
+        words = PLAIN_WORDS.get(col, VALUE_WORDS.get(col, col))
+        err = stated_error(rule)
+        seen = by.setdefault(name, {})
+        if words not in seen or (err and not seen[words]):
+            seen[words] = err
+    out = []
+    for name, vals in by.items():
+        est = [f"{w} ({e})" for w, e in vals.items() if e]
+        bare = [w for w, e in vals.items() if not e]
+        parts = [f"{', '.join(est)} estimated"] if est else []
+        if bare:
+            parts.append(f"{', '.join(bare)} assumed (no error stated)")
+        out.append(f"{name}: {'; '.join(parts)}.")
+    return out
+
+
+REGENERATION_WORDS = {
+    "net": "braking energy returned to the supply",
+    "none": "braking energy lost (no regeneration)",
+    "shared_bus": "braking energy shared over one DC bus",
+}
+"""The regeneration mode of Eq. 27 in words."""
+
+
 LOSS_VALUES = ("R_ohm", "k_f1", "k_f2", "P_star_W", "k_i0", "k_i1", "k_i2")
 NO_LOSS_WORDS = "not computed (no loss data)"
 
@@ -140,10 +196,13 @@ def infeasible_sentences(binding: dict[str, int], total: int | None = None) -> l
 __all__ = [
     "LOSS_VALUES",
     "NO_LOSS_WORDS",
+    "REGENERATION_WORDS",
     "REMEDY",
     "VALUE_WORDS",
     "energy_sentence",
     "estimated_sentences",
+    "estimated_short",
     "infeasible_line",
     "infeasible_sentences",
+    "stated_error",
 ]

@@ -25,6 +25,7 @@ from mdsel.results import (
     Sensitivity,
     StageOneFailure,
 )
+from mdsel.select.answer import answer, axis_answer, failed_words, least_failing
 from mdsel.select.pair import axis_summary
 from mdsel.select.problem import AxisProblem, MachineProblem, chosen_objective, require
 
@@ -174,7 +175,9 @@ PAIR_KEYS = (
 def pair_records(df, extra=()) -> tuple[PairRecord, ...]:
     """The rows of a pair table as :class:`~mdsel.results.PairRecord`: the columns of
     ``PAIR_KEYS`` and ``extra`` (e.g. ``gap_pct``, ``distance``) that the table has."""
-    return PairRecord.from_frame(df, [*PAIR_KEYS, *extra])
+    if "feasible" in df and "binding" not in df:
+        df = df.assign(binding=failed_words(df))
+    return PairRecord.from_frame(df, [*PAIR_KEYS, *extra, "binding"])
 
 
 def solve_axis(
@@ -218,6 +221,12 @@ def solve_axis(
             for r in records
         )  # fmt: skip
 
+    if len(sl):
+        pick, basis = sl.iloc[0], f"the best feasible pair by {objective}"
+    else:
+        pick = res.iloc[least_failing(res, col)]
+        basis = "no pair is feasible: the pair failing the fewest checks"
+    box = answer([axis_answer(ax.name, pick, cand, settings.thermal, basis)])
     near = None
     if best:
         nr = nearest(res, best.M_n_Nm, best.beta, 5)
@@ -241,6 +250,7 @@ def solve_axis(
         infeasible=(
             None if res["feasible"].any() else Infeasible(binding(res), pair_violations(res))
         ),
+        answer=box,
         pairs=res,
     )
 

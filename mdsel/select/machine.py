@@ -15,6 +15,7 @@ from mdsel.model.axis import cycle_energy, shared_bus_energy
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
 from mdsel.pairs.stage2 import binding, objective_column, pair_violations
 from mdsel.results import (
+    Answer,
     CommercialUnit,
     CommonUnit,
     Failure,
@@ -28,6 +29,7 @@ from mdsel.results import (
     UncoveredAxis,
     py,
 )
+from mdsel.select.answer import answer, axis_answer, least_failing
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
 from mdsel.select.problem import MachineProblem, chosen_objective, require
 
@@ -143,7 +145,7 @@ def _axis_records(
         best = None
         if len(ok):
             b = ok.sort_values([col, "energy_J"]).iloc[0]
-            keys = ("motor", "reducer", "M_n_Nm", "beta", "energy_J", "mass_kg")
+            keys = ("motor", "reducer", "M_n_Nm", "beta", "energy_J", "mass_kg", "inertia_ratio")
             best = PairRecord(**{k: py(b[k]) for k in keys})
         axes.append(
             MachineAxis(
@@ -161,9 +163,13 @@ def _axis_records(
     return axes
 
 
-def _common_unit(problem: MachineProblem, optima, units, feas, energy, value, objective, top):
+def _common_unit(
+    problem: MachineProblem, optima, units, feas, energy, value, objective, top, ratio=None
+):
     """The common unit (Eq. 32): continuous over the intersection of the feasible regions,
-    and the best commercial unit with the shortlist of units that drive every axis."""
+    and the best commercial unit with the shortlist of units that drive every axis (each
+    unit's gap measured against the optimum of its own kind, direct drive or geared; its
+    inertia ratio the largest over the axes, ``ratio`` axes × units)."""
     cont = {}
     for key, direct in (("continuous", False), ("continuous_direct", True)):
         o = best_optimum([x for x in optima if (x.reducer_family == "direct drive") == direct])
@@ -190,10 +196,36 @@ def _common_unit(problem: MachineProblem, optima, units, feas, energy, value, ob
     order = np.argsort(tot_val)[: min(top, int(all_ok.sum()))]
     sl = units.iloc[order][["motor", "reducer", "M_n_Nm", "beta"]].copy()
     sl["energy_J"] = total[order]
+    if ratio is not None:  # the largest over the axes (NaN where no axis knows its inertia)
+        worst = np.max(np.where(np.isnan(ratio[:, order]), -np.inf, ratio[:, order]), axis=0)
+        sl["inertia_ratio"] = np.where(np.isneginf(worst), np.nan, worst)
     sl["feasible"] = True
-    best_cont = cont["continuous"] or cont["continuous_direct"]
-    sl["gap_pct"] = (sl["energy_J"] / best_cont.energy_J - 1) * 100 if best_cont else np.nan
+    geared = cont["continuous"] or cont["continuous_direct"]
+    no_gear = cont["continuous_direct"] or cont["continuous"]
+    ref = [no_gear if r == "direct" else geared for r in sl["reducer"]]
+    sl["gap_pct"] = [
+        (e / o.energy_J - 1) * 100 if o is not None else np.nan
+        for e, o in zip(sl["energy_J"], ref, strict=True)
+    ]
     return CommonUnit(commercial=commercial, **cont), pair_records(sl, ("gap_pct",))
+
+
+def machine_answer(problem: MachineProblem, frames, col: str, assignment=None) -> Answer:
+    """The answer box: per axis the unit ``assignment`` (unit positions per axis, the
+    fewest-units machine) gives it, else its own best feasible unit by ``col``, else the
+    unit failing the fewest checks."""
+    axes = []
+    for a, (ax, f) in enumerate(zip(problem.axes, frames, strict=True)):
+        if assignment is not None:
+            pos, basis = int(assignment[a]), "the unit of the fewest-units machine"
+        elif f["feasible"].any():
+            ok = f[f["feasible"]].sort_values([col, "energy_J"])
+            pos, basis = int(f.index.get_loc(ok.index[0])), "the axis's own best unit"
+        else:
+            pos, basis = least_failing(f, col), "no unit is feasible: the one failing least"
+        row = f.iloc[pos]
+        axes.append(axis_answer(ax.name, row, problem.candidates, problem.settings.thermal, basis))
+    return answer(axes)
 
 
 def _fewest_record(problem: MachineProblem, fu, units: pd.DataFrame, label, max_units):
@@ -267,7 +299,8 @@ def solve_machine(
     profiles = [a.profile for a in problem.axes]
     optima = continuous_optima(problem, profiles, objective, direct_only)
     ok_optima = [o for o in optima if isinstance(o, Optimum)]
-    common, sl = _common_unit(problem, ok_optima, units, feas, energy, value, objective, top)
+    ratio = np.stack([f["inertia_ratio"].to_numpy(float) for f in frames])
+    common, sl = _common_unit(problem, ok_optima, units, feas, energy, value, objective, top, ratio)
     uncovered = tuple(
         UncoveredAxis(a.name, a.binding_constraints or {}, pair_violations(fr))
         for a, f, fr in zip(axes, feas, frames, strict=True)
@@ -286,14 +319,17 @@ def solve_machine(
         optima=tuple(optima),
     )
     if uncovered:
-        return MachineResult(**base, fewest_units=None, tradeoff=())
+        box = machine_answer(problem, frames, col)
+        return MachineResult(**base, fewest_units=None, tradeoff=(), answer=box)
     um = units["motor"].tolist()
     ur = [None if r == "direct" else r for r in units["reducer"]]
     kind = check_count(count)
     try:
         fu = fewest_units(feas, energy, um, ur, count=kind, max_units=max_units)
     except InfeasibleError as exc:
-        return MachineResult(**base, fewest_units=Failure(str(exc), "infeasible"), tradeoff=())
+        fail = Failure(str(exc), "infeasible")
+        box = machine_answer(problem, frames, col)
+        return MachineResult(**base, fewest_units=fail, tradeoff=(), answer=box)
     label = [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
     fewest = _fewest_record(problem, fu, units, label, max_units)
     tr = tradeoff(feas, energy, um, ur, count=kind, progress=progress)
@@ -306,6 +342,7 @@ def solve_machine(
         fewest_units=fewest,
         tradeoff=points,
         shared_bus=shared_bus(problem, fu.assignment, units),
+        answer=machine_answer(problem, frames, col, fu.assignment),
     )
 
 

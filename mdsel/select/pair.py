@@ -9,6 +9,7 @@ import numpy as np
 from mdsel.model.limits import MARGIN_COLUMNS
 from mdsel.pairs.evaluate import evaluate_pairs, violations
 from mdsel.results import AxisLoad, EnergyTerms, PairResult, Violation, py
+from mdsel.select.answer import answer, axis_answer
 from mdsel.select.problem import AxisProblem, require
 
 
@@ -84,6 +85,7 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
         estimated=tuple(cand.estimated(im, ir)),
         unchecked=tuple(cand.unchecked(ir)),
         cycle_rate_note=cycle_rate_note(cand, ir, ax.profile.t_c),
+        answer=answer([axis_answer(ax.name, r, cand, settings.thermal, "the pair asked for")]),
     )
 
 
