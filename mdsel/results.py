@@ -107,7 +107,7 @@ class ShowsAnswer:
         if render is not None and getattr(self, "answer", None) is not None:
             return render(self)
         a = getattr(self, "answer", None)
-        units = ", ".join(f"{x.axis}: {x.unit}" for x in a.axes) if a else "no answer"
+        units = ", ".join(f"{x.axis}: {x.pair}" for x in a.axes) if a else "no answer"
         return f"<{type(self).__name__} {getattr(self, 'case', '')}: {units}>"
 
     def _repr_html_(self) -> str | None:
@@ -181,7 +181,7 @@ class AxisAnswer(Result):
     ----------
     axis : str
         Name of the axis.
-    unit : str
+    pair : str
         The unit as ``motor+reducer`` (``direct``: direct drive).
     feasible : bool
         Every active check passes.
@@ -204,7 +204,7 @@ class AxisAnswer(Result):
     """
 
     axis: str
-    unit: str
+    pair: str
     feasible: bool
     energy_J: float | None
     inertia_ratio: float | None
@@ -233,6 +233,25 @@ class Answer(Result):
     axes: tuple[AxisAnswer, ...]
     energy_J: float | None
     feasible: bool
+
+    def to_frame(self) -> pd.DataFrame:
+        """One row per axis and check: the axis's pair, parts (part numbers; empty where
+        not selected), energy [J], inertia ratio, then the check's value, limit, unit, % of
+        limit and status, under the names of :class:`AxisAnswer`, :class:`Part` (``role``
+        as the column) and :class:`Check` (``answer.csv`` of ``mdsel machine --out``)."""
+        rows = []
+        for a in self.axes:
+            head = {"axis": a.axis, "pair": a.pair, "feasible": a.feasible,
+                    **{p.role.replace(" ", "_"): p.part for p in a.parts},
+                    "energy_J": a.energy_J, "inertia_ratio": a.inertia_ratio,
+                    "braking_J": a.braking_J}  # fmt: skip
+            rows += [{**head, **c.to_dict()} for c in a.checks]
+        df = pd.DataFrame(rows)
+        num = ["energy_J", "inertia_ratio", "braking_J", "value", "limit", "pct"]
+        for c in num:  # None (not computed) as NaN, as in every frame
+            if c in df:
+                df[c] = pd.to_numeric(df[c], errors="coerce").astype(float)
+        return df
 
 
 # --- one pair ------------------------------------------------------------------------------

@@ -80,6 +80,8 @@ def write_out(res: MachineResult, case: Case, out: Path, charts=()) -> None:
             write_csv(f, tmp / f"pairs_{a.name}.csv")
         write_csv(spread_lists(res.tradeoff, "units", "unit"), tmp / "tradeoff.csv")
         write_csv(records_frame(res.shortlist), tmp / "shortlist.csv")
+        if res.answer is not None:
+            write_csv(res.answer.to_frame(), tmp / "answer.csv")
         figs, per_axis = machine_figures(res, case, tmp, charts)
         files = [*sorted(p.name for p in tmp.iterdir()), "report.html"]
         html_text = machine_page(res, figs, per_axis, files)

@@ -90,7 +90,7 @@ def _check_rows(a: AxisAnswer) -> list[list[str]]:
 def _axis_lines(a: AxisAnswer, verbose: bool) -> list[str]:
     state = "feasible" if a.feasible else "NOT feasible: " + ", ".join(a.binding)
     lines = [
-        f"axis {a.axis}: {a.unit.replace('+', ' + ')}, {fmt_energy(a.energy_J)} per cycle, {state}",
+        f"axis {a.axis}: {a.pair.replace('+', ' + ')}, {fmt_energy(a.energy_J)} per cycle, {state}",
         f"  ({a.basis})",
     ]
     lines += [f"  {part_text(p)}" for p in a.parts]
@@ -192,7 +192,7 @@ def _axis_html(a: AxisAnswer) -> str:
     )
     est = "".join(f"<p class='note'>~ {_e(s)}</p>" for s in estimated_short(a.estimated))
     return (
-        f"<div class='card{bad}'><h3>Axis {_e(a.axis)}: {_e(a.unit.replace('+', ' + '))}</h3>"
+        f"<div class='card{bad}'><h3>Axis {_e(a.axis)}: {_e(a.pair.replace('+', ' + '))}</h3>"
         f"<p><b>{_e(fmt_energy(a.energy_J))}</b> per cycle, {_e(state)} "
         f"<span class='note'>({_e(a.basis)})</span></p><ul class='bom'>{parts}</ul>"
         "<table class='util'><thead><tr><th scope='col'>check</th><th scope='col'>value</th>"
@@ -201,7 +201,7 @@ def _axis_html(a: AxisAnswer) -> str:
     )
 
 
-def answer_html(ans: Answer, title: str = "") -> str:
+def answer_html(ans: Answer, title: str = "", heading: bool = True) -> str:
     """The answer box as an HTML fragment (``<div class='answer'>``): a summary line, then
     one card per axis (parts, energy, utilisation table); narrow enough for a phone."""
     n = len(ans.axes)
@@ -211,7 +211,7 @@ def answer_html(ans: Answer, title: str = "") -> str:
         f"{_e(fmt_energy(ans.energy_J))} per cycle</b>, {_e(state)}</p>"
     )
     cards = "".join(_axis_html(a) for a in ans.axes)
-    h = f"<h2>Answer{' — ' + _e(title) if title else ''}</h2>"
+    h = f"<h2>Answer{' — ' + _e(title) if title else ''}</h2>" if heading else ""
     return f"<div class='answer' id='answer'>{h}{head}{cards}</div>"
 
 

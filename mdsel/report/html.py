@@ -114,7 +114,9 @@ def section(sec_id: str, title: str, body: str) -> str:
     return f"<section id='{esc(sec_id)}'><h2>{esc(title)}</h2>{body}</section>"
 
 
-def page(title: str, subtitle: str, sections: list[tuple[str, str, str]], files=()) -> str:
+def page(
+    title: str, subtitle: str, sections: list[tuple[str, str, str]], files=(), css: str = ""
+) -> str:
     """The whole document: ``sections`` are (id, title, body html)."""
     nav = "".join(f"<a href='#{esc(i)}'>{esc(t)}</a>" for i, t, _ in sections)
     body = "".join(section(i, t, b) for i, t, b in sections)
@@ -126,7 +128,7 @@ def page(title: str, subtitle: str, sections: list[tuple[str, str, str]], files=
     return (
         f"<!doctype html><html lang='en'><head><meta charset='utf-8'>{HTML_MARK}"
         "<meta name='viewport' content='width=device-width, initial-scale=1'>"
-        f"<title>{esc(title)}</title><style>{CSS}</style></head><body>"
+        f"<title>{esc(title)}</title><style>{CSS}{css}</style></head><body>"
         f"<header><h1>{esc(title)}</h1><p class='meta'>{esc(subtitle)}</p>"
         f"<p class='note'>{esc(marks)}</p><nav>{nav}</nav></header>"
         f"<main>{body}</main>{foot}</body></html>"

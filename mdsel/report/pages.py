@@ -6,6 +6,8 @@ from __future__ import annotations
 import pandas as pd
 
 from mdsel.report import html as h
+from mdsel.report.answer import ANSWER_CSS, answer_html
+from mdsel.report.axis import reported_records, unchecked_lines
 from mdsel.report.machine import (
     AXIS_COLUMNS,
     SHORTLIST_COLUMNS,
@@ -19,9 +21,8 @@ from mdsel.report.text import (
     family_label,
     no_component_lines,
     records_frame,
-    unchecked_text,
 )
-from mdsel.report.words import estimated_sentences, infeasible_sentences
+from mdsel.report.words import estimated_short, infeasible_sentences
 from mdsel.results import (
     AxisResult,
     Failure,
@@ -38,7 +39,6 @@ OPTIMA_COLUMNS = (
     "opt_M_n_Nm",
     "opt_beta",
     "opt_energy_J",
-    "active",
 )
 
 
@@ -80,15 +80,15 @@ def axis_body(res: AxisResult, figs=()) -> str:
                 ("commercial pairs", f"{res.pairs_feasible} of {res.pairs_total} feasible"),
             ]
         ),
-        "<h3>Theoretical optimum (stage 1, continuous catalog)</h3>",
+        "<h3>Theoretical optimum (the best a continuous catalog of each family allows)</h3>",
         h.table(_optima_frame(res.continuous_optima), OPTIMA_COLUMNS),
     ]
     gaps = no_component_lines(res.continuous_optima, "")
     if gaps:
         parts.append(h.paragraphs(gaps, "bad"))
-    seen = {r.reducer: list(r.unchecked) for r in res.shortlist if r.unchecked}
-    if seen:
-        parts.append(h.paragraphs([unchecked_text(k, v) for k, v in seen.items()], "bad"))
+    unchecked = unchecked_lines(reported_records(res))  # the same list as the text report
+    if unchecked:
+        parts.append(h.paragraphs(unchecked, "bad"))
     s = res.sensitivity
     if s is not None and s.error is None:
         parts.append(
@@ -101,14 +101,15 @@ def axis_body(res: AxisResult, figs=()) -> str:
     parts.append(h.table(records_frame(res.shortlist), PAIR_TABLE_COLUMNS))
     if res.nearest:
         parts += ["<h3>Pairs nearest the optimum</h3>"]
-        parts.append(h.table(records_frame(res.nearest), PAIR_TABLE_COLUMNS))
+        cols = (*PAIR_TABLE_COLUMNS, "feasible", "binding")  # infeasible rows marked
+        parts.append(h.table(records_frame(res.nearest), cols))
     if res.infeasible:
         lines = infeasible_sentences(res.infeasible.binding_constraints, res.pairs_total)
         parts.append(h.paragraphs(lines, "bad"))
     if res.shortlist and res.shortlist[0].estimated:
         best = res.shortlist[0]
         lines = [f"~ {best.motor}+{best.reducer} rests on estimated catalog values."]
-        parts.append(h.paragraphs(lines + estimated_sentences(best.estimated), "est"))
+        parts.append(h.paragraphs(lines + estimated_short(best.estimated), "est"))
     parts.append(_figures(figs))
     return "".join(parts)
 
@@ -116,8 +117,10 @@ def axis_body(res: AxisResult, figs=()) -> str:
 def axis_page(res: AxisResult, figs=(), files=()) -> str:
     """The HTML report of ``mdsel axis``."""
     title = f"{res.case} — axis {res.axis}"
-    secs = [("axis", f"Axis {res.axis}", axis_body(res, figs))]
-    return h.page(title, "mdsel axis report", secs, files)
+    secs = [("axis", f"Details — axis {res.axis}", axis_body(res, figs))]
+    if res.answer is not None:
+        secs.insert(0, ("answer", "Answer", answer_html(res.answer, heading=False)))
+    return h.page(title, "mdsel axis report", secs, files, ANSWER_CSS)
 
 
 def _fewest_units_html(fu: FewestUnits | Failure | None) -> list[str]:
@@ -131,11 +134,10 @@ def _fewest_units_html(fu: FewestUnits | Failure | None) -> list[str]:
     ]
     rows = pd.DataFrame({"axis": list(fu.assignment), "pair": list(fu.assignment.values())})
     parts.append(h.table(rows, ("axis", "pair")))
-    parts.append(f"<p class='note'>solver: {h.esc(', '.join(fu.solver_status))}</p>")
     for unit, est in fu.estimated.items():
         if est:
             lines = [f"~ {unit} rests on {len(est)} estimated catalog values."]
-            parts.append(h.paragraphs(lines + estimated_sentences(est), "est"))
+            parts.append(h.paragraphs(lines + estimated_short(est), "est"))
     return parts
 
 
@@ -145,9 +147,9 @@ def machine_body(res: MachineResult, figs=()) -> str:
     parts = [
         "<h3>Per axis: theoretical optimum and best commercial pair</h3>",
         h.table(axis_rows(res), AXIS_COLUMNS),
-        "<h3>Common unit (one unit on every axis, Eq. 32)</h3>",
-        h.paragraphs(common_unit_lines(res.common_unit)),
         *_fewest_units_html(res.fewest_units),
+        "<h3>Common unit (one unit on every axis)</h3>",
+        h.paragraphs(common_unit_lines(res.common_unit, verbose=False)),
     ]
     for u in res.uncovered_axes:
         lines = [f"Axis {u.axis}: no unit can drive it."]
@@ -192,6 +194,8 @@ def machine_page(res: MachineResult, machine_figs=(), axis_figs=None, files=()) 
     that drives it."""
     axis_figs = axis_figs or {}
     secs = [("machine", "Machine", machine_body(res, machine_figs))]
+    if res.answer is not None:
+        secs.insert(0, ("answer", "Answer", answer_html(res.answer, heading=False)))
     fu = res.fewest_units
     assignment = fu.assignment if isinstance(fu, FewestUnits) else {}
     for a in res.axes:
@@ -203,7 +207,7 @@ def machine_page(res: MachineResult, machine_figs=(), axis_figs=None, files=()) 
         secs.append((f"axis-{a.name}", f"Axis {a.name}", body))
     title = res.case
     sub = f"mdsel machine report — {res.regeneration} regeneration, objective {res.objective}"
-    return h.page(title, sub, secs, files)
+    return h.page(title, sub, secs, files, ANSWER_CSS)
 
 
 __all__ = ["axis_body", "axis_page", "machine_body", "machine_page"]

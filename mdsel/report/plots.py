@@ -18,6 +18,7 @@ from matplotlib.artist import Artist
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
+from mdsel.objectives import OBJECTIVES
 from mdsel.report.glossary import check_words
 from mdsel.report.numbers import OBJECTIVE_SHOWN, fmt
 from mdsel.results import Optimum
@@ -125,16 +126,17 @@ def objective_map(g: dict, opt: Optimum | None, pairs=None, best=(), path: Path 
         ax.set_ylabel("gear ratio β [-]")
         ax.set_yscale("log")
         _plain_log_ticks(ax.yaxis)
+    # a direct-drive map plots the objective itself: the pairs at their objective's column
+    col = OBJECTIVES[g["objective_name"]][0]
     if pairs is not None and len(pairs):
-        yv = pairs["beta"] if not one_d else pairs["energy_J"] * scale
+        yv = pairs["beta"] if not one_d else pairs[col] * scale
         f = pairs["feasible"].to_numpy(bool)
         ax.scatter(pairs["M_n_Nm"][f], yv[f], s=16, c="limegreen", edgecolors="k",
                    linewidths=0.4, label="commercial pair, feasible", zorder=3)  # fmt: skip
-        ax.scatter(pairs["M_n_Nm"][~f], (yv[~f] if not one_d else np.full((~f).sum(), np.nan)),
-                   s=12, c="white", edgecolors="0.3", linewidths=0.5,
-                   label="commercial pair, infeasible", zorder=3)  # fmt: skip
+        ax.scatter(pairs["M_n_Nm"][~f], yv[~f], s=12, c="white", edgecolors="0.3",
+                   linewidths=0.5, label="commercial pair, infeasible", zorder=3)  # fmt: skip
         for k, (_, row) in enumerate(best):
-            yb = row["beta"] if not one_d else row["energy_J"] * scale
+            yb = row["beta"] if not one_d else row[col] * scale
             ax.scatter([row["M_n_Nm"]], [yb], s=170, marker="h", facecolors="none",
                        edgecolors="lime", linewidths=2, zorder=4,
                        label="best commercial pair" if k == 0 else None)  # fmt: skip

@@ -68,7 +68,7 @@ def axis_answer(axis: str, row, cand: Candidates, thermal: str, basis: str) -> A
         )
     return AxisAnswer(
         axis=axis,
-        unit=f"{motor}+{reducer}",
+        pair=f"{motor}+{reducer}",
         feasible=bool(row["feasible"]),
         energy_J=_number(row.get("energy_J")),
         inertia_ratio=_number(row.get("inertia_ratio")),
