@@ -325,6 +325,33 @@ class EnergyTerms(Result):
 
 
 @dataclass(frozen=True)
+class VendorFigures(Result):
+    """The figures a maker's sizing sheet prints, at the motor shaft
+    (:func:`mdsel.model.pair.vendor_figures`).
+
+    Attributes
+    ----------
+    T_L_Nm : float
+        Peak load torque reflected to the motor, max |L/(β η̂)| (Eq. 1-2) [N m].
+    T_P_Nm : float
+        Peak accelerating motor torque, max M (Eq. 22) [N m].
+    T_S_Nm : float
+        Peak decelerating motor torque, min M (signed; negative when braking) [N m].
+    T_rms_Nm : float
+        RMS motor torque (Eq. 25) [N m].
+    J_L_motor_kgm2 : float or None
+        Load inertia at the motor shaft, J_r + J_l/β² (None: the load inertia is not
+        known) [kg m²].
+    """
+
+    T_L_Nm: float
+    T_P_Nm: float
+    T_S_Nm: float
+    T_rms_Nm: float
+    J_L_motor_kgm2: float | None
+
+
+@dataclass(frozen=True)
 class Violation(Result):
     """A failed check (:data:`mdsel.model.limits.LIMITS`): ``margin = limit − value`` < 0.
 
@@ -442,6 +469,8 @@ class PairResult(ShowsAnswer, Result):
         Reducer maximum input speed n1max [rad/s].
     omega_m_mean_rad_s, omega_in_n_rad_s : float, optional
         Mean input speed and its limit n1N [rad/s].
+    vendor : VendorFigures, optional
+        T_L, T_P, T_S, T_rms and J_L at the motor shaft, as a maker's sizing sheet prints.
     answer : Answer, optional
         The answer box: bill of materials, energy, utilisation per check (first in JSON).
     """
@@ -486,6 +515,7 @@ class PairResult(ShowsAnswer, Result):
     omega_in_max_rad_s: float | None = None  # n1max
     omega_m_mean_rad_s: float | None = None  # mean input speed, checked against n1N
     omega_in_n_rad_s: float | None = None  # n1N
+    vendor: VendorFigures | None = field(default=None, metadata=OPTIONAL)
     answer: Answer | None = field(default=None, metadata=OPTIONAL)
 
 
@@ -1112,6 +1142,7 @@ __all__ = [
     "StartRecord",
     "TradeoffPoint",
     "UncoveredAxis",
+    "VendorFigures",
     "Violation",
     "py",
     "to_json",

@@ -32,7 +32,7 @@ def run(args) -> Outcome:
         if getattr(exc, "where", True) is None:  # name the case the motor/reducer is not in
             raise type(exc)(str(exc), str(args.case)) from None
         raise
-    return Outcome(dumps(res) if args.json else pair_summary(res))
+    return Outcome(dumps(res) if args.json else pair_summary(res, getattr(args, "verbose", False)))
 
 
 __all__ = ["run"]

@@ -241,6 +241,34 @@ def _score(profile, m, r, n, settings, keep_power) -> dict:
     return res
 
 
+def vendor_figures(profile: ProfileLike, m: dict, r: dict, settings: EvalSettings) -> dict:
+    """The figures a maker's sizing sheet prints, at the motor shaft, for n pairs (``m``,
+    ``r`` as in :func:`score_pairs`): ``T_L_Nm`` = max |L/(β η̂_r)|, the load torque
+    reflected through the reducer (Eq. 1-2, the load term of Eq. 22); ``T_P_Nm`` = max M,
+    the peak accelerating torque, and ``T_S_Nm`` = min M, the peak decelerating torque
+    (signed, negative when the motor brakes), both of Eq. 22; ``T_rms_Nm`` = M_RMS
+    (Eq. 25); ``J_L_motor_kgm2`` = J_r + J_l/β², the load inertia at the motor shaft (Eq. 1;
+    NaN where the profile does not know J_l)."""
+    n = np.asarray(r["beta"]).size
+    m = {k: _vector(m.get(k, np.nan), n)[:, None] for k in MOTOR_KEYS}
+    r = {k: _vector(r.get(k, np.nan), n) for k in REDUCER_KEYS}
+    cls, L_hat_u, _, _ = efficiency_classes(profile, r["eta_dir"], r["eta_inv"])
+    beta = r["beta"][:, None]
+    idle = r["M_idle_Nm"][:, None] if settings.idle_loss else None
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        p = power_terms(beta, m, r["J_r_kgm2"][:, None], profile.omega_l,
+                        profile.omega_l_dot, L_hat_u[cls], M_idle=idle)  # fmt: skip
+        J_l = getattr(profile, "J_l", None)
+        J_l = np.nan if J_l is None else float(J_l)
+        return {
+            "T_L_Nm": np.abs(L_hat_u[cls] / beta).max(axis=1),  # Eq. 1-2
+            "T_P_Nm": p["M"].max(axis=1),  # Eq. 22
+            "T_S_Nm": p["M"].min(axis=1),  # Eq. 22
+            "T_rms_Nm": np.sqrt((p["M"] * p["M"]) @ profile.w / profile.t_c),  # Eq. 25
+            "J_L_motor_kgm2": np.nan_to_num(r["J_r_kgm2"]) + J_l / r["beta"] ** 2,  # Eq. 1
+        }
+
+
 def limit_columns(
     profile: ProfileLike, m: dict, r: dict, n: int, inertia_ratio_max: float | None = None
 ) -> dict:
@@ -330,4 +358,5 @@ __all__ = [
     "limit_columns",
     "rating_columns",
     "score_pairs",
+    "vendor_figures",
 ]

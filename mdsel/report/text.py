@@ -7,10 +7,10 @@ from dataclasses import asdict
 import numpy as np
 import pandas as pd
 
-from mdsel.report.answer import fit_table
+from mdsel.report.answer import answer_lines, fit_table, wrap
 from mdsel.report.glossary import header, term
 from mdsel.report.numbers import energy_scale, fmt
-from mdsel.report.words import estimated_sentences
+from mdsel.report.words import REGENERATION_WORDS, estimated_sentences
 from mdsel.results import PairResult
 
 # the columns of a table of pair records (shortlist, nearest), in text and HTML
@@ -78,8 +78,10 @@ def glossary_table(df: pd.DataFrame, keys, indent: str = "  ") -> str:
     return "\n".join(fit_table(headers, rows, [n for _, _, n in cols], indent))
 
 
-def pair_summary(r: PairResult) -> str:
-    """The terminal report of ``mdsel evaluate``: every check and the energy split."""
+def pair_summary(r: PairResult, verbose: bool = False) -> str:
+    """The terminal report of ``mdsel evaluate``: the answer box, then every check, the
+    figures of a maker's sizing sheet and the energy split; ``verbose`` adds β_lim and the
+    long note on estimated values."""
     # J for small machines, kJ for large ones; round-off residues (1e-13 of the total) as 0
     total = abs(r.energy.total_J or 0.0)
     e = {
@@ -88,12 +90,15 @@ def pair_summary(r: PairResult) -> str:
     }
     k, unit = energy_unit(total)
     ld = r.load
-    lines = [
-        f"{r.case} — axis {r.axis}",
+    blim = f", β_lim = {fmt(ld.beta_speed_limit)}" if verbose else ""
+    lines = answer_lines(r.answer, r.case) if r.answer is not None else []
+    lines += [
+        "",
+        f"details — {r.case}, axis {r.axis}",
         f"  motor {r.motor} ({r.motor_family}), inverter {r.inverter}, "
         f"reducer {r.reducer} (β = {fmt(r.beta)})",
         f"  cycle t_c = {fmt(ld.cycle_time_s)} s, ω_l,RMS = {fmt(ld.omega_l_rms_rad_s)} rad/s, "
-        f"L_RMS = {fmt(ld.L_rms_Nm)} N m, β_lim = {fmt(ld.beta_speed_limit)}",
+        f"L_RMS = {fmt(ld.L_rms_Nm)} N m{blim}",
         f"  thermal    M_RMS = {fmt(r.M_rms_Nm)} N m  <=  M_lim = {fmt(r.M_lim_Nm)} N m "
         f"(at ω_m,RMS = {fmt(r.omega_m_rms_rad_s)} rad/s)",
         f"  peak       |M|max = {fmt(r.M_peak_Nm)} N m  <=  M_max = {fmt(r.M_max_capped_Nm)} N m",
@@ -106,7 +111,9 @@ def pair_summary(r: PairResult) -> str:
             else " (no limit set: inertia_ratio_max)"
         ),
         *gearbox_lines(r),
-        f"  energy ({r.regeneration} regeneration): total {fmt(e['total_J'] / k)} {unit} = "
+        *vendor_lines(r),
+        f"  energy ({REGENERATION_WORDS.get(r.regeneration, r.regeneration)}): total "
+        f"{fmt(e['total_J'] / k)} {unit} = "
         f"load {fmt(e['load_J'] / k)} + reducer {fmt(e['reducer_J'] / k)} + copper "
         f"{fmt(e['copper_J'] / k)} + iron {fmt(e['iron_J'] / k)} + inverter "
         f"{fmt(e['inverter_J'] / k)} + inertia {fmt(e['inertia_damping_J'] / k)} {unit}; "
@@ -119,10 +126,22 @@ def pair_summary(r: PairResult) -> str:
         lines.append("  " + unchecked_text(r.reducer, list(r.unchecked)))
     if r.cycle_rate_note:
         lines.append("  ! " + r.cycle_rate_note)
-    if r.estimated:
+    if r.estimated and verbose:
         lines.append(f"  ~ rests on {len(r.estimated)} estimated catalog values:")
         lines += [f"    {s}" for s in estimated_sentences(r.estimated)]
-    return "\n".join(lines)
+    return "\n".join(wrap(lines))
+
+
+def vendor_lines(r: PairResult) -> list[str]:
+    """The figures of a maker's sizing sheet, at the motor shaft."""
+    v = r.vendor
+    if v is None:
+        return []
+    return [
+        f"  at the motor: load T_L = {fmt(v.T_L_Nm)} N m, accelerating T_P = "
+        f"{fmt(v.T_P_Nm)} N m, decelerating T_S = {fmt(v.T_S_Nm)} N m, T_rms = "
+        f"{fmt(v.T_rms_Nm)} N m, load inertia J_L = {fmt(v.J_L_motor_kgm2)} kg m²"
+    ]
 
 
 def gearbox_lines(r: PairResult) -> list[str]:

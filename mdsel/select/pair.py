@@ -7,8 +7,9 @@ from dataclasses import replace
 import numpy as np
 
 from mdsel.model.limits import MARGIN_COLUMNS
-from mdsel.pairs.evaluate import evaluate_pairs, violations
-from mdsel.results import AxisLoad, EnergyTerms, PairResult, Violation, py
+from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, vendor_figures
+from mdsel.pairs.evaluate import evaluate_pairs, gather, violations
+from mdsel.results import AxisLoad, EnergyTerms, PairResult, VendorFigures, Violation, py
 from mdsel.select.answer import answer, axis_answer
 from mdsel.select.problem import AxisProblem, require
 
@@ -53,6 +54,9 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
     im, ir = cand.motor_index(motor), cand.reducer_index(reducer)
     res = evaluate_pairs(ax.profile, cand.motors, cand.reducers, [im], [ir], settings)
     r = {str(k): py(v) for k, v in res.iloc[0].items()}
+    m_par = gather(cand.motors, MOTOR_KEYS, [im])
+    r_par = gather(cand.reducers, REDUCER_KEYS, [ir])
+    vendor = {k: float(v[0]) for k, v in vendor_figures(ax.profile, m_par, r_par, settings).items()}
     mrow = cand.motors.iloc[im]
     with np.errstate(divide="ignore"):  # ω_l ≡ 0: no speed limit on β (inf, null in JSON)
         lim = float(mrow["omega_n_rad_s"] / ax.profile.omega_l_rms)
@@ -85,6 +89,7 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
         estimated=tuple(cand.estimated(im, ir)),
         unchecked=tuple(cand.unchecked(ir)),
         cycle_rate_note=cycle_rate_note(cand, ir, ax.profile.t_c),
+        vendor=VendorFigures(**vendor),
         answer=answer([axis_answer(ax.name, r, cand, settings.thermal, "the pair asked for")]),
     )
 
