@@ -1,17 +1,30 @@
-"""mdsel: optimal selection of the motor-reducer unit of servo axes.
+"""mdsel: pick the motor, gearbox and drive of servo axes from makers' catalogs.
 
-The public API, importable from here::
+One axis::
 
     import mdsel
-    case = mdsel.load_case("cases/ima.yaml")
-    res = mdsel.solve_machine(case.machine_problem())   # -> mdsel.MachineResult
-    res.common_unit.commercial.motor, res.to_dict(), res.to_frame()
+    case = mdsel.load_case("cases/winch_phase_2000.yaml")
+    res = mdsel.solve_axis(case.axis_problem())   # -> mdsel.AxisResult
+    res                      # the answer box: parts, energy per cycle, % of each limit
+    res.answer.to_frame()    # the same as a table, one row per check
+    res.to_frame()           # every catalog pair scored
 
-Why ``importlib`` here: the names are re-exported lazily, each module imported on first
-access (module ``__getattr__``), because importing them all would load numpy, pandas,
-scipy and cvxpy on ``import mdsel`` and on every CLI start, even ``mdsel --help`` (issue
-14). It is no plug-in mechanism: ``_EXPORTS`` names fixed modules. This package sits at
-the top layer (``docs/architecture.md``): no module of mdsel imports it.
+A whole machine (the fewest distinct units, the trade-off, a shared DC bus)::
+
+    res = mdsel.solve_machine(mdsel.load_case("cases/ima.yaml").machine_problem())
+    res.fewest_units.assignment, res.to_dict()    # to_dict() is the CLI's --json
+
+One pair, with the figures of a maker's sizing sheet (``res.vendor``)::
+
+    res = mdsel.evaluate_pair(case.axis_problem(), "U307F30", "R6")
+
+Charts (matplotlib figures)::
+
+    curves = mdsel.pair_curves(case.axis_problem(), "U307F30", "R6")
+    mdsel.torque_speed_chart(curves), mdsel.cycle_chart(curves)
+
+Every quantity is SI and its name carries its unit (``energy_J``, ``M_rms_Nm``). The
+symbols and headers are explained in docs/glossary.md; case files in docs/case_format.md.
 """
 
 from __future__ import annotations
@@ -20,6 +33,8 @@ import importlib
 
 __version__ = "0.1.0"
 
+# the names are imported lazily, on first use: ``import mdsel`` (and ``mdsel --help``) stays
+# light; this module sits at the top layer (docs/architecture.md), no module imports it
 _EXPORTS = {
     # cases and profiles
     "load_case": "mdsel.case",
@@ -69,6 +84,20 @@ _EXPORTS = {
     "StartRecord": "mdsel.results",
     "TradeoffPoint": "mdsel.results",
     "Violation": "mdsel.results",
+    # charts (matplotlib figures) and the arrays behind them
+    "pair_curves": "mdsel.select.curves",
+    "map_grid": "mdsel.select.curves",
+    "torque_speed_chart": "mdsel.report.charts",
+    "cycle_chart": "mdsel.report.charts",
+    "tradeoff_chart": "mdsel.report.charts",
+    "pareto_chart": "mdsel.report.charts",
+    "objective_map": "mdsel.report.plots",
+    # the answer box
+    "Answer": "mdsel.results",
+    "AxisAnswer": "mdsel.results",
+    "Check": "mdsel.results",
+    "Part": "mdsel.results",
+    "VendorFigures": "mdsel.results",
     # errors
     "MdselError": "mdsel.exceptions",
 }

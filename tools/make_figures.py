@@ -52,10 +52,30 @@ def screenshot(html: Path, png: Path, width: int, max_height: int = 4000) -> Non
         d.quit()
 
 
+def screenshots(tmp: Path) -> None:
+    """The HTML reports in Chromium: the axis report (desktop, phone), the first screen of
+    the Yaskawa and IMA reports (the answer box) and the IMA machine report."""
+    html = tmp / "axis.html"
+    run("axis", ROOT / "cases" / "winch_phase_2000.yaml", "--html", html, "--chart", "M7+R6")
+    screenshot(html, FIG / "report_axis_desktop.png", 1100)
+    screenshot(html, FIG / "report_axis_phone.png", 390, 2600)
+    yask = tmp / "yaskawa.html"
+    run("axis", ROOT / "cases" / "yaskawa_ballscrew_feed.yaml", "--html", yask)
+    screenshot(yask, FIG / "report_yaskawa_first_page.png", 1100, 1400)
+    screenshot(yask, FIG / "report_yaskawa_phone.png", 390, 1600)
+    if not (tmp / "ima").exists():
+        run("machine", ROOT / "cases" / "ima.yaml", "--out", tmp / "ima")
+    screenshot(tmp / "ima" / "report.html", FIG / "report_ima_first_page.png", 1100, 1800)
+    screenshot(tmp / "ima" / "report.html", FIG / "report_machine_desktop.png", 1100, 5000)
+
+
 def main_() -> None:
     FIG.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix="mdsel-figures-"))
     try:
+        if "--screenshots" in sys.argv:  # only the HTML screenshots
+            screenshots(tmp)
+            return
         for stem in AXIS_MAPS:
             # mdsel replaces only PNGs it marked: draw into the scratch folder, then copy
             run("axis", ROOT / "cases" / f"{stem}.yaml", "--plot", tmp / f"{stem}.png")
@@ -66,10 +86,6 @@ def main_() -> None:
             for fid, _, png in figs:
                 kind = "torque_speed" if fid.startswith("torque-speed") else "cycle"
                 (FIG / f"{kind}_{stem}.png").write_bytes(png)
-        html = tmp / "axis.html"
-        run("axis", ROOT / "cases" / "winch_phase_2000.yaml", "--html", html, "--chart", "M7+R6")
-        screenshot(html, FIG / "report_axis_desktop.png", 1100)
-        screenshot(html, FIG / "report_axis_phone.png", 390, 2600)
         for case in ("ima", "ima_br"):
             out = tmp / case
             run("machine", ROOT / "cases" / f"{case}.yaml", "--out", out)
@@ -77,7 +93,7 @@ def main_() -> None:
                 shutil.copy(p, FIG / f"{case}_{p.name[len('map_') :]}")
             shutil.copy(out / "tradeoff.png", FIG / f"tradeoff_{case}.png")
             shutil.copy(out / "pareto.png", FIG / f"pareto_{case}.png")
-        screenshot(tmp / "ima" / "report.html", FIG / "report_machine_desktop.png", 1100, 5000)
+        screenshots(tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print(f"wrote {FIG}")

@@ -134,3 +134,20 @@ def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
         assert (exact["margin_thermal_Nm"] >= 0).all()
     assert (hits, total) == (11, 1768)
     assert worst - 1 == pytest.approx(0.0367, abs=5e-4)
+
+
+def test_utilisation_rows_against_hand_values():
+    from mdsel.model.limits import margin_column, utilisation
+
+    row = {"M_rms_Nm": 3.0, "M_lim_Nm": 4.0, "M_peak_Nm": 9.0, "M_max_capped_Nm": 6.0,
+           "M_vertex_Nm": np.inf, "I_peak_A": 2.0, "I_inv_max_A": np.nan}  # fmt: skip
+    rows = {r["check"]: r for r in utilisation(row)}
+    assert rows["thermal"]["pct"] == pytest.approx(75.0) and rows["thermal"]["status"] == "ok"
+    assert rows["peak_torque"]["pct"] == pytest.approx(150.0)
+    assert rows["peak_torque"]["status"] == "exceeded"
+    assert rows["torque_current"]["status"] == "no limit"
+    assert rows["inverter"]["status"] == "unchecked" and rows["inverter"]["pct"] is None
+    assert rows["thermal"]["words"] == "thermal (RMS torque)" and rows["thermal"]["unit"] == "N m"
+    assert "thermal_losses" not in rows  # not active under the RMS-torque criterion
+    assert margin_column("thermal") == "margin_thermal_Nm"
+    assert margin_column("inertia_ratio") == "margin_inertia_ratio"

@@ -212,3 +212,18 @@ def test_direct_drive_moves_an_inertia_without_reducer_loss():
     assert score_pairs(MOVE, LOSSLESS, geared)["E_reducer_J"][0] == pytest.approx(
         0.02 / 0.9 - 0.02 + 0.002, rel=1e-12
     )
+
+
+def test_vendor_figures_against_hand_values():
+    """Inertial load J_l = 0.01 kg m² with L = J_l α through β = 5, η = 1: M = 2.6e-3 α
+    (β (J_m + J_r) = 6e-4, J_l/β = 2e-3), α_max = 20π rad/s²."""
+    from mdsel.model.pair import vendor_figures
+
+    m = {**MOTOR, "J_m_kgm2": np.array([1e-4])}
+    r = {**REDUCER, "beta": np.array([5.0])}
+    v = vendor_figures(profile(0.01), m, r, EvalSettings())
+    assert v["T_P_Nm"][0] == pytest.approx(0.16336, rel=1e-4)  # 2.6e-3 x 62.832
+    assert v["T_S_Nm"][0] == pytest.approx(-0.16336, rel=1e-4)
+    assert v["T_L_Nm"][0] == pytest.approx(0.12566, rel=1e-4)  # 0.01 x 62.832 / 5
+    assert v["T_rms_Nm"][0] == pytest.approx(0.11551, rel=1e-3)  # 0.16336 / sqrt(2)
+    assert v["J_L_motor_kgm2"][0] == pytest.approx(4.2e-4)  # 2e-5 + 0.01/25

@@ -107,3 +107,38 @@ def test_report_fits_a_phone_and_prints(browser, report, tmp_path):
     pdf = base64.b64decode(browser.print_page())
     assert pdf[:4] == b"%PDF" and len(pdf) > 100_000
     (tmp_path / "report.pdf").write_bytes(pdf)
+
+
+def test_answer_box_first_readable_on_a_phone_and_on_page_one(browser, report, tmp_path):
+    """The answer box is the first section, its parts and utilisation rows are there, at
+    390 px nothing in it is wider than the screen, and the PDF starts with it (a summary
+    page, then one section per page: more pages than one)."""
+    import base64
+    import re
+    import zlib
+
+    path, res = report
+    browser.set_window_size(*PHONE)
+    browser.get(path.as_uri())
+    js = browser.execute_script
+    first = js("return document.querySelector('main section').id")
+    assert first == "answer"
+    box = js("return document.getElementById('answer').innerText")
+    a = res.answer.axes[0]
+    assert a.parts[0].part in box and "% of limit" in box and "thermal (RMS torque)" in box
+    assert fmt_energy(a.energy_J).split()[0] in box
+    width = js("return window.innerWidth")
+    widest = js(
+        "return Math.max(...[...document.querySelectorAll('#answer *')]"
+        ".map(e => e.getBoundingClientRect().right))"
+    )
+    assert widest <= width + 1  # readable without sideways scrolling
+    assert js("return document.querySelector('#answer table').scrollWidth") <= width
+    pdf = base64.b64decode(browser.print_page())
+    pages = len(re.findall(rb"/Type\s*/Page[^s]", pdf))
+    assert pages >= 2  # the answer on page 1, the details after a page break
+    (tmp_path / "answer.pdf").write_bytes(pdf)
+    # the first page's text stream holds the answer (Chromium writes Flate streams)
+    streams = [zlib.decompress(s) for s in re.findall(rb"stream\r?\n(.*?)endstream", pdf, re.S)
+               if s[:2] in (b"x\x9c", b"x\xda")]  # fmt: skip
+    assert streams

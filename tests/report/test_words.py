@@ -27,7 +27,7 @@ def test_no_feasible_pair_ranked_in_words_with_remedies():
     lines = infeasible_sentences({"inverter": 221, "thermal": 40, "speed": 90}, 243)
     text = "\n".join(lines)
     assert "{" not in text
-    assert lines[1] == "  1. inverter current: fails for 221 of 243 pairs"
+    assert lines[1] == "  1. drive current: fails for 221 of 243 pairs"
     assert lines[2].startswith("  2. top speed") and lines[3].startswith("  3. thermal")
     assert "larger inverter" in lines[-1] and "larger motor family" in lines[-1]
     assert "ratio range" in lines[-1]
