@@ -79,7 +79,7 @@ CASES = [
         6,
         ["axis", str(HEAVY), "--axis", "heavy"],
         None,
-        "binding: inverter",
+        "binding: drive current",
     ),
     ("machine_axis_undrivable", 6, ["machine", str(HEAVY)], None, "no unit can drive axis heavy"),
     ("solver", 7, ["machine", str(SMALL)], "solver", "(solver status: user_limit)"),

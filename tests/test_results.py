@@ -48,8 +48,8 @@ def test_to_dict_is_plain_json(infeasible):
     # the flattened load figures, the renamed peak limit and the margins are there
     assert d["cycle_time_s"] == pytest.approx(141.3188, abs=1e-4)
     assert "M_max_capped_Nm" in d and "M_max_Nm" not in d
-    assert d["margins"]["thermal"] == pytest.approx(d["M_lim_Nm"] - d["M_rms_Nm"])
-    assert d["margins"]["thermal"] < 0 and not d["feasible"]
+    assert d["margins"]["thermal_Nm"] == pytest.approx(d["M_lim_Nm"] - d["M_rms_Nm"])
+    assert d["margins"]["thermal_Nm"] < 0 and not d["feasible"]
 
 
 def test_to_frame_is_one_row_of_scalars(infeasible):

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import html as _html
 
-from mdsel import results as _results
+import mdsel.results as _results
 from mdsel.report.glossary import NOT_APPLICABLE, NOT_GIVEN
 from mdsel.report.numbers import fmt, fmt_energy, fmt_unit
 from mdsel.report.words import estimated_short

@@ -209,6 +209,22 @@ _TERMS = [
         "infeasible pair can lie below the optimum.",
     ),
     _t(
+        "T_L_Nm",
+        "T_L",
+        "N m",
+        "Peak load torque at the motor shaft, max |L/(β η̂)|: the "
+        "load alone, reflected through the reducer (a maker's sizing sheet's T_L).",
+    ),
+    _t("T_P_Nm", "T_P", "N m", "Peak accelerating motor torque over the cycle, max M."),
+    _t(
+        "T_S_Nm",
+        "T_S",
+        "N m",
+        "Peak decelerating motor torque over the cycle, min M (negative when the motor brakes).",
+    ),
+    _t("T_rms_Nm", "T_rms", "N m", "RMS motor torque over the cycle (the same as M_RMS)."),
+    _t("J_L_motor_kgm2", "J_L", "kg m²", "Load inertia at the motor shaft, J_r + J_l/β²."),
+    _t(
         "binding",
         "fails",
         "",

@@ -79,7 +79,7 @@ def _symbols_in_sentences(text: str) -> set[str]:
         (["axis", CASES / "winch_phase_3000.yaml"], ["shortlist", "nearest the optimum"]),
         (
             ["machine", CASES / "ima.yaml", "--max-units", "3"],
-            ["per axis", "trade-off", "shortlist"],
+            ["details — per axis", "trade-off", "shortlist"],
         ),
         (["evaluate", CASES / "winch_phase_2000.yaml", "--motor", "M2", "--reducer", "R6"], []),
     ],
