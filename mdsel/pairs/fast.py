@@ -71,7 +71,7 @@ from mdsel.model.pair import (
     limit_columns,
     score_pairs,
 )
-from mdsel.pairs.evaluate import evaluate_pairs, gather
+from mdsel.pairs.evaluate import evaluate_pairs, gather, mark_not_computed
 
 DEFAULT_SETTINGS = EvalSettings()
 CACHE_VALUES = 1 << 16  # values per intermediate array in the loops: stays in CPU cache
@@ -195,9 +195,8 @@ def evaluate_fast(
     mark_feasible(res, settings.thermal, n)  # exactly as score_pairs decides
     st["feasible"] = int(res["feasible"].sum())
     st["t_total_s"] = time.perf_counter() - tic
-    return pd.DataFrame(
-        {"motor": motors.index.to_numpy()[im], "reducer": reducers.index.to_numpy()[ir], **res}
-    )
+    names = {"motor": motors.index.to_numpy()[im], "reducer": reducers.index.to_numpy()[ir]}
+    return mark_not_computed(pd.DataFrame({**names, **res}))  # as evaluate_pairs
 
 
 @dataclass

@@ -11,7 +11,7 @@ from mdsel.load.profile import Profile
 from mdsel.model.limits import CHECK_OF_MARGIN, violations
 from mdsel.objectives import OBJECTIVES
 from mdsel.pairs.candidates import Candidates
-from mdsel.pairs.evaluate import EvalSettings, mark_not_computed
+from mdsel.pairs.evaluate import EvalSettings
 from mdsel.pairs.fast import evaluate_fast
 from mdsel.results import PairViolations, Violation
 
@@ -51,7 +51,7 @@ def evaluate_all(
     )
     res["motor_family"] = candidates.motors["family"].to_numpy()[im]
     res["reducer_family"] = candidates.reducers["family"].to_numpy()[ir]
-    return mark_not_computed(res)
+    return res
 
 
 def shortlist(

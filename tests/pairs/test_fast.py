@@ -330,8 +330,10 @@ def test_idle_loss_pairs_go_exact_and_match_the_model():
     assert_same(ref, evaluate_fast(*args))
     off = evaluate_pairs(*args[:-1], case.settings)
     geared = c.reducers["M_idle_Nm"].notna().to_numpy()[ir]
-    finite = np.isfinite(off["energy_J"]).to_numpy()  # inf: current beyond the vertex
-    assert (ref["energy_J"][geared & finite] > off["energy_J"][geared & finite]).all()
+    finite = np.isfinite(off["energy_J"]).to_numpy()  # NaN: current beyond the vertex
+    e_on, e_off = ref["energy_J"][geared & finite], off["energy_J"][geared & finite]
+    # more energy with the drag, or none at all (NaN: the drag pushes it beyond the vertex)
+    assert ((e_on > e_off) | (e_on.isna() & ~ref["feasible"][geared & finite])).all()
     assert (ref["energy_J"][~geared] == off["energy_J"][~geared]).all()
 
 
