@@ -132,7 +132,7 @@ class Check(Result):
     words : str
         The check in plain words.
     value, limit : float or None
-        The quantity checked and its bound, in ``unit`` (None: not finite or not given).
+        The quantity checked and its bound (None: not finite or not given) [``unit``].
     unit : str
         Their unit (SI; ``-`` for a ratio).
     pct : float or None

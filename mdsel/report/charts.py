@@ -29,7 +29,20 @@ def _rpm_axis(ax) -> None:
 
 def torque_speed_chart(curves, path=None, title: str | None = None):
     """M_max(ω) (motor and inverter), M_lim(ω), the cycle's (|ω_m|, |M|) trajectory, the RMS
-    and the peak point with their margins (``curves``: :class:`mdsel.select.curves.PairCurves`)."""
+    and the peak point with their margins.
+    Parameters
+    ----------
+    curves : PairCurves
+        The arrays of one pair (:func:`mdsel.select.curves.pair_curves`).
+    path : str or Path, optional
+        Also save the figure there as PNG.
+    title : str, optional
+        Title above the chart.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     s = curves.summary
     w = curves.omega_grid_rad_s
     fig, ax = plt.subplots(figsize=(7.5, 5.2))
@@ -77,7 +90,20 @@ def _pair_title(s) -> str:
 
 def cycle_chart(curves, path=None, title: str | None = None):
     """The cycle over time: load position, speed and torque (left); motor torque, current and
-    electric power with the braking energy shaded (right)."""
+    electric power with the braking energy shaded (right).
+    Parameters
+    ----------
+    curves : PairCurves
+        The arrays of one pair (:func:`mdsel.select.curves.pair_curves`).
+    path : str or Path, optional
+        Also save the figure there as PNG.
+    title : str, optional
+        Title above the chart.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     c = curves.cycle
     s = curves.summary
     t = c["t"]
@@ -114,7 +140,20 @@ def cycle_chart(curves, path=None, title: str | None = None):
 
 def tradeoff_chart(tradeoff, path=None, title: str = ""):
     """Least machine energy for at most K distinct units, K = 1 … n (a step curve);
-    ``tradeoff``: :class:`~mdsel.results.TradeoffPoint` records."""
+    ``tradeoff``: :class:`~mdsel.results.TradeoffPoint` records.
+    Parameters
+    ----------
+    tradeoff : sequence of TradeoffPoint
+        ``MachineResult.tradeoff``.
+    path : str or Path, optional
+        Also save the figure there as PNG.
+    title : str, optional
+        Title above the chart.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     K = np.array([p.max_units for p in tradeoff])
     E = np.array([np.nan if p.energy_J is None else p.energy_J for p in tradeoff], float)
     k, unit = energy_scale(np.nanmax(np.abs(E)) if np.isfinite(E).any() else 0.0)
@@ -136,7 +175,23 @@ def tradeoff_chart(tradeoff, path=None, title: str = ""):
 
 def pareto_chart(fronts: dict, x: str = "energy_J", y: str = "mass_kg", path=None, title=""):
     """Pareto fronts (both minimised), one line per label: ``fronts`` maps a label (an axis)
-    to a list of pair records with ``x``, ``y``, motor and reducer."""
+    to a list of pair records with ``x``, ``y``, motor and reducer.
+
+    Parameters
+    ----------
+    fronts : dict
+        Label -> list of pair records (dicts).
+    x, y : str
+        The two result columns minimised (default energy [J] and mass [kg]).
+    path : str or Path, optional
+        Also save the figure there as PNG.
+    title : str, optional
+        Title above the chart.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig, ax = plt.subplots(figsize=(7.0, 4.8))
     allx = [r[x] for f in fronts.values() for r in f if r.get(x) is not None]
     k, unit = energy_scale(max(map(abs, allx)) if allx and x == "energy_J" else 0.0)

@@ -91,7 +91,27 @@ def objective_map(g: dict, opt: Optimum | None, pairs=None, best=(), path: Path 
                   title: str = ""):  # fmt: skip
     """Draw one map from ``g`` (:func:`~mdsel.select.curves.map_grid`). ``pairs``: commercial
     pairs of this family combination (columns M_n_Nm, beta, feasible, energy_J); ``best``:
-    rows of the best commercial pairs (ringed); ``opt``: the theoretical optimum."""
+    rows of the best commercial pairs (ringed); ``opt``: the theoretical optimum.
+
+    Parameters
+    ----------
+    g : dict
+        The grid of :func:`~mdsel.select.curves.map_grid`.
+    opt : Optimum or None
+        The theoretical optimum (red diamond).
+    pairs : DataFrame, optional
+        The commercial pairs of this family combination.
+    best : sequence of (index, row)
+        The best commercial pairs, ringed.
+    path : Path, optional
+        Also save the figure there as PNG.
+    title : str
+        Title above the map.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     name, scale, unit = OBJECTIVE_SHOWN[g["objective_name"]]
     Z0 = g["objective"]
     feasible = g["feasible"]

@@ -39,7 +39,22 @@ class PairCurves:
 
 def pair_curves(problem: AxisProblem, motor: str, reducer: str, n: int = 200) -> PairCurves:
     """Curves of ``motor`` + ``reducer`` (names or paper labels) on the axis of ``problem``,
-    over ``n`` speeds."""
+    over ``n`` speeds.
+
+    Parameters
+    ----------
+    problem : AxisProblem
+        The axis, its candidates and settings.
+    motor, reducer : str
+        Catalog names (``direct``: direct drive).
+    n : int
+        Speeds of the limit curves.
+
+    Returns
+    -------
+    PairCurves
+        The pair's result, its limit curves and its cycle (SI), for the chart functions.
+    """
     summary = evaluate_pair(problem, motor, reducer)
     cand = problem.candidates
     m = cand.motors.iloc[cand.motor_index(motor)]
@@ -83,7 +98,20 @@ def _binding_axis(per_axis: list[dict], check: str, shape) -> np.ndarray:
 def map_grid(prob, n: int = 60) -> dict:
     """A stage-1 problem on an n × n (α, β) grid, for maps: M_n, β, the objective, the
     margins of the machine (min over axes) and of each axis (normalised as in stage 1),
-    where it is feasible and, per check, which axis binds."""
+    where it is feasible and, per check, which axis binds.
+
+    Parameters
+    ----------
+    prob : ContinuousProblem
+        A stage-1 problem (``Optimum.problem``).
+    n : int
+        Points per side of the grid.
+
+    Returns
+    -------
+    dict
+        Arrays of shape (n, n): ``M_n_Nm``, ``beta``, ``objective``, margins, ``feasible``.
+    """
     a = prob.motors.grid(n, "log")
     b = np.array([1.0]) if prob.reducers is None else prob.reducers.grid(n, "log")
     A, B = np.meshgrid(a, b, indexing="xy")
