@@ -81,6 +81,8 @@ def write_out(res: MachineResult, case: Case, out: Path, charts=()) -> None:
             bundle.write(file_name("pairs_", a.name, suffix=".csv"), csv_text(f))
         bundle.write("tradeoff.csv", csv_text(spread_lists(res.tradeoff, "units", "unit")))
         bundle.write("shortlist.csv", csv_text(records_frame(res.shortlist)))
+        if res.answer is not None:
+            bundle.write("answer.csv", csv_text(res.answer.to_frame()))
         figs, per_axis = machine_figures(res, case, bundle, charts)
         files = [*sorted(bundle.names), "report.html"]
         bundle.write("report.html", machine_page(res, figs, per_axis, files))
@@ -133,7 +135,7 @@ def run(args) -> Outcome:
     res = solve_machine(
         problem, args.objective, args.max_units, args.count, args.direct_drive, args.top, bar
     )
-    text = "" if args.json else machine_text(res)
+    text = "" if args.json else machine_text(res, getattr(args, "verbose", False))
     if getattr(args, "uncertainty", None):
         from mdsel.report.uncertainty import uncertainty_text
 

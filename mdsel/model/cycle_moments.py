@@ -33,7 +33,7 @@ from mdsel.model.axis import power_terms
 from mdsel.model.axis import torque_coefficients as torque_coefficients_22
 from mdsel.model.inverter import inverter_energy  # Eq. 12 over the cycle
 from mdsel.model.moments import ProfileMoments
-from mdsel.model.motor import current_from_torque, iron_energy  # Eq. 8; Eq. 10-11
+from mdsel.model.motor import copper_energy, current_from_torque, iron_energy  # Eq. 8; Eq. 10-11
 from mdsel.model.pair import (
     MOTOR_KEYS,
     REDUCER_KEYS,
@@ -221,7 +221,7 @@ def _score_chunk(load: StackedLoad, m: dict, r: dict, settings: EvalSettings) ->
             out.update(_energy_samples(load, m, r, idle, mode))
         res = limit_values(load.constants, m, r, (k, t_c.size), settings.inertia_ratio_max)
         res.update(out)
-        res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / t_c  # Eq. 11, mean losses
+        res["P_loss_mean_W"] = (res["E_copper_J"] + res["E_iron_J"]) / t_c  # Eq. 11, mean losses
     return res
 
 
@@ -238,9 +238,13 @@ def _energy_net(load: StackedLoad, m: dict, r: dict, v, M, int_M2, linear: bool)
         I = current_from_torque(M, k_t1, m["k_t2"])  # Eq. 8 / Eq. 23; NaN beyond the vertex
         I = np.where(np.isnan(I), np.inf, I)
         int_I2, int_I = load.integrate(I * I), load.integrate(I)
-    E_cu = m["d_r"] * m["R_ohm"] * int_I2  # Eq. 9
+    E_cu = copper_energy(int_I2, m["R_ohm"], m["d_r"])  # Eq. 9
     E_inv = inverter_energy(t_c, int_I, int_I2, m["k_i0"], m["k_i1"], m["k_i2"])  # Eq. 12
-    return {"energy_J": E_mech + E_cu + E_fe + E_inv, "E_copper": E_cu, "E_iron": E_fe}  # Eq. 27
+    return {
+        "energy_J": E_mech + E_cu + E_fe + E_inv,
+        "E_copper_J": E_cu,
+        "E_iron_J": E_fe,
+    }  # Eq. 27
 
 
 def _energy_samples(load: StackedLoad, m: dict, r: dict, idle, mode: str) -> dict:
@@ -251,8 +255,8 @@ def _energy_samples(load: StackedLoad, m: dict, r: dict, idle, mode: str) -> dic
     p = power_terms(r["beta"], m, r["J_r_kgm2"], x[1], x[0], L_hat, M_idle=M_idle)  # Eq. 22-24
     P_el = p["P_el"]
     E = load.integrate(P_el if mode == "net" else np.maximum(P_el, 0.0))  # Eq. 27
-    return {"energy_J": E, "E_copper": load.integrate(p["P_cu"]),
-            "E_iron": load.integrate(p["P_fe"])}  # fmt: skip
+    return {"energy_J": E, "E_copper_J": load.integrate(p["P_cu"]),
+            "E_iron_J": load.integrate(p["P_fe"])}  # fmt: skip
 
 
 __all__ = [

@@ -21,7 +21,7 @@ handful of *efficiency classes* per catalog. Hence, exactly:
   reducer limits are closed form already;
 * with a linear torque law (k_t2 = 0: every MGDB motor) I = |M|/k_t1, so ∫ I² dt and
   ∫ |I| dt follow from ∫ M² dt and ∫ |M| dt; the energy terms are functions of those
-  integrals and of the profile's moments. What needs the samples: ``E_braking`` =
+  integrals and of the profile's moments. What needs the samples: ``E_braking_J`` =
   ∫ max(−P_el, 0) dt, the energy with regeneration "none" (∫ max(P_el, 0)), ∫ |M| dt for
   the k_i1 |I| inverter term, and ∫ I² dt, ∫ |I| dt when k_t2 ≠ 0.
 
@@ -68,9 +68,9 @@ so ``feasible`` is decided exactly as there.
 
 Result: the frame of :func:`~mdsel.pairs.evaluate.evaluate_pairs` (same columns, order,
 values to rounding), except that **for pairs proven infeasible, the columns that would need
-per-sample work are NaN ("not computed")**: always ``E_braking``; ``energy_J`` with
-regeneration "none"; ``energy_J`` and ``E_inverter`` where k_i1 ≠ 0; ``energy_J``,
-``E_copper``, ``P_loss_mean_W`` (and ``E_inverter`` if k_i2 ≠ 0) where k_t2 ≠ 0. Every
+per-sample work are NaN ("not computed")**: always ``E_braking_J``; ``energy_J`` with
+regeneration "none"; ``energy_J`` and ``E_inverter_J`` where k_i1 ≠ 0; ``energy_J``,
+``E_copper_J``, ``P_loss_mean_W`` (and ``E_inverter_J`` if k_i2 ≠ 0) where k_t2 ≠ 0. Every
 margin and ``feasible`` are always computed. (With ``thermal="losses"`` pairs with
 k_t2 ≠ 0 are never pruned: their mean-loss margin needs the samples.) ``fill_exact``
 re-scores chosen rows (e.g. the pairs nearest the continuous optimum) the plain way when
@@ -107,7 +107,7 @@ from mdsel.model.pair import (
     limit_columns,
     score_pairs,
 )
-from mdsel.pairs.evaluate import evaluate_pairs, gather
+from mdsel.pairs.evaluate import evaluate_pairs, gather, mark_not_computed
 
 DEFAULT_SETTINGS = EvalSettings()
 CACHE_VALUES = 1 << 16  # values per intermediate array in the loops: stays in CPU cache
@@ -222,9 +222,8 @@ def evaluate_fast(
     mark_feasible(res, settings.thermal, n)  # exactly as score_pairs decides
     st["feasible"] = int(res["feasible"].sum())
     st["t_total_s"] = time.perf_counter() - tic
-    return pd.DataFrame(
-        {"motor": motors.index.to_numpy()[im], "reducer": reducers.index.to_numpy()[ir], **res}
-    )
+    names = {"motor": motors.index.to_numpy()[im], "reducer": reducers.index.to_numpy()[ir]}
+    return mark_not_computed(pd.DataFrame({**names, **res}))  # as evaluate_pairs
 
 
 @dataclass
@@ -362,7 +361,7 @@ def _closed_columns(profile, mo, m, r, n, settings, cf: _ClosedForms, M_peak, I_
         # Eq. 8 with k_t2 = 0 (homogeneous): I_RMS = g⁻¹(M_RMS); else from the samples
         I_rms = np.where(cf.linear, _linear_current(cf.M_rms, cf.k_t1, m["k_t2"]), np.nan)
     res.update({"M_rms_Nm": cf.M_rms, "I_rms_A": I_rms, "M_peak_Nm": M_peak, "I_peak_A": I_peak})
-    for k in ("energy_J", *ENERGY_TERMS, "E_braking", "P_loss_mean_W"):  # score_pairs' order
+    for k in ("energy_J", *ENERGY_TERMS, "E_braking_J", "P_loss_mean_W"):  # score_pairs' order
         res[k] = np.full(n, np.nan)
     return {k: np.array(v, dtype=float) for k, v in res.items()}  # own, writable columns
 
@@ -374,9 +373,9 @@ def _energy_columns(res, mo, m, r, cf: _ClosedForms, settings, mode) -> None:
         E = energy_terms(mo, m, r, cf.cm, cf.int_I2, cf.int_abs_I, settings.idle_loss)
         for k in ENERGY_TERMS:
             res[k] = np.array(E[k], dtype=float)
-        res["E_braking"] = cf.E_braking.copy()
+        res["E_braking_J"] = cf.E_braking.copy()
         res["energy_J"] = np.array(E["E_net"] if mode == "net" else cf.E_pos, dtype=float)
-        res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / mo.t_c
+        res["P_loss_mean_W"] = (res["E_copper_J"] + res["E_iron_J"]) / mo.t_c
         sampled = ~cf.linear & ~np.isnan(cf.int_I2)
         res["I_rms_A"][sampled] = np.sqrt(cf.int_I2[sampled] / mo.t_c)
 
@@ -518,7 +517,7 @@ def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, loss, mo
         if mode == "none":
             out["E_pos"] = _integral(np.maximum(P, 0.0), w)
         np.minimum(P, 0.0, out=P)
-        out["E_braking"] = 0.0 - _integral(P, w)  # (not −0.0 where nothing is braked)
+        out["E_braking_J"] = 0.0 - _integral(P, w)  # (not −0.0 where nothing is braked)
     return out
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from mdsel.model.limits import LIMITS
 from mdsel.objectives import OBJECTIVES
 
 NOT_APPLICABLE = "n/a"
@@ -204,7 +205,32 @@ _TERMS = [
         "gap",
         "%",
         "How much worse than the theoretical optimum (stage 1) the "
-        "pair's objective is: (value − optimum) / optimum.",
+        "pair's objective is: (value − optimum) / optimum. A machine's common unit is "
+        "measured against the optimum of its own kind (direct drive or geared); an "
+        "infeasible pair can lie below the optimum.",
+    ),
+    _t(
+        "T_L_Nm",
+        "T_L",
+        "N m",
+        "Peak load torque at the motor shaft, max |L/(β η̂)|: the "
+        "load alone, reflected through the reducer (a maker's sizing sheet's T_L).",
+    ),
+    _t("T_P_Nm", "T_P", "N m", "Peak accelerating motor torque over the cycle, max M."),
+    _t(
+        "T_S_Nm",
+        "T_S",
+        "N m",
+        "Peak decelerating motor torque over the cycle, min M (negative when the motor brakes).",
+    ),
+    _t("T_rms_Nm", "T_rms", "N m", "RMS motor torque over the cycle (the same as M_RMS)."),
+    _t("J_L_motor_kgm2", "J_L", "kg m²", "Load inertia at the motor shaft, J_r + J_l/β²."),
+    _t(
+        "binding",
+        "fails",
+        "",
+        "For an infeasible pair, the checks it fails, in words (empty when feasible).",
+        "identifiers",
     ),
     _t("distance", "distance", "-", "Distance from the theoretical optimum in (log M_n, log β)."),
     _t(
@@ -324,63 +350,58 @@ _TERMS += [
     _t(k, k, "", f"Objective '{k}': {o.meaning}", "objectives") for k, o in OBJECTIVES.items()
 ]
 
-# the checks (constraint names in "active: ..." and in the maps' legends)
-_CHECKS = {
-    "thermal": (
-        "thermal (RMS torque)",
-        "M_RMS ≤ M_lim(ω_m,RMS): the motor does not overheat (Eq. 26).",
-    ),
+# the checks (constraint names in the answer box, "binding: ..." and the maps' legends):
+# their words are the checks' own (mdsel.model.limits.LIMITS, one source), the meanings here
+_CHECK_MEANINGS = {
+    "thermal": "M_RMS ≤ M_lim(ω_m,RMS): the motor does not overheat (Eq. 26).",
     "thermal_current": (
-        "thermal (RMS current)",
         "I_RMS ≤ I_lim(ω_m,RMS) (Eq. 19): with a concave torque-current law (k_t2 < 0) "
-        "M_RMS ≤ M_lim alone would not keep the copper loss within its limit.",
+        "M_RMS ≤ M_lim alone would not keep the copper loss within its limit."
     ),
     "thermal_losses": (
-        "thermal (losses)",
-        "Mean copper + iron losses ≤ P*, the loss that heats the motor to its limit (Eq. 16-17).",
+        "Mean copper + iron losses ≤ P*, the loss that heats the motor to its limit (Eq. 16-17)."
     ),
-    "peak_torque": ("peak torque", "|M|max ≤ M_max (Eq. 26)."),
+    "peak_torque": "|M|max ≤ M_max (Eq. 26).",
     "torque_current": (
-        "torque-current law",
-        "|M|max below the vertex of the quadratic "
-        "torque-current law: beyond it no current gives the torque (Eq. 6-8).",
+        "|M|max below the vertex of the quadratic torque-current law: beyond it no "
+        "current gives the torque (Eq. 6-8)."
     ),
-    "speed": ("top speed", "β·|ω_l|max ≤ n_max (Eq. 26)."),
+    "speed": "β·|ω_l|max ≤ n_max (Eq. 26).",
     "rms_speed": (
-        "rated speed",
-        "ω_m,RMS ≤ rated speed: the RMS point must lie inside the "
-        "known continuous-service curve (β ≤ β_lim).",
+        "ω_m,RMS ≤ rated speed: the RMS point must lie inside the known continuous-"
+        "service curve (β ≤ β_lim)."
     ),
-    "inverter": ("inverter current", "I_peak ≤ the inverter's peak current."),
-    "reducer_speed": ("reducer input speed", "ω_m,max ≤ the gearbox's maximum input speed n1max."),
+    "inverter": "I_peak ≤ the inverter's peak current.",
+    "reducer_speed": "ω_m,max ≤ the gearbox's maximum input speed n1max.",
     "reducer_mean_speed": (
-        "reducer mean input speed",
-        "β·mean|ω_l| over the cycle ≤ the gearbox's nominal (mean thermal) input speed n1N.",
+        "β·mean|ω_l| over the cycle ≤ the gearbox's nominal (mean thermal) input speed n1N."
     ),
     "reducer_peak_torque": (
-        "reducer peak torque",
-        "|L|max ≤ the gearbox's maximum acceleration torque T2B (its emergency-stop torque "
-        "where the sheet gives no T2B).",
+        "|L|max ≤ the gearbox's maximum acceleration torque T2B (its emergency-stop "
+        "torque where the sheet gives no T2B)."
     ),
     "reducer_cont_torque": (
-        "reducer rated torque",
-        "The output torque by the sheet's definition (speed-weighted cubic mean, or L_RMS) "
-        "≤ the gearbox's nominal output torque T2N.",
+        "The output torque by the sheet's definition (speed-weighted cubic mean, or "
+        "L_RMS) ≤ the gearbox's nominal output torque T2N."
     ),
     "inertia_ratio": (
-        "inertia ratio",
-        "(J_r + J_l/β²)/J_m ≤ the case's inertia_ratio_max: "
-        "the vendors' load-to-motor inertia rule.",
-    ),
-    "alpha_bound": (
-        "end of motor range",
-        "The optimum sits at the smallest or largest motor of the family.",
-    ),
-    "beta_bound": (
-        "end of ratio range",
-        "The optimum sits at the smallest or largest ratio of the reducer family.",
+        "(J_r + J_l/β²)/J_m ≤ the case's inertia_ratio_max: the vendors' load-to-motor "
+        "inertia rule."
     ),
 }
+_CHECKS = {k: (LIMITS[k].words, m) for k, m in _CHECK_MEANINGS.items()}
+_CHECKS.update(
+    {
+        "alpha_bound": (
+            "end of motor range",
+            "The optimum sits at the smallest or largest motor of the family.",
+        ),
+        "beta_bound": (
+            "end of ratio range",
+            "The optimum sits at the smallest or largest ratio of the reducer family.",
+        ),
+    }
+)
 _TERMS += [_t(k, w, "", f"Check '{k}': {m}", "checks") for k, (w, m) in _CHECKS.items()]
 
 GLOSSARY: dict[str, Term] = {t.key: t for t in _TERMS}

@@ -6,8 +6,11 @@ from dataclasses import replace
 
 import numpy as np
 
-from mdsel.pairs.evaluate import evaluate_pairs, violations
-from mdsel.results import AxisLoad, EnergyTerms, PairResult, Violation, py
+from mdsel.model.limits import MARGIN_COLUMNS
+from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, vendor_figures
+from mdsel.pairs.evaluate import evaluate_pairs, gather, violations
+from mdsel.results import AxisLoad, EnergyTerms, PairResult, VendorFigures, Violation, py
+from mdsel.select.answer import answer, axis_answer
 from mdsel.select.problem import AxisProblem, require
 
 
@@ -51,6 +54,9 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
     im, ir = cand.motor_index(motor), cand.reducer_index(reducer)
     res = evaluate_pairs(ax.profile, cand.motors, cand.reducers, [im], [ir], settings)
     r = {str(k): py(v) for k, v in res.iloc[0].items()}
+    m_par = gather(cand.motors, MOTOR_KEYS, [im])
+    r_par = gather(cand.reducers, REDUCER_KEYS, [ir])
+    vendor = {k: float(v[0]) for k, v in vendor_figures(ax.profile, m_par, r_par, settings).items()}
     mrow = cand.motors.iloc[im]
     with np.errstate(divide="ignore"):  # ω_l ≡ 0: no speed limit on β (inf, null in JSON)
         lim = float(mrow["omega_n_rad_s"] / ax.profile.omega_l_rms)
@@ -69,20 +75,22 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
         thermal=settings.thermal,
         energy=EnergyTerms(
             total_J=r["energy_J"],
-            load_J=r["E_load"],
-            reducer_J=r["E_reducer"],
-            inertia_damping_J=r["E_inertia"],
-            copper_J=r["E_copper"],
-            iron_J=r["E_iron"],
-            inverter_J=r["E_inverter"],
-            braking_J=r["E_braking"],
+            load_J=r["E_load_J"],
+            reducer_J=r["E_reducer_J"],
+            inertia_damping_J=r["E_inertia_J"],
+            copper_J=r["E_copper_J"],
+            iron_J=r["E_iron_J"],
+            inverter_J=r["E_inverter_J"],
+            braking_J=r["E_braking_J"],
         ),
         feasible=bool(r["feasible"]),
-        margins={k[len("margin_") :]: v for k, v in r.items() if k.startswith("margin_")},
+        margins={c[len("margin_") :]: r[c] for c in MARGIN_COLUMNS.values() if c in r},
         violations=tuple(Violation(**v) for v in violations(r)),
         estimated=tuple(cand.estimated(im, ir)),
         unchecked=tuple(cand.unchecked(ir)),
         cycle_rate_note=cycle_rate_note(cand, ir, ax.profile.t_c),
+        vendor=VendorFigures(**vendor),
+        answer=answer([axis_answer(ax.name, r, cand, settings.thermal, "the pair asked for")]),
     )
 
 
