@@ -40,8 +40,8 @@ def test_pair_result_holds_the_checks_that_fail(infeasible):
     assert not r.feasible and {"thermal", "peak_torque"} <= {v.constraint for v in r.violations}
     for v in r.violations:
         assert isinstance(v, Violation) and v.value > v.limit, v
-    assert r.margins["thermal"] == pytest.approx(r.M_lim_Nm - r.M_rms_Nm)
-    assert r.margins["thermal"] < 0
+    assert r.margins["thermal_Nm"] == pytest.approx(r.M_lim_Nm - r.M_rms_Nm)
+    assert r.margins["thermal_Nm"] < 0
 
 
 def test_to_dict_is_plain_json(infeasible):

@@ -421,7 +421,7 @@ def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, p
                 par = {k: m[k][ss] for k in KERNEL_KEYS}
                 M = _torque(cf.coef[ss], X)
                 out = _kernel(profile, M, par, cf.beta[ss], cf.loss[ss] if lin else None, mode)
-                cf.E_braking[ss] = out["E_braking"]
+                cf.E_braking[ss] = out["E_braking_J"]
                 if mode == "none":
                     cf.E_pos[ss] = out["E_pos"]
                 if "int_abs_I" in out:

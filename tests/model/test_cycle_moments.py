@@ -51,8 +51,8 @@ def test_tiny_profile_by_hand():
     res = score_stacked(StackedLoad.of([TINY]), m, r, EvalSettings())
     assert res["M_rms_Nm"][0, 0] == pytest.approx(np.sqrt(1.3165625 / 2), rel=1e-14)
     assert res["M_peak_Nm"][0, 0] == pytest.approx(1.55, rel=1e-14)
-    assert res["E_copper"][0, 0] == pytest.approx(0.4937109375, rel=1e-14)
-    assert res["E_iron"][0, 0] == pytest.approx(0.24, rel=1e-14)
+    assert res["E_copper_J"][0, 0] == pytest.approx(0.4937109375, rel=1e-14)
+    assert res["E_iron_J"][0, 0] == pytest.approx(0.24, rel=1e-14)
     assert res["energy_J"][0, 0] == pytest.approx(2.5635, rel=1e-13)
     # the one path gives the same hand values
     one = score_pairs(TINY, m, r, EvalSettings())
@@ -89,7 +89,7 @@ def _pairs(rng, k, quadratic):
     return m, r
 
 
-COLUMNS = ("energy_J", "E_copper", "E_iron", "P_loss_mean_W", "M_rms_Nm", "M_peak_Nm",
+COLUMNS = ("energy_J", "E_copper_J", "E_iron_J", "P_loss_mean_W", "M_rms_Nm", "M_peak_Nm",
            "M_lim_Nm", "omega_m_peak_rad_s", "L_rating_Nm", "mass_kg")  # fmt: skip
 
 

@@ -114,8 +114,9 @@ def test_score_pairs_energy_terms_by_hand():
     p = hand_profile()
     res = score_pairs(p, {**MOTOR, "k_t2": 0.0}, REDUCER)
     a, c = 4.0 * (1e-4 + 1e-5), 4.0 * 1e-3
-    assert res["E_inertia"][0] == pytest.approx(4.0 * (a * 2.0 + c * 4.0))
-    assert res["E_iron"][0] == pytest.approx(1e-3 * 4 * 2 + 1e-6 * 16 * 4)
-    assert res["E_reducer"][0] == pytest.approx(1.5)
-    parts = sum(res[k][0] for k in ("E_inertia", "E_reducer", "E_copper", "E_iron", "E_inverter"))
+    assert res["E_inertia_J"][0] == pytest.approx(4.0 * (a * 2.0 + c * 4.0))
+    assert res["E_iron_J"][0] == pytest.approx(1e-3 * 4 * 2 + 1e-6 * 16 * 4)
+    assert res["E_reducer_J"][0] == pytest.approx(1.5)
+    terms = ("E_inertia_J", "E_reducer_J", "E_copper_J", "E_iron_J", "E_inverter_J")
+    parts = sum(res[k][0] for k in terms)
     assert res["energy_J"][0] == pytest.approx(parts + 6.0)  # + E_load
