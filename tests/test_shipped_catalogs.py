@@ -25,6 +25,24 @@ from mdsel.cli import main
 CATALOGS = Path(__file__).resolve().parents[1] / "catalogs"
 FAMILIES = sorted(CATALOGS.glob("*.csv")) + sorted((CATALOGS / "odc").glob("*.csv"))
 MOTORS = [p for p in FAMILIES if read_sidecar(p)["kind"] == "motor"]
+
+
+def _one_per_series(paths: list[Path]) -> list[Path]:
+    """Every hand-made family, and of the imported ones (catalogs/odc) the first of each
+    maker, series and cooling: every family is loaded, completed, shown and checked
+    (test_catalog_show_and_check); the whole commands run on one family of each series,
+    which share one importer and one sidecar layout (the suite stays within CI's time)."""
+    seen, out = set(), []
+    for p in paths:
+        meta = read_sidecar(p)
+        key = (meta.get("manufacturer"), meta.get("series"), meta.get("cooling"))
+        if p.parent.name != "odc" or key not in seen:
+            seen.add(key)
+            out.append(p)
+    return out
+
+
+MOTORS_RUN = _one_per_series(MOTORS)
 INCOMPLETE = sorted((CATALOGS / "incomplete").glob("*.csv")) + sorted(
     (CATALOGS / "odc" / "incomplete").glob("*.csv")
 )
@@ -87,7 +105,7 @@ def _case(tmp_path: Path, motors: Path, n_axes: int) -> tuple[Path, str]:
     return path, str(d.index[len(d) // 2])
 
 
-@pytest.mark.parametrize("motors", MOTORS, ids=lambda p: p.stem)
+@pytest.mark.parametrize("motors", MOTORS_RUN, ids=lambda p: p.stem)
 def test_motor_family_runs_evaluate_axis_and_machine(capsys, tmp_path, motors):
     case, motor = _case(tmp_path, motors, 1)
     code, out, err = run(capsys, "evaluate", case, "--motor", motor, "--reducer", "direct")

@@ -37,7 +37,9 @@ def in_process(ima, spec):
 
 def test_local_cluster_gives_the_in_process_answer(ima, spec, in_process):
     seen = []
-    samples = run_samples(ima, spec, N, 5, workers=2, progress=lambda d, t: seen.append((d, t)))
+    samples = run_samples(
+        score_sample, ima, spec, N, 5, workers=2, progress=lambda d, t: seen.append((d, t))
+    )
     assert [s.sample for s in samples] == list(range(N))
     assert summarise(spec, samples, 5) == in_process
     assert seen[-1] == (N, N)
@@ -72,7 +74,7 @@ def test_a_separately_started_scheduler_and_worker(ima, spec, in_process, tmp_pa
 
         with Client(addr, timeout="30s") as c:
             c.wait_for_workers(1, timeout=60)
-        samples = run_samples(ima, spec, N, 5, scheduler=addr)
+        samples = run_samples(score_sample, ima, spec, N, 5, scheduler=addr)
         assert summarise(spec, samples, 5) == in_process
     finally:
         for p in (worker, sched):
@@ -86,7 +88,9 @@ def test_no_scheduler_there_is_one_clear_input_error(ima, spec):
     from mdsel.exceptions import InputError
 
     with pytest.raises(InputError, match="no Dask scheduler"):
-        run_samples(ima, spec, 1, 0, scheduler=f"tcp://127.0.0.1:{_free_port()}", timeout_s=2)
+        run_samples(
+            score_sample, ima, spec, 1, 0, scheduler=f"tcp://127.0.0.1:{_free_port()}", timeout_s=2
+        )
 
 
 def test_machine_command_with_uncertainty_prints_one_json_object(capsys):

@@ -128,14 +128,14 @@ def test_the_api_checks_its_arguments_too(ima, spec):
     for kw, name in (({"n": 10**9}, "n"), ({"seed": -1}, "seed"), ({"workers": -1}, "workers")):
         args = {"n": 1, "seed": 0, "workers": None} | kw
         with pytest.raises(InputError, match=f"^{name} must be an integer"):
-            run_samples(ima, spec, args["n"], args["seed"], workers=args["workers"])
+            run_samples(score_sample, ima, spec, args["n"], args["seed"], workers=args["workers"])
 
 
 def test_a_silent_listener_times_out_with_the_option(ima, spec):
     with _server(None) as addr:
         t0 = time.monotonic()
         with pytest.raises(InputError, match=r"did not answer within 1 s \(--connect-timeout\)"):
-            run_samples(ima, spec, 1, 0, scheduler=addr, timeout_s=1)
+            run_samples(score_sample, ima, spec, 1, 0, scheduler=addr, timeout_s=1)
         assert time.monotonic() - t0 < 10
 
 
@@ -143,12 +143,14 @@ def test_a_server_answering_junk_is_one_clear_error(ima, spec):
     # a frame header announcing 3 EiB: decoding it is a MemoryError inside distributed
     with _server(struct.pack("<Q", 3 * 2**60) + bytes(64)) as addr:
         with pytest.raises(InputError, match="does not answer as a Dask scheduler"):
-            run_samples(ima, spec, 1, 0, scheduler=addr, timeout_s=2)
+            run_samples(score_sample, ima, spec, 1, 0, scheduler=addr, timeout_s=2)
 
 
 def test_a_closed_port_is_no_scheduler(ima, spec):
     with pytest.raises(InputError, match="no Dask scheduler"):
-        run_samples(ima, spec, 1, 0, scheduler=f"tcp://127.0.0.1:{_free_port()}", timeout_s=1)
+        run_samples(
+            score_sample, ima, spec, 1, 0, scheduler=f"tcp://127.0.0.1:{_free_port()}", timeout_s=1
+        )
 
 
 def test_a_scheduler_without_workers_is_refused_in_bounded_time(ima, spec):
@@ -160,7 +162,9 @@ def test_a_scheduler_without_workers_is_refused_in_bounded_time(ima, spec):
     ) as cluster:  # fmt: skip
         t0 = time.monotonic()
         with pytest.raises(InputError, match="has no worker"):
-            run_samples(ima, spec, 1, 0, scheduler=cluster.scheduler_address, timeout_s=2)
+            run_samples(
+                score_sample, ima, spec, 1, 0, scheduler=cluster.scheduler_address, timeout_s=2
+            )
         assert time.monotonic() - t0 < 15
 
 
@@ -226,7 +230,9 @@ def test_a_lost_worker_s_samples_are_resubmitted(ima, spec, dask_of):
             d.workers[0].kill()
             killed.append(done)
 
-    samples = run_samples(ima, spec, N, 5, scheduler=d.address, progress=progress, timeout_s=20)
+    samples = run_samples(
+        score_sample, ima, spec, N, 5, scheduler=d.address, progress=progress, timeout_s=20
+    )
     assert killed and not samples.partial
     assert [s.sample for s in samples] == list(range(N))
     expected = [score_sample(ima, spec, 5, k) for k in range(N)]
@@ -240,7 +246,9 @@ def test_losing_every_worker_keeps_the_samples_done(ima, spec, dask_of):
         d.workers[0].kill()
 
     t0 = time.monotonic()
-    samples = run_samples(ima, spec, N, 5, scheduler=d.address, progress=progress, timeout_s=3)
+    samples = run_samples(
+        score_sample, ima, spec, N, 5, scheduler=d.address, progress=progress, timeout_s=3
+    )
     assert time.monotonic() - t0 < 60
     assert samples.partial and "no Dask worker left" in samples.lost
     assert 1 <= len(samples) < N and samples.asked == N
