@@ -11,14 +11,13 @@ import argparse
 import contextlib
 import io
 import os
-import signal
 import sys
 from pathlib import Path
 
 from mdsel.commands import Outcome
 from mdsel.exceptions import MdselError
 from mdsel.objectives import OBJECTIVES
-from mdsel.outdir import Terminated
+from mdsel.outdir import Terminated, terminate_raises
 from mdsel.threads import pin_blas_threads
 
 INTERNAL_ERROR = 70
@@ -284,31 +283,12 @@ def _quiet_native_stdout():
         os.close(devnull)
 
 
-def _raise_terminated(signum, frame):
-    raise Terminated
-
-
-@contextlib.contextmanager
-def _sigterm_raises():
-    """SIGTERM anywhere in a command (a study on Dask included) raises :class:`Terminated`,
-    so clean-up runs and the run ends with ``mdsel: terminated`` (143)."""
-    try:
-        old = signal.signal(signal.SIGTERM, _raise_terminated)
-    except ValueError:  # not the main thread (embedded): leave signals alone
-        yield
-        return
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, old)
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     _check_combinations(args)
     pin_blas_threads()
-    with _sigterm_raises():
+    with terminate_raises():  # SIGTERM anywhere in a command (a Dask study included)
         return _run(args)
 
 

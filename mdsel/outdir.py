@@ -473,8 +473,9 @@ def _refusal(out: Path) -> str | None:
 
 
 @contextlib.contextmanager
-def _terminate_raises() -> Iterator[None]:
-    """SIGTERM raises :class:`Terminated` (main thread only), so cleanup code runs."""
+def terminate_raises() -> Iterator[None]:
+    """SIGTERM raises :class:`Terminated` (main thread only), so cleanup code runs: around
+    the writing of an output here, and around a whole command in :mod:`mdsel.cli`."""
 
     def handler(signum, frame):
         raise Terminated
@@ -601,7 +602,7 @@ def write_folder(out, fill: Callable[[Bundle], None], command: str = "") -> Path
     it at ``out`` safely (module docstring)."""
     out = check_folder(out)
     parent = out.absolute().parent
-    with _terminate_raises():
+    with terminate_raises():
         tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.mdsel-", dir=parent))
         fd = None
         placed = False
@@ -665,7 +666,7 @@ def _check_file(path, suffixes: tuple[str, ...], what: str, example: str, ours) 
 def _write_file(path: Path, data: bytes) -> Path:
     """``data`` to ``path`` through a temporary sibling and a rename: an error or a signal
     (SIGINT, SIGTERM) leaves the old file as it was and no temporary file behind."""
-    with _terminate_raises():
+    with terminate_raises():
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
         try:
             with os.fdopen(fd, "wb") as f:
@@ -801,6 +802,7 @@ __all__ = [
     "png_is_ours",
     "recover",
     "sign_html",
+    "terminate_raises",
     "verify",
     "write_folder",
     "write_html",
