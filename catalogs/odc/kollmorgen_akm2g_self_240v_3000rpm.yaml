@@ -22,8 +22,6 @@ excluded:
   P where the Performance Data table has AKM2G-72R; the columns were read in the performance
   table''s order, so that column was taken as the 72R (the 72''s fourth winding, with
   the highest current)'
-- 'AKM2G-72R: row: not usable by mdsel today (left out): AKM2G-72R: R_ohm is not given
-  and no completion rule provides it'
 - 'AKM2G-31D: row: not usable by mdsel today (left out): line 2 (AKM2G-31D): M_n_Nm
   = 1.62 N m lies outside the motor''s own continuous-service limit, M_lim(omega_n)
   = 1.584 N m (Eq. 19-20 with P* = 69.38 W, R = 10.9 ohm, k_f1 = 0.02166 W s/rad,

@@ -37,9 +37,7 @@ provenance:
 completion:
 - laws
 excluded:
-- '1FK7022-5AK7: row: not usable by mdsel today (left out): 1FK7022-5AK7: R_ohm is
-  not given and no completion rule provides it'
-- '1FK7040-2AK7: row: not usable by mdsel today (left out): line 7 (1FK7040-2AK7):
+- '1FK7040-2AK7: row: not usable by mdsel today (left out): line 8 (1FK7040-2AK7):
   M_n_Nm = 1.1 N m lies outside the motor''s own continuous-service limit, M_lim(omega_n)
   = 1.061 N m (Eq. 19-20 with P* = 50.53 W, R = 2.87 ohm, k_f1 = 0.04503 W s/rad,
   k_f2 = 0 W s2/rad2): the iron loss at the rated speed leaves too little for the

@@ -278,12 +278,32 @@ def _join(*parts: str) -> str:
     return "; ".join(p for p in parts if p)
 
 
+def _R_from_stall(cat: Catalog) -> np.ndarray:
+    """R of the motors whose sheet gives the stall point but no R (Siemens 1FK2/1FT2): the
+    motor constant law ``km_M0`` at the sheet's M_0 gives the stall loss P* = (M_0/k_m)²,
+    and Eq. 17 gives R = P*/(d_r I_0²) with I_0 = g⁻¹(M_0) (Eq. 8, the current the model's
+    copper loss goes with). k_f1 is left to :func:`derive` (footnote 5 through the sheet's
+    stall and rated points), not to the ``kf1_J`` law: the sheet fixes both points of the
+    limit curve. Returns the rows filled."""
+    d = cat.data
+    rows = (~cat.has("R_ohm") & cat.has("M_0_Nm") & ~cat.has("k_f1")).to_numpy()
+    if not rows.any():
+        return rows
+    km, M_0 = _law(cat, "km_M0"), d["M_0_Nm"].to_numpy(float)
+    I_0 = current_from_torque(M_0, d["k_t1"], d["k_t2"])  # Eq. 8
+    R = (M_0 / km(M_0)) ** 2 / (d["d_r"] * I_0**2)  # Eq. 17 with P* = (M_0/k_m)²
+    cat.set("R_ohm", R, km.estimates(M_0, "R by Eq. 17", cat.meta.get("cooling")), rows=rows)
+    return rows
+
+
 def _losses_by_laws(cat: Catalog) -> None:
     """k_f1 (law), then R and the stall point (P* law, else k_m law), or, where R is given,
-    the stall point from Eq. 16 at the rated point."""
+    the stall point from Eq. 16 at the rated point; where the stall point is given and R is
+    not, R from the k_m law at M_0 (:func:`_R_from_stall`)."""
     d = cat.data
     cooling = cat.meta.get("cooling")
-    _fill(cat, "k_f1", "kf1_J", d["J_m_kgm2"])
+    by_stall = _R_from_stall(cat)
+    _fill(cat, "k_f1", "kf1_J", d["J_m_kgm2"], rows=~cat.has("k_f1").to_numpy() & ~by_stall)
     cat.set("k_f2", 0.0, "estimated:footnote 5 (linear iron loss, k_f2=0)")
     w_n = d["omega_n_rad_s"]
     I_n = current_from_torque(d["M_n_Nm"], d["k_t1"], d["k_t2"])  # Eq. 8

@@ -451,3 +451,30 @@ def test_the_completion_checks_are_linear_in_rows(tmp_path, monkeypatch):
         complete_motors(load_catalog(make_catalog(tmp_path, n)))
         counts[n] = len(calls)
     assert counts[400] == counts[20] < 40
+
+
+def test_r_from_the_motor_constant_law_where_the_sheet_gives_the_stall_point(tmp_path):
+    """Siemens 1FK2/1FT2 sheets give the stall, rated and peak points but no R (issue 19):
+    R = (M_0/k_m(M_0))²/(d_r I_0²) (Eq. 17 with the ``km_M0`` law, self-cooled class), k_f1
+    by footnote 5 through the sheet's points, not by the ``kf1_J`` law. Collinear points
+    give the line k_t1 = 1 N m/A, k_t2 = 0; by hand with the stored law k_m = a M_0^b:
+    R = (2/(a 2^b))²/(1.5·4), k_f1 = 1.5 R (2² − 1.6²)/ω_n."""
+    (tmp_path / "s.csv").write_text(
+        "name,M_n_Nm,n_n_rpm,n_max_rpm,J_m_kgcm2,mass_kg,I_n_A,M_0_Nm,I_0_A,M_max_Nm,I_max_A\n"
+        "S1,1.6,3000,6000,0.5,1.5,1.6,2.0,2.0,6.0,6.0\n"
+    )
+    (tmp_path / "s.yaml").write_text("kind: motor\nfamily: s\ncooling: self\ncompletion: [laws]\n")
+    cat = complete_motors(load_catalog(tmp_path / "s.csv"))
+    r, p = cat.data.iloc[0], cat.prov.iloc[0]
+    a, b = laws.law("km_M0", "self").params
+    R = (2.0 / (a * 2.0**b)) ** 2 / (1.5 * 2.0**2)
+    assert r["k_t1"] == pytest.approx(1.0, rel=1e-12) and r["k_t2"] == 0.0
+    assert r["R_ohm"] == pytest.approx(R, rel=1e-9)
+    assert "R by Eq. 17 via km_M0" in p["R_ohm"] and "self-cooled" in p["R_ohm"]
+    w_n = 3000 * RAD_S_PER_RPM
+    assert p["k_f1"] == "derived:footnote 5"
+    assert r["k_f1"] == pytest.approx(1.5 * R * (2.0**2 - 1.6**2) / w_n, rel=1e-9)
+    assert r["P_star_W"] == pytest.approx(1.5 * R * 4.0, rel=1e-9)  # Eq. 17
+    args = (r["P_star_W"], r["R_ohm"], r["d_r"], r["k_f1"], r["k_f2"], r["k_t1"], r["k_t2"])
+    assert float(limit_torque(0.0, *args)) == pytest.approx(2.0, rel=1e-9)
+    assert float(limit_torque(w_n, *args)) == pytest.approx(1.6, rel=1e-9)

@@ -1,0 +1,19 @@
+kind: motor
+family: siemens_1ft2_self_400v_3000rpm
+manufacturer: Siemens
+series: 1FK2
+cooling: self
+winding: rated speed class 3000 rpm (3000-3000 rpm)
+motor_type: PMSM
+supply_voltage_V: 400.0
+source: Siemens, catalogue D 32, SINAMICS S210 servo drive system (via open drive-train
+  catalogue catalog/siemens/motors_s210.csv@7cf547a4fbe8b5adbcdcae4060f11b1c6823359e)
+provenance:
+  default: datasheet:Siemens, catalogue D 32, SINAMICS S210 servo drive system, "Specific
+    technical specifications" of each shaft height (via open drive-train catalogue
+    catalog/siemens/motors_s210.csv@7cf547a4fbe8b5adbcdcae4060f11b1c6823359e)
+excluded:
+- '1FT2210-2AF: rated_power_230v_w: left empty: the catalogue''s 230 V row for the
+  1FT2 shaft height 100 motors is one value short'
+completion:
+- laws
