@@ -21,7 +21,9 @@ Rules (named in a family's sidecar ``completion:`` list):
                      fitted on; beyond them the motor constant law ``km_M0`` read as
                      P* = (M_0/k_m)² in the same solve (the first law, flagged extrapolated,
                      where neither range holds the solved M_0). With R (TECO): P* from
-                     Eq. 16 at the rated point. Then M_max by ``peak_M0`` (from the stall
+                     Eq. 16 at the rated point. With the stall point but no R (Siemens
+                     1FK2/1FT2): R from ``km_M0`` at M_0 by Eq. 17, k_f1 by footnote 5
+                     (:func:`_R_from_stall`). Then M_max by ``peak_M0`` (from the stall
                      torque, capped at the vertex of Eq. 6) and mass by ``mass_J``. Used by
                      ELAU SH self-cooled (Table 6), TECO and Yaskawa.
 ``br_8lsa``          Table 7 gives M_n, J_m, n_n: k_t1 by ``kt_voltage`` (k_t1 ω_n ∝ V_DC),
@@ -291,6 +293,7 @@ def _R_from_stall(cat: Catalog) -> np.ndarray:
         return rows
     km, M_0 = _law(cat, "km_M0"), d["M_0_Nm"].to_numpy(float)
     I_0 = current_from_torque(M_0, d["k_t1"], d["k_t2"])  # Eq. 8
+    # departure from the paper (R from the sheet): the k_m law's P* = (M_0/k_m)², docs/model.md
     R = (M_0 / km(M_0)) ** 2 / (d["d_r"] * I_0**2)  # Eq. 17 with P* = (M_0/k_m)²
     cat.set("R_ohm", R, km.estimates(M_0, "R by Eq. 17", cat.meta.get("cooling")), rows=rows)
     return rows
