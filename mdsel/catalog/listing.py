@@ -30,6 +30,7 @@ class ShippedCatalog:
     manufacturer: str = ""
     series: str = ""
     estimated: int | None = None
+    names: tuple[str, ...] = ()  # the components' names (where the family loads)
 
 
 def shipped_catalogs() -> list[ShippedCatalog]:
@@ -47,9 +48,11 @@ def shipped_catalogs() -> list[ShippedCatalog]:
             continue
         source = " ".join(str(meta.get("source", "")).split())
         rows = estimated = problem = None
+        names: tuple[str, ...] = ()
         try:
             cat = load_catalog(path)
             rows = len(cat.data)
+            names = tuple(str(n) for n in cat.data.index)
             cat = complete.get(cat.kind, lambda c: c)(cat)
             estimated = int(
                 cat.prov.astype(str).map(lambda p: p.startswith("estimated:")).sum().sum()
@@ -58,9 +61,70 @@ def shipped_catalogs() -> list[ShippedCatalog]:
             problem = str(exc)
         out.append(ShippedCatalog(
             name, str(meta["kind"]), rows, source, problem, path,
-            str(meta.get("manufacturer", "")), str(meta.get("series", "")), estimated,
+            str(meta.get("manufacturer", "")), str(meta.get("series", "")), estimated, names,
         ))  # fmt: skip
     return out
+
+
+# the counts per maker, with the words of the summary's columns: components by kind (motors
+# by distinct name: a motor rated on two supplies or drive systems is one row in each family)
+MAKER_COLUMNS = {"motor": "motors", "motor_rows": "motor rows", "inverter": "drives",
+                 "reducer": "gearbox ratios", "braking_resistor": "braking resistors"}  # fmt: skip
+
+
+def maker_name(manufacturer: str) -> str:
+    """The maker a family's ``manufacturer`` names, for grouping: the text before any
+    parenthesis ("Neugart (sold by Beckhoff as AG2250)" is Neugart)."""
+    return manufacturer.split("(")[0].strip() or "?"
+
+
+def maker_counts(cats: list[ShippedCatalog]) -> dict[str, dict[str, int]]:
+    """Components per maker and kind (:data:`MAKER_COLUMNS`) in the families that load and
+    complete, plus ``"not usable"``: the maker's families that do not load or complete. One
+    maker however its sidecars spell it: names with the same first word, case aside
+    ("Yaskawa Electric", "Yaskawa"), count under the shortest spelling."""
+    by_word: dict[str, str] = {}
+    for c in cats:
+        name = maker_name(c.manufacturer)
+        key = name.split()[0].casefold()
+        if key not in by_word or len(name) < len(by_word[key]):
+            by_word[key] = name
+    out: dict[str, dict[str, int]] = {}
+    motors: dict[str, set[str]] = {}
+    for c in cats:
+        if c.kind not in MAKER_COLUMNS:
+            continue
+        maker = by_word[maker_name(c.manufacturer).split()[0].casefold()]
+        row = out.setdefault(maker, dict.fromkeys([*MAKER_COLUMNS, "not usable"], 0))
+        if c.problem is not None or c.rows is None:
+            row["not usable"] += 1
+        elif c.kind == "motor":
+            row["motor_rows"] += c.rows
+            motors.setdefault(maker, set()).update(c.names)
+            row["motor"] = len(motors[maker])
+        else:
+            row[c.kind] += c.rows
+    return dict(sorted(out.items(), key=lambda kv: kv[0].casefold()))
+
+
+def format_makers(cats: list[ShippedCatalog]) -> str:
+    """The per-maker summary of ``mdsel catalog list``: one line per maker, then the total."""
+    counts = maker_counts(cats)
+    if not counts:
+        return ""
+    heads = [*MAKER_COLUMNS.values(), "families not usable"]
+    w = max(len("total"), *(len(m) for m in counts))
+    lines = ["per maker (components of the families that load and complete; the families "
+             "that do not are counted apart, each with its reason above)",
+             f"{'maker':<{w}}  " + "  ".join(f"{h:>{len(h)}}" for h in heads)]  # fmt: skip
+    total = dict.fromkeys([*MAKER_COLUMNS, "not usable"], 0)
+    for maker, row in [*counts.items(), ("total", total)]:
+        if maker != "total":
+            total.update({k: total[k] + v for k, v in row.items()})
+        vals = [row[k] for k in [*MAKER_COLUMNS, "not usable"]]
+        lines.append(f"{maker:<{w}}  " + "  ".join(f"{v:>{len(h)}}" for v, h in
+                                                    zip(vals, heads, strict=True)))  # fmt: skip
+    return "\n".join(lines)
 
 
 def format_shipped(cats: list[ShippedCatalog], width: int = 40) -> str:
@@ -88,7 +152,16 @@ def format_shipped(cats: list[ShippedCatalog], width: int = 40) -> str:
         )
         if c.problem:
             lines.append(f"{'':<{w}}  not usable: {c.problem}")
-    return "\n".join(lines)
+    makers = format_makers(cats)
+    return "\n".join([*lines, "", makers] if makers else lines)
 
 
-__all__ = ["ShippedCatalog", "format_shipped", "shipped_catalogs"]
+__all__ = [
+    "MAKER_COLUMNS",
+    "ShippedCatalog",
+    "format_makers",
+    "format_shipped",
+    "maker_counts",
+    "maker_name",
+    "shipped_catalogs",
+]

@@ -100,3 +100,4 @@ def test_catalog_list_names_the_shipped_catalogs(capsys):
     assert code == 0 and err == ""
     for stem in ("elau_sh_selfcooled", "br_8gp40", "br_acoposmulti_5kHz"):
         assert stem in out
+    assert "per maker" in out and out.rstrip().splitlines()[-1].startswith("total")
