@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8000_forced_400v_1000rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8000 with fan cover
 cooling: forced
 winding: rated speed class 1000 rpm (1000-1000 rpm)
 motor_type: PMSM

@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8000_forced_400v_3000rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8000 with fan cover
 cooling: forced
 winding: rated speed class 3000 rpm (2500-3000 rpm)
 motor_type: PMSM

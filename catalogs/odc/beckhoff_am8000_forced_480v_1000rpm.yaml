@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8000_forced_480v_1000rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8000 with fan cover
 cooling: forced
 winding: rated speed class 1000 rpm (1100-1200 rpm)
 motor_type: PMSM

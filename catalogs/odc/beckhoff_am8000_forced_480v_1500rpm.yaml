@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8000_forced_480v_1500rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8000 with fan cover
 cooling: forced
 winding: rated speed class 1500 rpm (1500-1700 rpm)
 motor_type: PMSM

@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8000_forced_480v_3000rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8000 with fan cover
 cooling: forced
 winding: rated speed class 3000 rpm (3000-3400 rpm)
 motor_type: PMSM

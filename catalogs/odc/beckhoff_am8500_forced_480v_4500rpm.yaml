@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8500_forced_480v_4500rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8500 with fan cover
 cooling: forced
 winding: rated speed class 4500 rpm (4500-5000 rpm)
 motor_type: PMSM

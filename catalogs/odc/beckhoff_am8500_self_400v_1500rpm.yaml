@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8500_self_400v_1500rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8500
 cooling: self
 winding: rated speed class 1500 rpm (1500-2000 rpm)
 motor_type: PMSM

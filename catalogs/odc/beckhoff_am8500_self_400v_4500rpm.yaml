@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8500_self_400v_4500rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8500
 cooling: self
 winding: rated speed class 4500 rpm (4000-5000 rpm)
 motor_type: PMSM

@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8500_self_400v_9000rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8500
 cooling: self
 winding: rated speed class 9000 rpm (8000-9000 rpm)
 motor_type: PMSM

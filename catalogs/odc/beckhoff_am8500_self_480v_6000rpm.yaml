@@ -1,7 +1,7 @@
 kind: motor
 family: beckhoff_am8500_self_480v_6000rpm
 manufacturer: Beckhoff
-series: AM8000
+series: AM8500
 cooling: self
 winding: rated speed class 6000 rpm (5700-7000 rpm)
 motor_type: PMSM

@@ -1,7 +1,7 @@
 kind: motor
 family: mitsubishi_hkst_self_200v_3000rpm
 manufacturer: Mitsubishi Electric
-series: HK-KT
+series: HK-ST
 cooling: self
 winding: rated speed class 3000 rpm (3000-3000 rpm)
 motor_type: PMSM

@@ -1,7 +1,7 @@
 kind: motor
 family: mitsubishi_hkst_self_400v_2000rpm
 manufacturer: Mitsubishi Electric
-series: HK-KT
+series: HK-ST
 cooling: self
 winding: rated speed class 2000 rpm (2000-2000 rpm)
 motor_type: PMSM

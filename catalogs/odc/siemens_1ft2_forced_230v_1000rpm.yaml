@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft2_forced_230v_1000rpm
 manufacturer: Siemens
-series: 1FK2
+series: 1FT2
 cooling: forced
 winding: rated speed class 1000 rpm (750-1500 rpm)
 motor_type: PMSM

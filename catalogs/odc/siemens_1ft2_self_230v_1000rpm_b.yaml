@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft2_self_230v_1000rpm_b
 manufacturer: Siemens
-series: 1FK2
+series: 1FT2
 cooling: self
 winding: rated speed class 1000 rpm (1000-1000 rpm)
 motor_type: PMSM

@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft2_self_230v_3000rpm_c
 manufacturer: Siemens
-series: 1FK2
+series: 1FT2
 cooling: self
 winding: rated speed class 3000 rpm (3000-3000 rpm)
 motor_type: PMSM

@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft2_self_400v_1500rpm
 manufacturer: Siemens
-series: 1FK2
+series: 1FT2
 cooling: self
 winding: rated speed class 1500 rpm (1500-1500 rpm)
 motor_type: PMSM

@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft2_self_400v_2000rpm
 manufacturer: Siemens
-series: 1FK2
+series: 1FT2
 cooling: self
 winding: rated speed class 2000 rpm (2000-2000 rpm)
 motor_type: PMSM

@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft7_self_1500rpm
 manufacturer: Siemens
-series: 1FK7
+series: 1FT7
 cooling: self
 winding: rated speed class 1500 rpm (1500-1500 rpm)
 motor_type: PMSM

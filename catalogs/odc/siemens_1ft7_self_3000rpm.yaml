@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft7_self_3000rpm
 manufacturer: Siemens
-series: 1FK7
+series: 1FT7
 cooling: self
 winding: rated speed class 3000 rpm (3000-3000 rpm)
 motor_type: PMSM

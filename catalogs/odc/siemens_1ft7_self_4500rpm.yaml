@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft7_self_4500rpm
 manufacturer: Siemens
-series: 1FK7
+series: 1FT7
 cooling: self
 winding: rated speed class 4500 rpm (4500-4500 rpm)
 motor_type: PMSM

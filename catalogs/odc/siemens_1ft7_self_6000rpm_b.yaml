@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft7_self_6000rpm_b
 manufacturer: Siemens
-series: 1FK7
+series: 1FT7
 cooling: self
 winding: rated speed class 6000 rpm (6000-6000 rpm)
 motor_type: PMSM

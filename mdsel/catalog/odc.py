@@ -399,13 +399,13 @@ def _motor_rows(table: Table, rows: list[dict]) -> _Rows:
     return built
 
 
-def _motor_meta(table, prints, cat: Catalog, cooling, volt, cls, keys) -> dict:
+def _motor_meta(table, prints, cat: Catalog, cooling, volt, cls, keys, series) -> dict:
     d = cat.data
     rpm = d["omega_n_rad_s"] / RAD_S_PER_RPM
     needs = any(c not in d or d[c].isna().any() for c in LOSS_INPUTS)
     meta = _side_meta(
         table, prints, "motor", keys, family=cat.family, manufacturer=MAKERS.get(table.maker),
-        series=str(table.rows[0].get("series") or table.name), cooling=cooling,
+        series=series, cooling=cooling,
         winding=f"rated speed class {cls} rpm ({rpm.min():.0f}-{rpm.max():.0f} rpm)",
         motor_type="PMSM", supply_voltage_V=volt,
     )  # fmt: skip
@@ -436,9 +436,11 @@ def _motors(table: Table, report: OdcReport, ratios) -> list[Catalog]:
             v = f"_{volt:.0f}v" if volt else ""
             base = f"{table.maker}_{series}_{cooling}{v}_{cls}rpm"
             cats, _ = _families(built, "motor", base, "M_n_Nm")
+            # the family's own series cell (a table can hold several: AM8000/AM8500, 1FK2/1FT2)
+            label = str(members[idx[0]].get("series") or table.name)
             for cat in cats:
                 keys = _keys(cat, [members[i] for i in idx])
-                cat.meta = _motor_meta(table, prints, cat, cooling, volt, cls, keys)
+                cat.meta = _motor_meta(table, prints, cat, cooling, volt, cls, keys, label)
             out += cats
     report.tables[f"{table.maker}/{table.name}"] = (
         f"{len(table.rows)} rows, {sum(len(c) for c in out)} motors in {len(out)} families"

@@ -1,7 +1,7 @@
 kind: motor
 family: siemens_1ft7_liquid_2000rpm
 manufacturer: Siemens
-series: 1FK7
+series: 1FT7
 cooling: liquid
 winding: rated speed class 2000 rpm (2000-2000 rpm)
 motor_type: PMSM
