@@ -789,6 +789,8 @@ class AxisResult(ShowsAnswer, Result):
     answer : Answer, optional
         The answer box: the best pair's bill of materials, energy and utilisation per check
         (first in JSON).
+    braking : Braking, optional
+        Braking and the DC link of the answer's pair on its drive.
     pairs : DataFrame or None
         Every scored catalog pair (the columns of :func:`mdsel.model.pair.score_pairs` plus
         names and families); ``to_frame()`` returns it (not in JSON).
@@ -810,6 +812,7 @@ class AxisResult(ShowsAnswer, Result):
     nearest: tuple[PairRecord, ...] | None = field(default=None, metadata=OPTIONAL)
     infeasible: Infeasible | None = field(default=None, metadata=OPTIONAL)
     answer: Answer | None = field(default=None, metadata=OPTIONAL)
+    braking: Braking | None = field(default=None, metadata=OPTIONAL)
     pairs: pd.DataFrame | None = field(default=None, repr=False, compare=False, metadata=NOT_JSON)
 
     @property
@@ -1036,6 +1039,130 @@ class SharedBus(Result):
     peak_regenerated_W: float
 
 
+@dataclass(frozen=True)
+class BrakingResistor(Result):
+    """The braking resistor of a DC link: the drive's internal one or a catalog's.
+
+    Attributes
+    ----------
+    name : str
+        Catalog name, or ``internal (<drive>)``.
+    internal : bool
+        The drive's own resistor (counted first where it suffices).
+    R_ohm, P_cont_W, P_max_W : float or None
+        Resistance [Ω], continuous and peak power ratings [W] (None: not given).
+    margins : dict of str to float
+        Limit − value of each check (``P_cont_W``, ``P_peak_W``, ``E_pulse_J``,
+        ``R_min_ohm``, ``P_bus_W``; None: unchecked) [unit in the key].
+    """
+
+    name: str
+    internal: bool
+    R_ohm: float | None
+    P_cont_W: float | None
+    P_max_W: float | None
+    margins: dict[str, float | None]
+
+
+@dataclass(frozen=True)
+class SupplyModule(Result):
+    """The supply (line) module chosen for a DC link.
+
+    Attributes
+    ----------
+    name : str
+        Catalog name.
+    P_n_W, P_max_W : float or None
+        Rated and peak power [W].
+    regenerative : bool
+        It feeds braking energy back to the line (no resistor needed within its rating).
+    margins : dict of str to float
+        ``P_n_W`` = rated − mean drawn power, ``P_max_W`` = peak rating − peak drawn [W].
+    """
+
+    name: str
+    P_n_W: float | None
+    P_max_W: float | None
+    regenerative: bool
+    margins: dict[str, float | None]
+
+
+@dataclass(frozen=True)
+class DCLink(Result):
+    """Braking and the DC link of one bus: an axis on its own drive, or the machine's
+    shared bus (:mod:`mdsel.model.braking`; an addition to the paper).
+
+    Attributes
+    ----------
+    bus : str
+        The axis name, or ``shared bus``.
+    drives : tuple of str
+        The drives on the bus.
+    P_brake_peak_W, P_brake_mean_W : float
+        Peak and mean (over the cycle) power flowing back into the bus [W].
+    E_brake_J : float
+        Energy sent back per cycle [J] (Eq. 27's braking energy).
+    braking_events : int
+        Contiguous intervals of braking per cycle.
+    E_event_max_J, t_event_max_s : float
+        The largest event's energy [J] and the longest event's duration [s].
+    P_bus_peak_W, P_bus_mean_W : float
+        Peak and mean power drawn from the supply (regeneration dumped) [W].
+    C_DC_F, V_nom_V, V_trip_V : float or None
+        DC-link capacitance [F], nominal and trip voltage [V] (None: not given).
+    E_dc_link_J : float or None
+        What the capacitance absorbs from V_nom to V_trip, ½ C (V_trip² − V_nom²) [J].
+    dc_link : str
+        ``absorbs every event``, ``overflows``, ``unchecked`` (no C or no V_trip: never
+        feasible) or ``no braking``.
+    resistor_needed : bool or None
+        A resistor must take the braking (None: unknown, the DC link is unchecked).
+    resistor : BrakingResistor, optional
+        The resistor picked (internal first), when one is needed or the DC link unchecked.
+    supply : SupplyModule, optional
+        The supply module picked, where the case names a supply catalog.
+    summary : str
+        The verdict in plain words.
+    """
+
+    bus: str
+    drives: tuple[str, ...]
+    P_brake_peak_W: float
+    P_brake_mean_W: float
+    E_brake_J: float
+    braking_events: int
+    E_event_max_J: float
+    t_event_max_s: float
+    P_bus_peak_W: float
+    P_bus_mean_W: float
+    C_DC_F: float | None
+    V_nom_V: float | None
+    V_trip_V: float | None
+    E_dc_link_J: float | None
+    dc_link: str
+    resistor_needed: bool | None
+    summary: str
+    resistor: BrakingResistor | None = field(default=None, metadata=OPTIONAL)
+    supply: SupplyModule | None = field(default=None, metadata=OPTIONAL)
+
+
+@dataclass(frozen=True)
+class Braking(Result):
+    """Braking and the DC link of a result: per axis on its own drive and, for a machine,
+    on the shared bus.
+
+    Attributes
+    ----------
+    axes : tuple of DCLink
+        One per axis (the chosen unit's drive).
+    shared_bus : DCLink, optional
+        The axes' electric powers summed on one DC bus.
+    """
+
+    axes: tuple[DCLink, ...]
+    shared_bus: DCLink | None = field(default=None, metadata=OPTIONAL)
+
+
 @dataclass(frozen=True, repr=False)
 class MachineResult(ShowsAnswer, Result):
     """Everything ``mdsel machine`` reports.
@@ -1058,6 +1185,8 @@ class MachineResult(ShowsAnswer, Result):
         Distinct units vs least machine energy.
     shared_bus : SharedBus or Failure, optional
         Energy with one DC bus.
+    braking : Braking, optional
+        Braking and the DC link per axis and on the shared bus.
     uncertainty : dict, optional
         The uncertainty study (:mod:`mdsel.study.uncertainty`), when asked for.
     answer : Answer, optional
@@ -1083,6 +1212,7 @@ class MachineResult(ShowsAnswer, Result):
     fewest_units: FewestUnits | Failure | None
     tradeoff: tuple[TradeoffPoint, ...]
     shared_bus: SharedBus | Failure | None = field(default=None, metadata=OPTIONAL)
+    braking: Braking | None = field(default=None, metadata=OPTIONAL)
     uncertainty: dict | None = field(default=None, metadata=OPTIONAL)
     answer: Answer | None = field(default=None, metadata=OPTIONAL)
     frames: tuple[pd.DataFrame, ...] = field(
@@ -1110,9 +1240,12 @@ __all__ = [
     "AxisAnswer",
     "AxisLoad",
     "AxisResult",
+    "Braking",
+    "BrakingResistor",
     "Check",
     "CommercialUnit",
     "CommonUnit",
+    "DCLink",
     "EnergyTerms",
     "Failure",
     "FewestUnits",
@@ -1130,6 +1263,7 @@ __all__ = [
     "ShowsAnswer",
     "StageOneFailure",
     "StartRecord",
+    "SupplyModule",
     "TradeoffPoint",
     "UncoveredAxis",
     "VendorFigures",

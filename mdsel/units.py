@@ -86,6 +86,7 @@ SHOWN: dict[str, str] = {
 
 DIMENSIONLESS = {
     "beta", "eta_dir", "eta_inv", "eta_r", "d_r", "stages", "flipped", "pole_pairs", "axes",
+    "regenerative",
 }  # fmt: skip
 
 _SUFFIXES = sorted(UNITS, key=len, reverse=True)

@@ -44,8 +44,10 @@ ORDER = {
     "reducer": (),
     "inverter": (),
     "braking_resistor": (),
+    "supply": (),
 }  # fmt: skip
-FINITE = {"motor": ("omega_max_rad_s",), "reducer": (), "inverter": (), "braking_resistor": ()}
+FINITE = {"motor": ("omega_max_rad_s",), "reducer": (), "inverter": (), "braking_resistor": (),
+          "supply": ()}  # fmt: skip
 EXTRA_COLUMNS = (  # read by completion, ratings and the MGDB importer besides the bounded ones
     "flipped",
     "I_nl_A",

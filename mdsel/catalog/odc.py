@@ -71,7 +71,19 @@ DRIVE = {
     "min_braking_resistance_ohm": "R_brake_min_ohm", "braking_threshold_v": "V_brake_V",
     "dc_link_overvoltage_v": "V_DC_trip_V", "power_loss_w": "P_loss_W",
     "power_loss_typical_w": "P_loss_W", "axes": "axes",
+    # the internal braking resistor of a drive table's braking companion (braking_s210)
+    "continuous_braking_power_w": "P_brake_cont_W", "peak_braking_power_w": "P_brake_max_W",
+    "braking_energy_j": "E_brake_max_J",
 }  # fmt: skip
+SUPPLY = {
+    "rated_power_w": "P_n_W", "s6_power_w": "P_S6_W", "max_power_w": "P_max_W",
+    "dc_link_capacitance_f": "C_DC_F", "power_loss_w": "P_loss_W",
+    "max_braking_power_w": "P_brake_max_W", "continuous_braking_power_w": "P_brake_cont_W",
+    "braking_threshold_v": "V_brake_V", "min_braking_resistance_ohm": "R_brake_min_ohm",
+    "dc_link_overvoltage_v": "V_DC_trip_V",
+}  # fmt: skip
+REGENERATIVE = {"smart": 1.0, "active": 1.0, "basic": 0.0}
+"""Infeed type of a line module -> ``regenerative`` (feeds braking energy back to the line)."""
 GEARBOX = {
     "ratio": "beta", "inertia_at_input_kgm2": "J_r_kgm2", "efficiency_full_load": "eta_dir",
     "rated_output_torque_nm": "M_out_cont_Nm", "max_output_torque_nm": "M_out_max_Nm",
@@ -567,6 +579,72 @@ def _braking(table: Table, report: OdcReport, ratios) -> list[Catalog]:
     return [cat]
 
 
+def _supplies(table: Table, report: OdcReport) -> list[Catalog]:
+    """A line-module table as one supply family (``<maker>_<table>``, sorted by P_n)."""
+    rows, prints = prepare(table)
+    members = []
+    for row in rows:
+        row["_name"] = row["part_number"]
+        if _num(row, "rated_power_w") > 0:
+            members.append(row)
+    built = _rows(table, SUPPLY, members)
+    regen = [REGENERATIVE.get(str(r.get("infeed_type", "")).lower(), math.nan) for r in members]
+    built.data["regenerative"] = regen
+    built.prov["regenerative"] = [
+        r["_prov"].get("infeed_type", "") if not math.isnan(v) else ""
+        for r, v in zip(members, regen, strict=True)
+    ]
+    fam = f"{table.maker}_{_slug(table.name)}"
+    order = sorted(range(len(members)), key=lambda i: built.data["P_n_W"][i])
+    cat = built.catalog("supply", fam, order)
+    cat.meta = _side_meta(
+        table, prints, "supply", family=fam, manufacturer=MAKERS.get(table.maker),
+        series=table.name, sorted=False,
+        description="supply (line) modules; regenerative = 1: smart or active infeed (feeds "
+        "braking back to the line), 0: basic diode infeed (needs a braking resistor)",
+    )  # fmt: skip
+    report.tables[f"{table.maker}/{table.name}"] = (
+        f"{len(table.rows)} rows, {len(members)} supply modules"
+    )
+    return [cat]
+
+
+def _merge_dc_link(tables: list[Table], report: OdcReport) -> list[Table]:
+    """A drive table of ``table = "braking"`` (a drive's internal resistor, a DC link's trip
+    voltage) adds its columns to the rows of the same maker's drive or line-module table
+    that holds its keys (``braking_s210`` to ``converters_s210``, ``dc_link_trip_s120`` to
+    ``line_modules_s120``); it is not imported on its own."""
+    out = []
+    for t in tables:
+        if not (t.cls == "drive" and t.side.get("table") == "braking"):
+            out.append(t)
+            continue
+        keys = {t.key_of(r) for r in t.rows}
+        base = next((b for b in tables if b is not t and b.maker == t.maker and b.cls == "drive"
+                     and b.side.get("table") in (None, "line_module") and b.key == t.key
+                     and keys & {b.key_of(r) for r in b.rows}), None)  # fmt: skip
+        if base is None:
+            out.append(t)
+            continue
+        _merge_into(base, t)
+        report.skipped.append(f"{t.maker}/{t.name}: merged into {base.maker}/{base.name} "
+                              "(same part numbers)")  # fmt: skip
+    return out
+
+
+def _merge_into(base: Table, t: Table) -> None:
+    """The cells of ``t`` that ``base`` lacks, row by row (same key), with their source."""
+    rows = {base.key_of(r): r for r in base.rows}
+    for r in t.rows:
+        if base.key_of(r) in rows:
+            target = rows[base.key_of(r)]
+            for c, v in r.items():
+                if v and not target.get(c):
+                    target[c] = v
+                    target.setdefault("_from", {})[c] = t  # type: ignore[arg-type,index]
+    base.header += [c for c in t.header if c not in base.header]
+
+
 def _merge_companions(tables: list[Table]) -> list[Table]:
     """A table ``<name>_<more>`` of the same maker, class and key as ``<name>`` adds its
     columns to the rows of ``<name>`` (``motors_s120_electrical`` to ``motors_s120``)."""
@@ -579,15 +657,7 @@ def _merge_companions(tables: list[Table]) -> list[Table]:
         if base is None:
             out.append(t)
             continue
-        rows = {base.key_of(r): r for r in base.rows}
-        for r in t.rows:
-            if base.key_of(r) in rows:
-                target = rows[base.key_of(r)]
-                for c, v in r.items():
-                    if v and not target.get(c):
-                        target[c] = v
-                        target.setdefault("_from", {})[c] = t  # type: ignore[arg-type,index]
-        base.header += [c for c in t.header if c not in base.header]
+        _merge_into(base, t)
     return out
 
 
@@ -605,9 +675,14 @@ def import_odc(src: str | Path) -> tuple[dict[str, Catalog], OdcReport]:
     """Every table of the catalogue folder ``src`` as mdsel catalogs (module docstring)."""
     report = OdcReport()
     tables = _merge_companions([read_table(p, src) for p in find_tables(src)])
+    tables = _merge_dc_link(tables, report)
     ratios = rated_ratios([t for t in tables if t.cls == "servo_motor" and not t.side.get("table")])
     cats: dict[str, Catalog] = {}
     for t in tables:
+        if t.cls == "drive" and t.side.get("table") == "line_module":
+            for cat in _supplies(t, report):
+                cats[cat.family] = cat
+            continue
         if t.side.get("table"):  # not the parts themselves: an S1 curve, DC-link data
             report.skipped.append(f"{t.maker}/{t.name}: a {t.side['table']} table of class "
                                   f"{t.cls}, not parts (not imported yet)")  # fmt: skip

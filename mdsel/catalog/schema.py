@@ -5,13 +5,14 @@ it without importing each other."""
 
 from __future__ import annotations
 
-KINDS = ("motor", "reducer", "inverter", "braking_resistor")
+KINDS = ("motor", "reducer", "inverter", "braking_resistor", "supply")
 
 REQUIRED = {
     "motor": ("M_n_Nm", "omega_n_rad_s", "J_m_kgm2"),
     "reducer": ("beta", "J_r_kgm2", "eta_dir"),
     "inverter": ("I_max_A", "k_i0", "k_i1", "k_i2"),
     "braking_resistor": ("R_ohm", "P_cont_W"),
+    "supply": ("P_n_W",),
 }
 
 # canonical column -> (lower bound, strict?) ; values must be finite when given
@@ -78,6 +79,9 @@ BOUNDS: dict[str, tuple[float, bool]] = {
     "t_load_s": (0.0, True),
     "t_cycle_s": (0.0, True),
     "E_max_J": (0.0, True),
+    "E_brake_max_J": (0.0, True),
+    "P_S6_W": (0.0, True),
+    "regenerative": (0.0, False),
 }
 UPPER = {"k_t2": 0.0}  # k_t2 <= 0: the quadratic law (Eq. 6) is concave
 EFFICIENCIES = ("eta_dir", "eta_inv", "eta_r")

@@ -15,7 +15,8 @@ COMPLETE = {
     "motor": complete_motors,
     "reducer": complete_reducers,
     "inverter": complete_inverters,
-    "braking_resistor": Catalog.copy,  # nothing to complete (nothing selects it yet)
+    "braking_resistor": Catalog.copy,  # nothing to complete (read as given)
+    "supply": Catalog.copy,
 }
 """Catalog kind -> the completion that fills its missing values (``mdsel.catalog``)."""
 

@@ -118,6 +118,17 @@ def cycle_energy(P_el, w, regeneration="net"):
     raise ValueError(f"unknown regeneration mode {regeneration!r}")
 
 
+def summed_power(times, powers, t_c: float, n: int = 20000):
+    """Axes' electric powers on one DC bus: each axis's P_el (Eq. 13-14) at its sample
+    ``times`` over one common period ``t_c`` [s], resampled linearly on ``n`` equally
+    spaced instants and summed instant by instant. Returns (t [s], Σ P_el [W])."""
+    t = np.linspace(0.0, t_c, n)
+    total = np.zeros(n)
+    for t_a, P_a in zip(times, powers, strict=True):
+        total += np.interp(t, t_a, P_a)
+    return t, total
+
+
 def shared_bus_energy(times, powers, t_c: float, n: int = 20000) -> dict:
     """Energy of axes sharing one DC bus [J]: their electric powers summed instant by
     instant, then Eq. 27 with what the sum regenerates dumped (a braking resistor on the bus).
@@ -127,10 +138,7 @@ def shared_bus_energy(times, powers, t_c: float, n: int = 20000) -> dict:
     instants. Returns ``energy_J`` = ∫ max(Σ P_el, 0) dt, ``braking_J`` = ∫ max(−Σ P_el, 0)
     dt, ``peak_power_W`` = max Σ P_el and ``peak_regenerated_W`` = max(0, −min Σ P_el).
     """
-    t = np.linspace(0.0, t_c, n)
-    total = np.zeros(n)
-    for t_a, P_a in zip(times, powers, strict=True):
-        total += np.interp(t, t_a, P_a)
+    t, total = summed_power(times, powers, t_c, n)
     w = np.full(n, t_c / (n - 1))  # trapezoidal weights on the uniform grid
     w[0] = w[-1] = w[0] / 2
     energy, braking = cycle_energy(total, w, "none")  # Eq. 27, regeneration clipped
@@ -148,6 +156,7 @@ __all__ = [
     "motor_torque",
     "power_terms",
     "shared_bus_energy",
+    "summed_power",
     "torque_coefficients",
     "torque_square_integral",
     "torque_square_scale",

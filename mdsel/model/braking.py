@@ -121,8 +121,13 @@ def dc_link_energy(C_F, V_nom_V, V_trip_V):
     return 0.5 * C * (V1 * V1 - V0 * V0)  # E = ½ C (V_trip² − V_nom²)
 
 
+RESISTOR_CHECKS = ("P_cont_W", "P_peak_W", "R_min_ohm", "P_bus_W")
+"""The resistor checks that must be checked (not NaN) for a resistor to be feasible."""
+
+
 def resistor_margins(fig: dict, R_ohm, P_cont_W, P_max_W=np.nan, t_load_s=np.nan,
-                     E_max_J=np.nan, R_min_ohm=np.nan, V_trip_V=np.nan) -> dict:  # fmt: skip
+                     E_max_J=np.nan, R_min_ohm=np.nan, V_trip_V=np.nan,
+                     required=RESISTOR_CHECKS) -> dict:  # fmt: skip
     """Margins (limit − value) of braking resistors against the braking figures ``fig``
     (:func:`braking_figures`); the resistor columns broadcast over catalog rows (addition).
 
@@ -136,8 +141,8 @@ def resistor_margins(fig: dict, R_ohm, P_cont_W, P_max_W=np.nan, t_load_s=np.nan
       the trip voltage, the most it can take before the bus trips; NaN without V_trip.
 
     A NaN margin is *unchecked*; ``feasible`` is True only where every margin is ≥ 0 and
-    none is unchecked but ``E_pulse_J`` (a resistor without a duty rating has no pulse
-    limit beyond its peak power).
+    none of ``required`` is unchecked (``E_pulse_J`` is not required by default: a resistor
+    without a duty rating has no pulse limit beyond its peak power).
     """
     R, P_c, P_m = (np.asarray(x, dtype=float) for x in (R_ohm, P_cont_W, P_max_W))
     P_peak_lim = np.where(np.isfinite(P_m), P_m, P_c)
@@ -152,7 +157,7 @@ def resistor_margins(fig: dict, R_ohm, P_cont_W, P_max_W=np.nan, t_load_s=np.nan
     }
     ok = np.ones(np.broadcast(*out.values()).shape, dtype=bool)
     for k, v in out.items():
-        ok &= (v >= 0) | (np.isnan(v) & (k == "E_pulse_J"))
+        ok &= (v >= 0) | (np.isnan(v) & (k not in required))
     out["feasible"] = ok
     return out
 
@@ -170,6 +175,7 @@ def supply_margins(P_mean_W, P_peak_W, P_n_W, P_max_W) -> dict:
 
 
 __all__ = [
+    "RESISTOR_CHECKS",
     "BrakingEvent",
     "braking_events",
     "braking_figures",

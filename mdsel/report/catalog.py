@@ -31,6 +31,7 @@ SHOW = {
     "reducer": ["beta", "J_r_kgm2", "eta_dir", "eta_inv", "mass_kg"],
     "inverter": ["I_max_A", "I_n_A", "k_i0", "k_i1", "k_i2"],
     "braking_resistor": ["R_ohm", "P_cont_W", "P_max_W"],
+    "supply": ["P_n_W", "P_max_W", "regenerative"],
 }
 
 

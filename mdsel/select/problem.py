@@ -76,6 +76,27 @@ class OptimizerCfg:
 
 
 @dataclass(frozen=True)
+class BrakingParts:
+    """What the braking and DC-link check reads besides the pair (:mod:`mdsel.select.braking`).
+
+    Parameters
+    ----------
+    drives : the drive (inverter) catalog as loaded, SI, indexed by name; its DC-link
+        columns (``C_DC_F``, ``V_DC_V``, ``V_DC_trip_V``, ``R_brake_int_ohm``,
+        ``P_brake_cont_W``, ``P_brake_max_W``, ``E_brake_max_J``, ``R_brake_min_ohm``) are
+        read for the drive of the chosen pair (the motor's ``inverter``); None: none given
+    resistors : the case's braking-resistor catalog (``catalogs.braking_resistors``)
+    supply : the case's supply (line) module catalog (``catalogs.supply``)
+    V_DC_V : the case's nominal DC-bus voltage (``bus.V_DC_V``) [V]; None: the drive's
+    """
+
+    drives: object = None  # pandas DataFrame or None
+    resistors: Catalog | None = None
+    supply: Catalog | None = None
+    V_DC_V: float | None = None
+
+
+@dataclass(frozen=True)
 class AxisProblem:
     """One axis to size (``mdsel axis``, :func:`mdsel.select.axis.solve_axis`).
 
@@ -87,6 +108,8 @@ class AxisProblem:
     settings : pair-model settings (regeneration, thermal check, inertia-ratio cap)
     objective : ``energy`` [J], ``mass`` [kg], ``rms_torque`` or ``rated_torque`` [N·m]
     optimizer : stage-1 settings
+    braking : the drive rows, resistor and supply catalogs and bus voltage of the braking
+        and DC-link check
     """
 
     name: str
@@ -95,6 +118,7 @@ class AxisProblem:
     settings: EvalSettings = field(default_factory=EvalSettings)
     objective: str = "energy"
     optimizer: OptimizerCfg = field(default_factory=OptimizerCfg)
+    braking: BrakingParts = field(default_factory=BrakingParts)
 
 
 @dataclass(frozen=True)
@@ -114,6 +138,8 @@ class MachineProblem:
     motor_families, reducer_families, inverters : the catalogs as loaded, before
         completion; only the uncertainty study (:mod:`mdsel.study`) needs them, to
         re-complete the candidates under drawn estimates
+    braking : the drive rows, resistor and supply catalogs and bus voltage of the braking
+        and DC-link check
     """
 
     name: str
@@ -125,6 +151,7 @@ class MachineProblem:
     motor_families: tuple[Catalog, ...] = ()
     reducer_families: tuple[Catalog, ...] = ()
     inverters: Catalog | None = None
+    braking: BrakingParts = field(default_factory=BrakingParts)
 
     def axis_problem(self, axis: str | None = None) -> AxisProblem:
         """The problem of one axis (``axis``: its name; None when there is only one)."""
@@ -136,8 +163,9 @@ class MachineProblem:
         else:
             raise InputError(f"no axis {axis!r} in {self.name} (axes: {', '.join(names)})")
         return AxisProblem(
-            self.name, ax, self.candidates, self.settings, self.objective, self.optimizer
-        )
+            self.name, ax, self.candidates, self.settings, self.objective, self.optimizer,
+            self.braking,
+        )  # fmt: skip
 
 
 def require(problem: object, kind: type, where: str) -> None:
@@ -175,4 +203,4 @@ def chosen_objective(objective: object, problem: AxisProblem | MachineProblem) -
     return str(chosen)
 
 
-__all__ = ["Axis", "AxisProblem", "MachineProblem", "OptimizerCfg"]
+__all__ = ["Axis", "AxisProblem", "BrakingParts", "MachineProblem", "OptimizerCfg"]
