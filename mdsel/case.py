@@ -17,7 +17,7 @@ from mdsel.keys import check_keys, closest, number_hint, parse_yaml, read_text
 from mdsel.model.pair import REGENERATION, THERMAL, EvalSettings
 from mdsel.objectives import OBJECTIVES
 from mdsel.pairs.candidates import Candidates, build_candidates, restrict_pairs, uses_losses
-from mdsel.select.problem import Axis, AxisProblem, MachineProblem, OptimizerCfg
+from mdsel.select.problem import Axis, AxisProblem, BrakingParts, MachineProblem, OptimizerCfg
 
 TOP_KEYS = (
     "name",
@@ -32,7 +32,10 @@ TOP_KEYS = (
     "optimizer",
     "inertia_ratio_max",
 )
-CATALOG_KEYS = ("motors", "reducers", "inverters", "direct_drive", "compatibility", "mgdb")
+CATALOG_KEYS = (
+    "motors", "reducers", "inverters", "direct_drive", "compatibility", "mgdb",
+    "braking_resistors", "supply",
+)  # fmt: skip
 BUS_KEYS = ("V_DC_V", "f_s_Hz", "regeneration")
 OPTIMIZER_KEYS = ("n_starts", "seed", "fit", "grid", "seed_grid", "reducer_gaps")
 AXIS_KEYS = ("name", "mechanism", "description", "load")
@@ -64,6 +67,9 @@ class Case:
         The catalogs as loaded.
     inverters : Catalog or None
         The inverter family as loaded.
+    braking : BrakingParts
+        The drive rows, braking resistors, supply modules and bus voltage of the braking
+        and DC-link check (``catalogs.braking_resistors``, ``catalogs.supply``).
     """
 
     path: Path
@@ -78,6 +84,7 @@ class Case:
     motor_families: list[Catalog] = field(default_factory=list)
     reducer_families: list[Catalog] = field(default_factory=list)
     inverters: Catalog | None = None  # the case's inverter family (as loaded)
+    braking: BrakingParts = field(default_factory=BrakingParts)
 
     def axis(self, name: str | None) -> Axis:
         if name is None:
@@ -107,6 +114,7 @@ class Case:
             motor_families=tuple(self.motor_families),
             reducer_families=tuple(self.reducer_families),
             inverters=self.inverters,
+            braking=self.braking,
         )
 
     def axis_problem(self, name: str | None = None) -> AxisProblem:
@@ -115,8 +123,27 @@ class Case:
         (CaseError naming the closest axis otherwise)."""
         ax = self.axis(name)
         return AxisProblem(
-            self.name, ax, self.candidates, self.settings, self.objective, self.optimizer
-        )
+            self.name, ax, self.candidates, self.settings, self.objective, self.optimizer,
+            self.braking,
+        )  # fmt: skip
+
+
+def _braking_parts(spec: dict, base: Path, where: str, inverters: Catalog, V_DC) -> BrakingParts:
+    """The case's braking-resistor and supply catalogs (at most one each) with the drive
+    rows and the bus voltage, for the braking and DC-link check."""
+    found = {}
+    for key, kind in (("braking_resistors", "braking_resistor"), ("supply", "supply")):
+        files = _paths(spec.get(key), base, f"{where}.{key}")
+        if len(files) > 1:
+            raise CaseError(f"give at most one {key} catalog", f"{where}.{key}")
+        cat = load_catalog(files[0]) if files else None
+        if cat is not None and cat.kind != kind:
+            raise CaseError(
+                f"{files[0].name} is a {cat.kind} catalog, listed as {key} (expected kind: {kind})",
+                f"{where}.{key}",
+            )
+        found[key] = cat
+    return BrakingParts(inverters.data, found["braking_resistors"], found["supply"], V_DC)
 
 
 def _read_yaml(path: Path, error=CaseError):
@@ -435,6 +462,7 @@ def load_case(path: str | Path) -> Case:
         motor_families=motors,
         reducer_families=reducers,
         inverters=inverters,
+        braking=_braking_parts(raw["catalogs"], base, f"{where}: catalogs", inverters, V_DC),
     )
 
 

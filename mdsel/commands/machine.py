@@ -11,6 +11,7 @@ from mdsel.commands import Outcome
 from mdsel.commands.axis import chart_figures, chart_pairs
 from mdsel.outdir import Bundle, check_folder, file_name, write_folder
 from mdsel.pairs.stage2 import pareto
+from mdsel.report.braking import braking_frame
 from mdsel.report.csvout import csv_text, spread_lists
 from mdsel.report.figures import map_figure, pareto_figure, split_pair, tradeoff_figure
 from mdsel.report.jsonout import dumps
@@ -81,6 +82,8 @@ def write_out(res: MachineResult, case: Case, out: Path, charts=()) -> None:
             bundle.write(file_name("pairs_", a.name, suffix=".csv"), csv_text(f))
         bundle.write("tradeoff.csv", csv_text(spread_lists(res.tradeoff, "units", "unit")))
         bundle.write("shortlist.csv", csv_text(records_frame(res.shortlist)))
+        if res.braking is not None:
+            bundle.write("braking.csv", csv_text(braking_frame(res.braking)))
         if res.answer is not None:
             bundle.write("answer.csv", csv_text(res.answer.to_frame()))
         figs, per_axis = machine_figures(res, case, bundle, charts)

@@ -138,7 +138,7 @@ def shared_bus_energy(times, powers, t_c: float, n: int = 20000) -> dict:
     instants. Returns ``energy_J`` = ∫ max(Σ P_el, 0) dt, ``braking_J`` = ∫ max(−Σ P_el, 0)
     dt, ``peak_power_W`` = max Σ P_el and ``peak_regenerated_W`` = max(0, −min Σ P_el).
     """
-    t, total = summed_power(times, powers, t_c, n)
+    _, total = summed_power(times, powers, t_c, n)
     w = np.full(n, t_c / (n - 1))  # trapezoidal weights on the uniform grid
     w[0] = w[-1] = w[0] / 2
     energy, braking = cycle_energy(total, w, "none")  # Eq. 27, regeneration clipped

@@ -125,9 +125,17 @@ RESISTOR_CHECKS = ("P_cont_W", "P_peak_W", "R_min_ohm", "P_bus_W")
 """The resistor checks that must be checked (not NaN) for a resistor to be feasible."""
 
 
-def resistor_margins(fig: dict, R_ohm, P_cont_W, P_max_W=np.nan, t_load_s=np.nan,
-                     E_max_J=np.nan, R_min_ohm=np.nan, V_trip_V=np.nan,
-                     required=RESISTOR_CHECKS) -> dict:  # fmt: skip
+def resistor_margins(
+    fig: dict,
+    R_ohm,
+    P_cont_W,
+    P_max_W=np.nan,
+    t_load_s=np.nan,
+    E_max_J=np.nan,
+    R_min_ohm=np.nan,
+    V_trip_V=np.nan,
+    required=RESISTOR_CHECKS,
+) -> dict:
     """Margins (limit − value) of braking resistors against the braking figures ``fig``
     (:func:`braking_figures`); the resistor columns broadcast over catalog rows (addition).
 

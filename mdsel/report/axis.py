@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 from mdsel.report.answer import answer_lines, wrap
+from mdsel.report.braking import braking_lines
 from mdsel.report.numbers import OBJECTIVE_SHOWN, fmt, fmt_energy, fmt_pct
 from mdsel.report.text import (
     PAIR_TABLE_COLUMNS,
@@ -123,6 +124,7 @@ def axis_text(res: AxisResult, case_name: str, verbose: bool = False) -> str:
     n_est = sum(bool(r.estimated) for r in res.shortlist)
     if n_est:
         lines.append(f"({n_est} shortlisted pairs rest on estimated values; --json lists them)")
+    lines += braking_lines(res.braking)
     return "\n".join(wrap(lines))
 
 

@@ -200,6 +200,60 @@ _TERMS = [
         "Energy the axis returns while braking, per cycle: "
         "what a braking resistor burns or a shared DC bus takes back.",
     ),
+    # --- braking and the DC link (an addition to the paper: mdsel/model/braking.py)
+    _t(
+        "bus",
+        "bus",
+        "",
+        "The DC bus of a braking check: an axis on its own drive, or the machine's shared bus.",
+        "identifiers",
+    ),
+    _t(
+        "P_brake_peak_W",
+        "P_brake,peak",
+        "W,kW",
+        "Peak power flowing back into the DC bus while braking, max(−P_el, 0).",
+    ),
+    _t(
+        "P_brake_mean_W",
+        "P_brake,mean",
+        "W,kW",
+        "Braking power averaged over the cycle: what a braking resistor must take continuously.",
+    ),
+    _t(
+        "E_event_max_J",
+        "E_event,max",
+        "J,kJ",
+        "Energy of the largest braking event (one contiguous interval of braking).",
+    ),
+    _t(
+        "E_dc_link_J",
+        "E_DC",
+        "J,kJ",
+        "Energy the DC-link capacitance takes from the nominal to the trip voltage, "
+        "½ C (V_trip² − V_nom²); n/a where the drive rows give no C or no V_trip (unchecked).",
+    ),
+    _t(
+        "P_bus_peak_W",
+        "P_bus,peak",
+        "W,kW",
+        "Peak power the DC bus draws from the supply (the axes' electric powers summed).",
+    ),
+    _t(
+        "P_bus_mean_W",
+        "P_bus,mean",
+        "W,kW",
+        "Power the DC bus draws from the supply, averaged over the cycle (braking dumped).",
+    ),
+    _t(
+        "dc_link",
+        "DC link",
+        "",
+        "Whether the DC link absorbs every braking event, overflows, or is unchecked.",
+        "words",
+    ),
+    _t("resistor", "resistor", "", "The braking resistor picked (internal first).", "identifiers"),
+    _t("supply", "supply", "", "The supply (line) module picked.", "identifiers"),
     _t(
         "gap_pct",
         "gap",

@@ -6,6 +6,7 @@ from __future__ import annotations
 import pandas as pd
 
 from mdsel.report.answer import answer_lines, wrap
+from mdsel.report.braking import braking_lines
 from mdsel.report.numbers import fmt, fmt_energy
 from mdsel.report.text import (
     family_label,
@@ -155,6 +156,7 @@ def machine_text(res: MachineResult, verbose: bool = False) -> str:
     ]
     for a in res.axes:
         lines += no_component_lines([a.continuous_optimum], f"  axis {a.name} optimum: ")
+    lines += braking_lines(res.braking)
     return "\n".join(wrap(lines))
 
 

@@ -8,6 +8,7 @@ import pandas as pd
 from mdsel.report import html as h
 from mdsel.report.answer import ANSWER_CSS, answer_html
 from mdsel.report.axis import reported_records, unchecked_lines
+from mdsel.report.braking import braking_html
 from mdsel.report.machine import (
     AXIS_COLUMNS,
     SHORTLIST_COLUMNS,
@@ -110,6 +111,7 @@ def axis_body(res: AxisResult, figs=()) -> str:
         best = res.shortlist[0]
         lines = [f"~ {best.motor}+{best.reducer} rests on estimated catalog values."]
         parts.append(h.paragraphs(lines + estimated_short(best.estimated), "est"))
+    parts.append(braking_html(res.braking))
     parts.append(_figures(figs))
     return "".join(parts)
 
@@ -172,6 +174,7 @@ def machine_body(res: MachineResult, figs=()) -> str:
     if res.shortlist:
         parts += ["<h3>Shortlist of common units</h3>"]
         parts.append(h.table(records_frame(res.shortlist), SHORTLIST_COLUMNS))
+    parts.append(braking_html(res.braking))
     parts.append(_figures(figs))
     return "".join(parts)
 

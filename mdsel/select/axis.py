@@ -19,6 +19,7 @@ from mdsel.pairs.stage2 import (
 )
 from mdsel.results import (
     AxisResult,
+    Braking,
     Infeasible,
     Optimum,
     PairRecord,
@@ -26,6 +27,7 @@ from mdsel.results import (
     StageOneFailure,
 )
 from mdsel.select.answer import answer, axis_answer, failed_words, least_failing
+from mdsel.select.braking import axis_dc_link
 from mdsel.select.pair import axis_summary
 from mdsel.select.problem import (
     AxisProblem,
@@ -258,6 +260,9 @@ def solve_axis(
             None if res["feasible"].any() else Infeasible(binding(res), pair_violations(res))
         ),
         answer=box,
+        braking=Braking(
+            (axis_dc_link(ax.name, ax.profile, cand, pick, settings, problem.braking),)
+        ),
         pairs=res,
     )
 

@@ -77,10 +77,14 @@ def _internal(fig: dict, rows: pd.DataFrame, V_trip: float):
     R_par = 1.0 / np.sum(1.0 / R) if np.isfinite(R).all() else math.nan  # parallel resistors
     P_m = _col(rows, "P_brake_max_W")[has]
     E_m = _col(rows, "E_brake_max_J")[has]
-    sums = (float(P_c[has].sum()), _known_sum(P_m) if np.isfinite(P_m).all() else math.nan,
-            _known_sum(E_m) if np.isfinite(E_m).all() else math.nan)  # fmt: skip
-    m = resistor_margins(fig, R_par, sums[0], sums[1], math.nan, sums[2], math.nan, V_trip,
-                         required=INTERNAL_CHECKS)  # fmt: skip
+    sums = (
+        float(P_c[has].sum()),
+        _known_sum(P_m) if np.isfinite(P_m).all() else math.nan,
+        _known_sum(E_m) if np.isfinite(E_m).all() else math.nan,
+    )
+    m = resistor_margins(
+        fig, R_par, sums[0], sums[1], math.nan, sums[2], math.nan, V_trip, required=INTERNAL_CHECKS
+    )
     names = ", ".join(str(n) for n in rows.index[has])
     return BrakingResistor(
         name=f"internal ({names})",
@@ -100,9 +104,15 @@ def _external(fig: dict, parts: BrakingParts, R_min: float, V_trip: float):
         return None, 0
     d = cat.data
     m = resistor_margins(
-        fig, _col(d, "R_ohm"), _col(d, "P_cont_W"), _col(d, "P_max_W"), _col(d, "t_load_s"),
-        _col(d, "E_max_J"), R_min, V_trip,
-    )  # fmt: skip
+        fig,
+        _col(d, "R_ohm"),
+        _col(d, "P_cont_W"),
+        _col(d, "P_max_W"),
+        _col(d, "t_load_s"),
+        _col(d, "E_max_J"),
+        R_min,
+        V_trip,
+    )
     ok = np.flatnonzero(m["feasible"])
     if not len(ok):
         return None, len(d)
@@ -155,8 +165,11 @@ def dc_link(bus: str, t, P, drives: list[str], parts: BrakingParts) -> DCLink:
     V_trip = _known_min(_col(on_bus, "V_DC_trip_V"))
     V_nom = parts.V_DC_V if parts.V_DC_V is not None else _known_min(_col(rows, "V_DC_V"))
     E_dc = float(dc_link_energy(C, V_nom, V_trip))
-    R_min = float(np.nanmax(_col(on_bus, "R_brake_min_ohm"))) if np.isfinite(
-        _col(on_bus, "R_brake_min_ohm")).any() else math.nan  # fmt: skip
+    R_min = (
+        float(np.nanmax(_col(on_bus, "R_brake_min_ohm")))
+        if np.isfinite(_col(on_bus, "R_brake_min_ohm")).any()
+        else math.nan
+    )
     if fig["E_brake_J"] <= 0.0:
         state, needed = "no braking", False
     elif not math.isfinite(E_dc):
@@ -166,22 +179,34 @@ def dc_link(bus: str, t, P, drives: list[str], parts: BrakingParts) -> DCLink:
     else:
         state, needed = "overflows", True
     if needed is not False and supply is not None and supply.regenerative:
-        back = supply_margins(fig["P_brake_mean_W"], fig["P_brake_peak_W"], supply.P_n_W,
-                              supply.P_max_W)  # fmt: skip
+        back = supply_margins(
+            fig["P_brake_mean_W"], fig["P_brake_peak_W"], supply.P_n_W, supply.P_max_W
+        )
         if bool(back["feasible"]):
             needed = False
             state += "; the supply feeds the braking back to the line"
     resistor, words = _resistor_words(fig, rows, parts, R_min, V_trip, needed)
     return DCLink(
-        bus=bus, drives=tuple(drives), P_brake_peak_W=fig["P_brake_peak_W"],
-        P_brake_mean_W=fig["P_brake_mean_W"], E_brake_J=fig["E_brake_J"],
-        braking_events=len(fig["events"]), E_event_max_J=fig["E_event_max_J"],
-        t_event_max_s=fig["t_event_max_s"], P_bus_peak_W=P_peak, P_bus_mean_W=P_mean,
-        C_DC_F=_opt(C), V_nom_V=_opt(_num(V_nom)), V_trip_V=_opt(V_trip),
-        E_dc_link_J=_opt(E_dc), dc_link=state, resistor_needed=needed,
+        bus=bus,
+        drives=tuple(drives),
+        P_brake_peak_W=fig["P_brake_peak_W"],
+        P_brake_mean_W=fig["P_brake_mean_W"],
+        E_brake_J=fig["E_brake_J"],
+        braking_events=len(fig["events"]),
+        E_event_max_J=fig["E_event_max_J"],
+        t_event_max_s=fig["t_event_max_s"],
+        P_bus_peak_W=P_peak,
+        P_bus_mean_W=P_mean,
+        C_DC_F=_opt(C),
+        V_nom_V=_opt(_num(V_nom)),
+        V_trip_V=_opt(V_trip),
+        E_dc_link_J=_opt(E_dc),
+        dc_link=state,
+        resistor_needed=needed,
         summary=_summary(state, C, V_trip, fig, E_dc, words, supply, parts),
-        resistor=resistor, supply=supply,
-    )  # fmt: skip
+        resistor=resistor,
+        supply=supply,
+    )
 
 
 def _resistor_words(fig, rows, parts, R_min, V_trip, needed):
@@ -198,25 +223,42 @@ def _resistor_words(fig, rows, parts, R_min, V_trip, needed):
     if n:
         return None, f"none of the {n} braking resistors of the catalog suffices"
     if got is not None:
-        return got[0], ("the drive's internal resistor does not suffice, and the case names "
-                        "no braking resistor catalog")
+        return got[0], (
+            "the drive's internal resistor does not suffice, and the case names "
+            "no braking resistor catalog"
+        )
     return None, "the case names no braking resistor catalog (catalogs.braking_resistors)"
+
+
+def _j(x: float) -> str:
+    """An energy in words: J below 1 kJ, kJ above, 3 significant digits."""
+    return f"{x / 1000:.3g} kJ" if abs(x) >= 1000 else f"{x:.3g} J"
 
 
 def _summary(state, C, V_trip, fig, E_dc, words, supply, parts) -> str:
     if state == "no braking":
         head = "no braking: the bus never takes power back"
     elif state.startswith("unchecked"):
-        miss = " and ".join(n for n, v in (("capacitance", C), ("trip voltage", V_trip))
-                            if not math.isfinite(v)) or "nominal voltage"  # fmt: skip
-        head = (f"DC link unchecked: the drive rows give no {miss}; largest braking event "
-                f"{fig['E_event_max_J']:.4g} J")  # fmt: skip
+        miss = (
+            " and ".join(
+                n for n, v in (("capacitance", C), ("trip voltage", V_trip)) if not math.isfinite(v)
+            )
+            or "nominal voltage"
+        )
+        head = (
+            f"DC link unchecked: the drive rows give no {miss}; largest braking event "
+            f"{_j(fig['E_event_max_J'])}"
+        )
     elif state.startswith("absorbs"):
-        head = (f"the DC link absorbs every braking event (largest {fig['E_event_max_J']:.4g} J "
-                f"of {E_dc:.4g} J)")  # fmt: skip
+        head = (
+            f"the DC link absorbs every braking event (largest {_j(fig['E_event_max_J'])} "
+            f"of {_j(E_dc)})"
+        )
     else:
-        head = (f"the DC link overflows: largest braking event {fig['E_event_max_J']:.4g} J, "
-                f"it absorbs {E_dc:.4g} J")  # fmt: skip
+        head = (
+            f"the DC link overflows: largest braking event {_j(fig['E_event_max_J'])}, "
+            f"it absorbs {_j(E_dc)}"
+        )
     if "feeds the braking back" in state:
         head += "; the supply feeds the braking back to the line"
     tail = ""
@@ -225,12 +267,16 @@ def _summary(state, C, V_trip, fig, E_dc, words, supply, parts) -> str:
     return f"{head}; {words}{tail}"
 
 
-def axis_dc_link(name: str, profile, candidates, im: int, ir: int, settings, parts) -> DCLink:
-    """Braking and the DC link of pair (im, ir) on one axis, on its own drive."""
+def axis_dc_link(name: str, profile, candidates, pick, settings, parts) -> DCLink:
+    """Braking and the DC link of the pair ``pick`` (a row with ``motor`` and ``reducer``)
+    on one axis, on its own drive."""
+    im = candidates.motor_index(str(pick["motor"]))
+    ir = candidates.reducer_index(str(pick["reducer"]))
     r = evaluate_pairs(profile, candidates.motors, candidates.reducers, [im], [ir], settings, True)
     drive = candidates.motors["inverter"].iloc[im] if "inverter" in candidates.motors else None
-    return dc_link(name, profile.t, r.attrs["P_el"][0], [] if drive is None else [str(drive)],
-                   parts)  # fmt: skip
+    return dc_link(
+        name, profile.t, r.attrs["P_el"][0], [] if drive is None else [str(drive)], parts
+    )
 
 
 def machine_braking(problem, assignment: list[int], units: pd.DataFrame, n: int = 20000):
@@ -240,8 +286,9 @@ def machine_braking(problem, assignment: list[int], units: pd.DataFrame, n: int 
     axes, times, powers, drives = [], [], [], []
     for a, u in zip(problem.axes, assignment, strict=True):
         row = units.iloc[u]
-        r = evaluate_pairs(a.profile, cand.motors, cand.reducers, [row["im"]], [row["ir"]],
-                           problem.settings, True)  # fmt: skip
+        r = evaluate_pairs(
+            a.profile, cand.motors, cand.reducers, [row["im"]], [row["ir"]], problem.settings, True
+        )
         drive = str(cand.motors["inverter"].iloc[row["im"]])
         axes.append(dc_link(a.name, a.profile.t, r.attrs["P_el"][0], [drive], problem.braking))
         times.append(a.profile.t)

@@ -31,6 +31,7 @@ from mdsel.results import (
 )
 from mdsel.select.answer import answer, axis_answer, least_failing
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
+from mdsel.select.braking import machine_braking
 from mdsel.select.problem import MachineProblem, check_arguments, chosen_objective, require
 
 
@@ -343,6 +344,7 @@ def solve_machine(
         fewest_units=fewest,
         tradeoff=points,
         shared_bus=shared_bus(problem, fu.assignment, units),
+        braking=machine_braking(problem, fu.assignment, units),
         answer=machine_answer(problem, frames, col, fu.assignment),
     )
 

@@ -141,7 +141,9 @@ def test_resistor_margins_by_hand():
     assert m["P_bus_W"] == pytest.approx(820.0**2 / 17.0 - 200.0)
     assert bool(m["feasible"])
     # too small a resistance for the drive, and too high one for the peak at the trip level
-    assert not bool(resistor_margins(fig, 10.0, 300.0, 25000.0, 0.1, np.nan, 15.0, 820.0)["feasible"])
+    assert not bool(
+        resistor_margins(fig, 10.0, 300.0, 25000.0, 0.1, np.nan, 15.0, 820.0)["feasible"]
+    )
     lim = resistor_margins(fig, 4000.0, 300.0, 25000.0, 0.1, np.nan, 15.0, 820.0)
     assert lim["P_bus_W"] < 0 and not bool(lim["feasible"])
     # no R_min, no trip voltage: unchecked, never feasible
