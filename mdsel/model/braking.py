@@ -121,8 +121,11 @@ def dc_link_energy(C_F, V_nom_V, V_trip_V):
     return 0.5 * C * (V1 * V1 - V0 * V0)  # E = ½ C (V_trip² − V_nom²)
 
 
-RESISTOR_CHECKS = ("P_cont_W", "P_peak_W", "R_min_ohm", "P_bus_W")
-"""The resistor checks that must be checked (not NaN) for a resistor to be feasible."""
+RESISTOR_CHECKS = ("P_cont_W", "P_peak_W")
+"""The resistor checks that must be checked (not NaN) for a resistor to be feasible: its
+own ratings. The others (R_min, V_trip²/R, the pulse energy) need the drive's or the
+sheet's data; where missing they are *unchecked*, named in the report, as a gearbox
+without T2B (the DC-link absorption, by contrast, is never feasible unchecked)."""
 
 
 def resistor_margins(
@@ -148,9 +151,8 @@ def resistor_margins(
     * ``P_bus_W``: V_trip² / R − peak braking power [W]: the power the resistor burns at
       the trip voltage, the most it can take before the bus trips; NaN without V_trip.
 
-    A NaN margin is *unchecked*; ``feasible`` is True only where every margin is ≥ 0 and
-    none of ``required`` is unchecked (``E_pulse_J`` is not required by default: a resistor
-    without a duty rating has no pulse limit beyond its peak power).
+    A NaN margin is *unchecked*; ``feasible`` is True only where every margin given is ≥ 0
+    and none of ``required`` (:data:`RESISTOR_CHECKS`) is unchecked.
     """
     R, P_c, P_m = (np.asarray(x, dtype=float) for x in (R_ohm, P_cont_W, P_max_W))
     P_peak_lim = np.where(np.isfinite(P_m), P_m, P_c)

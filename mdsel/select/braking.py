@@ -27,9 +27,12 @@ from mdsel.results import Braking, BrakingResistor, DCLink, SupplyModule
 from mdsel.select.problem import BrakingParts
 
 SHARED = "shared bus"
-INTERNAL_CHECKS = ("P_cont_W", "P_peak_W")
-"""A drive's internal resistor is matched to its chopper by the maker: its power ratings
-are checked (and its energy per braking where the sheet gives one), not R_min nor V_trip²/R."""
+UNCHECKED_WORDS = {
+    "R_min_ohm": "R ≥ the drive's minimum (no R_brake_min_ohm)",
+    "P_bus_W": "V_trip²/R ≥ the peak braking power (no V_DC_trip_V)",
+}
+"""The resistor checks that may be unchecked, in words (a drive's internal resistor is
+matched to its chopper by the maker: R_min is not asked of it)."""
 
 
 def _num(x) -> float:
@@ -82,9 +85,7 @@ def _internal(fig: dict, rows: pd.DataFrame, V_trip: float):
         _known_sum(P_m) if np.isfinite(P_m).all() else math.nan,
         _known_sum(E_m) if np.isfinite(E_m).all() else math.nan,
     )
-    m = resistor_margins(
-        fig, R_par, sums[0], sums[1], math.nan, sums[2], math.nan, V_trip, required=INTERNAL_CHECKS
-    )
+    m = resistor_margins(fig, R_par, sums[0], sums[1], math.nan, sums[2], math.nan, V_trip)
     names = ", ".join(str(n) for n in rows.index[has])
     return BrakingResistor(
         name=f"internal ({names})",
@@ -178,13 +179,13 @@ def dc_link(bus: str, t, P, drives: list[str], parts: BrakingParts) -> DCLink:
         state, needed = "absorbs every event", False
     else:
         state, needed = "overflows", True
+    fed_back = False
     if needed is not False and supply is not None and supply.regenerative:
         back = supply_margins(
             fig["P_brake_mean_W"], fig["P_brake_peak_W"], supply.P_n_W, supply.P_max_W
         )
         if bool(back["feasible"]):
-            needed = False
-            state += "; the supply feeds the braking back to the line"
+            needed, fed_back = False, True
     resistor, words = _resistor_words(fig, rows, parts, R_min, V_trip, needed)
     return DCLink(
         bus=bus,
@@ -203,7 +204,7 @@ def dc_link(bus: str, t, P, drives: list[str], parts: BrakingParts) -> DCLink:
         E_dc_link_J=_opt(E_dc),
         dc_link=state,
         resistor_needed=needed,
-        summary=_summary(state, C, V_trip, fig, E_dc, words, supply, parts),
+        summary=_summary(state, C, V_trip, fig, E_dc, words, supply, parts, fed_back),
         resistor=resistor,
         supply=supply,
     )
@@ -215,11 +216,11 @@ def _resistor_words(fig, rows, parts, R_min, V_trip, needed):
         return None, "no braking resistor needed"
     got = _internal(fig, rows, V_trip)
     if got is not None and got[1]:
-        return got[0], f"the drive's internal resistor suffices ({got[0].name})"
+        return got[0], f"the drive's internal resistor suffices ({got[0].name}){_unchecked(got[0])}"
     ext, n = _external(fig, parts, R_min, V_trip)
     if ext is not None:
         why = "the internal resistor does not suffice; " if got is not None else ""
-        return ext, f"{why}braking resistor {ext.name}"
+        return ext, f"{why}braking resistor {ext.name}{_unchecked(ext)}"
     if n:
         return None, f"none of the {n} braking resistors of the catalog suffices"
     if got is not None:
@@ -230,12 +231,22 @@ def _resistor_words(fig, rows, parts, R_min, V_trip, needed):
     return None, "the case names no braking resistor catalog (catalogs.braking_resistors)"
 
 
+def _unchecked(r: BrakingResistor) -> str:
+    """The resistor's checks left unchecked, in words ("" when none)."""
+    miss = [
+        w
+        for k, w in UNCHECKED_WORDS.items()
+        if r.margins.get(k) is None and not (r.internal and k == "R_min_ohm")
+    ]
+    return f" (unchecked: {'; '.join(miss)})" if miss else ""
+
+
 def _j(x: float) -> str:
     """An energy in words: J below 1 kJ, kJ above, 3 significant digits."""
     return f"{x / 1000:.3g} kJ" if abs(x) >= 1000 else f"{x:.3g} J"
 
 
-def _summary(state, C, V_trip, fig, E_dc, words, supply, parts) -> str:
+def _summary(state, C, V_trip, fig, E_dc, words, supply, parts, fed_back) -> str:
     if state == "no braking":
         head = "no braking: the bus never takes power back"
     elif state.startswith("unchecked"):
@@ -259,7 +270,7 @@ def _summary(state, C, V_trip, fig, E_dc, words, supply, parts) -> str:
             f"the DC link overflows: largest braking event {_j(fig['E_event_max_J'])}, "
             f"it absorbs {_j(E_dc)}"
         )
-    if "feeds the braking back" in state:
+    if fed_back:
         head += "; the supply feeds the braking back to the line"
     tail = ""
     if parts.supply is not None:

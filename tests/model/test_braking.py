@@ -146,9 +146,11 @@ def test_resistor_margins_by_hand():
     )
     lim = resistor_margins(fig, 4000.0, 300.0, 25000.0, 0.1, np.nan, 15.0, 820.0)
     assert lim["P_bus_W"] < 0 and not bool(lim["feasible"])
-    # no R_min, no trip voltage: unchecked, never feasible
+    # no R_min, no trip voltage: those two unchecked (NaN), the ratings still decide
     un = resistor_margins(fig, 17.0, 300.0, 25000.0, 0.1)
-    assert np.isnan(un["R_min_ohm"]) and not bool(un["feasible"])
+    assert np.isnan(un["R_min_ohm"]) and np.isnan(un["P_bus_W"]) and bool(un["feasible"])
+    # no continuous rating: never feasible
+    assert not bool(resistor_margins(fig, 17.0, np.nan, 25000.0)["feasible"])
     # a catalog broadcasts: the first row too weak for the mean
     rows = resistor_margins(fig, np.array([17.0, 17.0]), np.array([20.0, 300.0]), 25000.0,
                             0.1, np.nan, 15.0, 820.0)  # fmt: skip
