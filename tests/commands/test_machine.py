@@ -37,6 +37,10 @@ def test_machine_json_keys(capsys):
     assert d["tradeoff"][0]["max_units"] == 1
     assert all({"max_units", "energy_J"} <= set(p) for p in d["tradeoff"])
     assert d["shortlist"]
+    b = d["braking"]  # per axis on its drive, then the shared bus (issue 20)
+    assert [x["bus"] for x in b["axes"]] == [a["name"] for a in d["axes"]]
+    assert {"P_brake_peak_W", "P_brake_mean_W", "E_event_max_J", "dc_link"} <= set(b["shared_bus"])
+    assert b["shared_bus"]["E_brake_J"] == pytest.approx(d["shared_bus"]["braking_J"])
 
 
 def test_machine_out_bundle(capsys, tmp_path):
@@ -44,7 +48,7 @@ def test_machine_out_bundle(capsys, tmp_path):
     code, text, _ = run(capsys, "machine", CASES / "ima_br.yaml", "--out", out_dir)
     assert code == 0 and "fewest distinct units" in text
     names = {p.name for p in out_dir.iterdir()}
-    assert {"machine.json", "tradeoff.csv", "shortlist.csv", "report.html"} <= names
+    assert {"machine.json", "tradeoff.csv", "shortlist.csv", "braking.csv", "report.html"} <= names
     assert any(n.startswith("map_") and n.endswith(".png") for n in names)
     assert len([n for n in names if n.startswith("pairs_")]) == 8
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".mdsel-")]  # no leftovers
@@ -58,6 +62,9 @@ def test_machine_out_bundle(capsys, tmp_path):
     html = (out_dir / "report.html").read_text()
     assert html.count("<table") >= 4 and "data:image/png;base64," in html
     assert "id='axis-A1'" in html and "torque-speed-A1-" in html
+    assert "<h3>Braking and DC link</h3>" in html
+    braking = (out_dir / "braking.csv").read_text().splitlines()
+    assert braking[0].startswith("bus,drives,P_brake_peak_W") and len(braking) == 1 + 8 + 1
 
 
 def test_machine_out_on_a_file_fails_cleanly(capsys, tmp_path):
