@@ -35,6 +35,11 @@ SHOW = {
 }
 
 
+def plural(kind: str) -> str:
+    """A catalog kind in the plural (``supply`` -> ``supply modules``)."""
+    return "supply modules" if kind == "supply" else f"{kind}s"
+
+
 def catalog_table(cat: Catalog) -> str:
     """A completed catalog as a table: SI values, estimated ones starred, their rules."""
     cols = [c for c in SHOW[cat.kind] if c in cat.data] + [
@@ -50,7 +55,7 @@ def catalog_table(cat: Catalog) -> str:
             for v, e in zip(cat.data[c].to_numpy(float), est, strict=True)
         ]
     head = (
-        f"{cat.family} ({cat.kind}s, {len(cat)}): {cat.meta.get('manufacturer', '')} "
+        f"{cat.family} ({plural(cat.kind)}, {len(cat)}): {cat.meta.get('manufacturer', '')} "
         f"{cat.meta.get('series', '')}\nsource: {cat.meta.get('source', '-')}\n"
         "units: SI (N m, rad/s, kg m2, kg, ohm, A, W; k_f1 W s/rad, k_f2 W s2/rad2)\n"
     )
@@ -78,7 +83,7 @@ def check_line(path: Path, cat: Catalog) -> str:
     n_est = int(
         cat.prov.astype(str).apply(lambda s: s.str.startswith("estimated:")).to_numpy().sum()
     )
-    return f"{path}: OK — {len(cat)} {cat.kind}s, {n_est} estimated values"
+    return f"{path}: OK — {len(cat)} {plural(cat.kind)}, {n_est} estimated values"
 
 
 __all__ = ["catalog_json", "catalog_table", "check_line"]

@@ -249,7 +249,8 @@ def _j(x: float) -> str:
 def _summary(state, C, V_trip, fig, E_dc, words, supply, parts, fed_back) -> str:
     if state == "no braking":
         head = "no braking: the bus never takes power back"
-    elif state.startswith("unchecked"):
+    elif state == "unchecked":
+        whose = "drive and supply rows" if supply is not None else "drive rows"
         miss = (
             " and ".join(
                 n for n, v in (("capacitance", C), ("trip voltage", V_trip)) if not math.isfinite(v)
@@ -257,10 +258,10 @@ def _summary(state, C, V_trip, fig, E_dc, words, supply, parts, fed_back) -> str
             or "nominal voltage"
         )
         head = (
-            f"DC link unchecked: the drive rows give no {miss}; largest braking event "
+            f"DC link unchecked: the {whose} give no {miss}; largest braking event "
             f"{_j(fig['E_event_max_J'])}"
         )
-    elif state.startswith("absorbs"):
+    elif state == "absorbs every event":
         head = (
             f"the DC link absorbs every braking event (largest {_j(fig['E_event_max_J'])} "
             f"of {_j(E_dc)})"

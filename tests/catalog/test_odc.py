@@ -29,7 +29,9 @@ def written(tmp_path_factory) -> Path:
 
 def test_families_are_named_maker_series_cooling_variant(written):
     names = sorted(p.stem for p in written.glob("*.csv"))
-    assert names == ["acme_d1_400v", "acme_g1_g160", "acme_x1_self_400v_3000rpm"]
+    assert names == [
+        "acme_d1_400v", "acme_g1_g160", "acme_linemodulesl1", "acme_x1_self_400v_3000rpm"
+    ]  # fmt: skip
 
 
 def test_motor_values_and_conversions_by_hand(written):
@@ -87,6 +89,29 @@ def test_drive_is_an_inverter_with_table_10_losses_marked_estimated(written):
     # nearest Table 10 row to I_n = 5 A is I_n = 3.8 A: 60 W, 1.30 W/A, 0.60 W/A^2
     assert (d.at["D1-05", "k_i0"], d.at["D1-05", "k_i1"], d.at["D1-05", "k_i2"]) == (60, 1.3, 0.6)
     assert cat.prov.at["D1-05", "k_i0"].startswith("estimated:k_i of Eq. 12")
+
+
+def test_a_braking_table_adds_its_columns_to_the_drive_rows(written):
+    """braking_d1 (``table = "braking"``) is merged into drives_d1 by part number and line
+    voltage (issue 20): the internal resistor and the trip voltage, with their own source."""
+    cat = load_catalog(written / "acme_d1_400v.csv")
+    d = cat.data
+    assert d.at["D1-05", "P_brake_cont_W"] == 50 and d.at["D1-05", "P_brake_max_W"] == 2400
+    assert d.at["D1-05", "E_brake_max_J"] == 300 and d.at["D1-05", "V_DC_trip_V"] == 820
+    assert math.isnan(d.at["D1-02", "P_brake_cont_W"])  # not in the braking table
+    assert "table 7, internal braking resistor" in cat.prov.at["D1-05", "P_brake_cont_W"]
+    assert "chapter 5" in cat.prov.at["D1-05", "I_max_A"]
+
+
+def test_line_modules_are_a_supply_family(written):
+    cat = load_catalog(written / "acme_linemodulesl1.csv")
+    assert cat.kind == "supply" and list(cat.names) == ["L1-05", "L1-10"]  # by P_n
+    d = cat.data
+    assert d.at["L1-10", "P_n_W"] == 10000 and d.at["L1-10", "P_max_W"] == 20000
+    assert d.at["L1-10", "C_DC_F"] == pytest.approx(330e-6)
+    assert d.at["L1-10", "regenerative"] == 1 and d.at["L1-05", "regenerative"] == 0
+    assert d.at["L1-05", "R_brake_min_ohm"] == 20
+    assert cat.prov.at["L1-10", "regenerative"].startswith("datasheet:ACME, L1 line modules")
 
 
 def test_speed_classes():
