@@ -43,6 +43,7 @@ _EXPORTS = {
     # what the library solves (a case builds them; a script may build its own)
     "Axis": "mdsel.select.problem",
     "AxisProblem": "mdsel.select.problem",
+    "BrakingParts": "mdsel.select.problem",
     "MachineProblem": "mdsel.select.problem",
     "OptimizerCfg": "mdsel.select.problem",
     "Candidates": "mdsel.pairs.candidates",
@@ -80,6 +81,10 @@ _EXPORTS = {
     "PairResult": "mdsel.results",
     "Sensitivity": "mdsel.results",
     "SharedBus": "mdsel.results",
+    "Braking": "mdsel.results",
+    "DCLink": "mdsel.results",
+    "BrakingResistor": "mdsel.results",
+    "SupplyModule": "mdsel.results",
     "StageOneFailure": "mdsel.results",
     "StartRecord": "mdsel.results",
     "TradeoffPoint": "mdsel.results",
