@@ -701,3 +701,12 @@
   argv: [evaluate, case_seed_grid_one.yaml, --motor, M2, --reducer, R6]
   code: 4
   contains: [case_seed_grid_one.yaml, 'optimizer: seed_grid must be 0', got 1]
+# issue 20: the braking and supply catalogs of a case
+- id: case_braking_resistors_wrong_kind
+  argv: [evaluate, case_braking_resistors_wrong_kind.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [case_braking_resistors_wrong_kind.yaml, catalogs.braking_resistors, is a supply catalog, listed as braking_resistors]
+- id: case_two_supply_catalogs
+  argv: [evaluate, case_two_supply_catalogs.yaml, --motor, M2, --reducer, R6]
+  code: 4
+  contains: [case_two_supply_catalogs.yaml, catalogs.supply, give at most one supply catalog]
