@@ -46,9 +46,25 @@ def braking_power(P_el):
 
 
 def _segment_energy(t, P_b):
-    """Trapezoid of the braking power on each segment [J]: the weights of Eq. 27's
-    integral (``cycle_energy``), so the events add up to its ``E_braking``."""
-    return 0.5 * (P_b[:-1] + P_b[1:]) * np.diff(t)
+    """Trapezoid of a power on each segment [J]: the weights of Eq. 27's integral
+    (``cycle_energy``), so the events add up to its ``E_braking``; a repeated time (a jump)
+    is a segment of no energy, even where the power is infinite (no current gives the
+    torque: an infeasible pair)."""
+    dt = np.diff(t)
+    with np.errstate(invalid="ignore"):
+        return np.where(dt > 0, 0.5 * (P_b[:-1] + P_b[1:]) * dt, 0.0)
+
+
+def drawn_figures(t, P_el) -> dict:
+    """Peak and mean power drawn from the supply, regeneration dumped (Eq. 27 with
+    ``regeneration: none``): ``P_bus_peak_W`` = max(P_el, 0), ``P_bus_mean_W`` =
+    ∫ max(P_el, 0) dt / t_c [W] (addition)."""
+    t = np.asarray(t, dtype=float)
+    drawn = np.maximum(np.asarray(P_el, dtype=float), 0.0)
+    return {
+        "P_bus_peak_W": float(drawn.max()),
+        "P_bus_mean_W": float(_segment_energy(t, drawn).sum() / (t[-1] - t[0])),
+    }
 
 
 def braking_events(t, P_el) -> list[BrakingEvent]:
@@ -191,6 +207,7 @@ __all__ = [
     "braking_figures",
     "braking_power",
     "dc_link_energy",
+    "drawn_figures",
     "resistor_margins",
     "supply_margins",
 ]

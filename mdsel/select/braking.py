@@ -19,6 +19,7 @@ from mdsel.model.axis import summed_power
 from mdsel.model.braking import (
     braking_figures,
     dc_link_energy,
+    drawn_figures,
     resistor_margins,
     supply_margins,
 )
@@ -155,10 +156,8 @@ def dc_link(bus: str, t, P, drives: list[str], parts: BrakingParts) -> DCLink:
     (one cycle) fed by ``drives`` (names in ``parts.drives``): braking figures, DC-link
     absorption, the resistor (internal first) and the supply module."""
     fig = braking_figures(t, P)
-    t_c = float(t[-1] - t[0])
-    drawn = np.maximum(np.asarray(P, dtype=float), 0.0)
-    P_mean = float(np.sum(0.5 * (drawn[:-1] + drawn[1:]) * np.diff(t)) / t_c)  # Eq. 27 "none"
-    P_peak = float(drawn.max())
+    drawn = drawn_figures(t, P)
+    P_mean, P_peak = drawn["P_bus_mean_W"], drawn["P_bus_peak_W"]
     rows = drive_rows(parts, drives)
     supply, srow = _supply(parts, P_mean, P_peak)
     on_bus = pd.concat([rows, srow]) if srow is not None else rows

@@ -9,6 +9,7 @@ from mdsel.model.braking import (
     braking_events,
     braking_figures,
     dc_link_energy,
+    drawn_figures,
     resistor_margins,
     supply_margins,
 )
@@ -170,3 +171,23 @@ def test_supply_margins_by_hand():
     assert m["P_n_W"].tolist() == [1000.0, 6000.0]
     assert m["P_max_W"].tolist() == [-5000.0, 5000.0]
     assert m["feasible"].tolist() == [False, True]
+
+
+def test_an_infinite_power_at_a_jump_gives_no_nan():
+    # an infeasible pair: no current gives the torque, P_el = +inf on samples, one of them
+    # at a repeated time (a jump): no warning, no NaN, the drawn peak is infinite
+    t = np.array([0.0, 0.5, 0.5, 1.0, 2.0])
+    P = np.array([10.0, np.inf, -50.0, -50.0, 10.0])
+    fig = braking_figures(t, P)
+    # braking power 0, 0, 50, 50, 0 W: trapezoids 0 + 0 (the jump) + 25 + 25 J
+    assert fig["E_brake_J"] == pytest.approx(50.0)
+    d = drawn_figures(t, P)
+    assert d["P_bus_peak_W"] == np.inf and d["P_bus_mean_W"] == np.inf
+
+
+def test_drawn_figures_by_hand():
+    t = np.array([0.0, 1.0, 2.0, 4.0])
+    P = np.array([100.0, 100.0, -100.0, -100.0])
+    # trapezoids of max(P, 0): 100 + 50 + 0 = 150 J over 4 s
+    d = drawn_figures(t, P)
+    assert d["P_bus_peak_W"] == 100.0 and d["P_bus_mean_W"] == pytest.approx(37.5)
