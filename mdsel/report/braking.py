@@ -6,6 +6,7 @@ from __future__ import annotations
 import pandas as pd
 
 from mdsel.report import html as h
+from mdsel.report.glossary import NOT_GIVEN
 from mdsel.report.text import glossary_table
 from mdsel.results import Braking, DCLink
 
@@ -52,14 +53,21 @@ def braking_frame(b: Braking) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _shown(b: Braking) -> tuple[pd.DataFrame, list[str]]:
+    """The table shown: no resistor or supply marked as not given; the supply column only
+    where the case names a supply catalog."""
+    df = braking_frame(b)
+    df["resistor"] = df["resistor"].where(df["resistor"] != "none", NOT_GIVEN)
+    df["supply"] = df["supply"].where(df["supply"] != "none", NOT_GIVEN)
+    keys = [k for k in BRAKING_COLUMNS if k != "supply" or (df["supply"] != NOT_GIVEN).any()]
+    return df, keys
+
+
 def braking_lines(b: Braking | None) -> list[str]:
     """The text section: a table per bus, then each bus's verdict in words."""
     if b is None:
         return []
-    df = braking_frame(b)
-    df["resistor"] = df["resistor"].where(df["resistor"] != "none", "—")
-    df["supply"] = df["supply"].where(df["supply"] != "none", "—")
-    keys = [k for k in BRAKING_COLUMNS if k != "supply" or (df["supply"] != "—").any()]
+    df, keys = _shown(b)
     lines = ["", "braking and DC link:", glossary_table(df, keys)]
     lines += [f"  {link.bus}: {link.summary}" for link in _links(b)]
     return lines
@@ -69,10 +77,10 @@ def braking_html(b: Braking | None) -> str:
     """The HTML section (same table and words as the text)."""
     if b is None:
         return ""
-    df = braking_frame(b)
+    df, keys = _shown(b)
     return (
         "<h3>Braking and DC link</h3>"
-        + h.table(df, [k for k in BRAKING_COLUMNS if k in df])
+        + h.table(df, keys)
         + h.paragraphs([f"{link.bus}: {link.summary}" for link in _links(b)])
     )
 
