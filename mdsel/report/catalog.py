@@ -31,7 +31,13 @@ SHOW = {
     "reducer": ["beta", "J_r_kgm2", "eta_dir", "eta_inv", "mass_kg"],
     "inverter": ["I_max_A", "I_n_A", "k_i0", "k_i1", "k_i2"],
     "braking_resistor": ["R_ohm", "P_cont_W", "P_max_W"],
+    "supply": ["P_n_W", "P_max_W", "regenerative"],
 }
+
+
+def plural(kind: str) -> str:
+    """A catalog kind in the plural (``supply`` -> ``supply modules``)."""
+    return "supply modules" if kind == "supply" else f"{kind}s"
 
 
 def catalog_table(cat: Catalog) -> str:
@@ -49,7 +55,7 @@ def catalog_table(cat: Catalog) -> str:
             for v, e in zip(cat.data[c].to_numpy(float), est, strict=True)
         ]
     head = (
-        f"{cat.family} ({cat.kind}s, {len(cat)}): {cat.meta.get('manufacturer', '')} "
+        f"{cat.family} ({plural(cat.kind)}, {len(cat)}): {cat.meta.get('manufacturer', '')} "
         f"{cat.meta.get('series', '')}\nsource: {cat.meta.get('source', '-')}\n"
         "units: SI (N m, rad/s, kg m2, kg, ohm, A, W; k_f1 W s/rad, k_f2 W s2/rad2)\n"
     )
@@ -77,7 +83,7 @@ def check_line(path: Path, cat: Catalog) -> str:
     n_est = int(
         cat.prov.astype(str).apply(lambda s: s.str.startswith("estimated:")).to_numpy().sum()
     )
-    return f"{path}: OK — {len(cat)} {cat.kind}s, {n_est} estimated values"
+    return f"{path}: OK — {len(cat)} {plural(cat.kind)}, {n_est} estimated values"
 
 
 __all__ = ["catalog_json", "catalog_table", "check_line"]
