@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-import pandas as pd
-
-from mdsel.report.text import fmt, table
+from mdsel.report.answer import fit_table, wrap
+from mdsel.report.text import fmt
 
 
 def _pct(p) -> str:
@@ -36,18 +35,15 @@ def uncertainty_text(u: dict) -> str:
             f"  PARTIAL: {part['done']} of {part['asked']} samples done ({part['why']}); "
             "the figures below are over those only"
         )
+    # laid out like every other table (report.answer.fit_table): no index column
+    headers = ["motor", "reducer", "P(feasible)", "P(best)", f"energy {pcts} [J]"]
     rows = [
-        {
-            "motor": p["motor"],
-            "reducer": p["reducer"],
-            "P(feasible)": _pct(p["p_feasible"]),
-            "P(best)": _pct(p["p_best"]),
-            f"E_J {pcts}": _energy(p["energy_J"]),
-        }
+        [p["motor"], p["reducer"], _pct(p["p_feasible"]), _pct(p["p_best"]),
+         _energy(p["energy_J"])]
         for p in u["shortlist"]
-    ]
+    ]  # fmt: skip
     if rows:
-        lines += ["common units:", table(pd.DataFrame(rows), 5)]
+        lines += ["common units:", *fit_table(headers, rows, [False, False, True, True, True])]
     f = u["fewest_units"]
     if f["units"]:
         counts = ", ".join(f"{c}: {k}" for c, k in f["resolved_count"].items())
@@ -60,7 +56,7 @@ def uncertainty_text(u: dict) -> str:
         lines.append(f"  drawn: {rule} ({why})")
     if u["held_rules"]:
         lines.append(f"  held at the estimate (no error law): {'; '.join(u['held_rules'])}")
-    return "\n".join(lines)
+    return "\n".join(wrap(lines))
 
 
 __all__ = ["uncertainty_text"]

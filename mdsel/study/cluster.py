@@ -26,6 +26,7 @@ import contextlib
 import logging
 import os
 import re
+import warnings
 from collections.abc import Iterator
 
 from mdsel.exceptions import InputError
@@ -169,10 +170,14 @@ def _client(scheduler: str | None, workers: int | None, timeout_s: float = CONNE
             ) from None
         return client, None
     n = workers or max(1, min(os.cpu_count() or 1, 4))
-    cluster = LocalCluster(
-        n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-        silence_logs=50,
-    )  # fmt: skip
+    with warnings.catch_warnings():
+        # without a dashboard the scheduler still serves HTTP (health, metrics) on 8787;
+        # when that port is taken it moves to another and warns (issue 21): nothing to tell
+        warnings.filterwarnings("ignore", message=r"Port \d+ is already in use")
+        cluster = LocalCluster(
+            n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+            silence_logs=50,
+        )  # fmt: skip
     return Client(cluster), cluster
 
 

@@ -106,3 +106,24 @@ def test_machine_command_with_uncertainty_prints_one_json_object(capsys):
     assert u["samples"] == 2 and u["seed"] == 3 and len(u["shortlist"]) == 2
     assert set(u["fewest_units"]) >= {"p_feasible", "p_best", "energy_J", "resolved_count"}
     assert "pstar_M0" in u["drawn_rules"]  # the P* law behind R (drawn by its law name)
+
+
+# tornado leaks the socket of its failed first listen (a ResourceWarning, silent outside
+# pytest): not what this test is about
+@pytest.mark.filterwarnings("ignore::ResourceWarning")
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
+def test_a_taken_http_port_warns_nothing():
+    """Issue 21: with port 8787 taken (another Dask, a notebook) the local scheduler moved
+    its HTTP server elsewhere and a 'Port 8787 is already in use' warning reached the
+    terminal (here: pytest turns warnings into errors)."""
+    from mdsel.study.cluster import _client
+
+    with socket.socket() as s:
+        try:
+            s.bind(("", 8787))
+        except OSError:
+            pass  # taken already: the case under test
+        s.listen()
+        client, cluster = _client(None, 1)
+        client.close()
+        cluster.close()
