@@ -9,7 +9,7 @@ from mdsel.outdir import check_html, check_plot, write_html, write_png
 from mdsel.report.axis import axis_text, infeasible_reason
 from mdsel.report.figures import map_figure, pair_figures, split_pair
 from mdsel.report.jsonout import dumps
-from mdsel.report.progress import make_progress
+from mdsel.report.progress import Progress
 from mdsel.report.text import records_frame
 from mdsel.results import AxisResult
 from mdsel.select.axis import solve_axis
@@ -83,16 +83,20 @@ def run(args) -> Outcome:
     if args.html:
         check_html(args.html)
     chart_pairs(args.chart)
-    case = load_case(args.case)
-    problem = case.axis_problem(args.axis)
-    chart_pairs(args.chart, problem.candidates)  # before anything is written
-    bar = make_progress(not args.json, "scoring pairs")
-    res = solve_axis(problem, args.objective, args.top, bar)
-    map_fig = best_map(res, case) if (args.plot or args.html) else None
-    if args.plot and map_fig is not None:
-        write_png(args.plot, map_fig[2])
-    if args.html:
-        write_report(res, case, args.html, map_fig, args.chart or ())
+    with Progress(not args.json) as bar:  # a line from the first second (issue 21)
+        bar.phase("reading the case and catalogs")
+        case = load_case(args.case)
+        problem = case.axis_problem(args.axis)
+        chart_pairs(args.chart, problem.candidates)  # before anything is written
+        bar.phase("searching the theoretical optimum")
+        res = solve_axis(problem, args.objective, args.top, bar)
+        if args.plot or args.html:
+            bar.phase("drawing the charts")
+        map_fig = best_map(res, case) if (args.plot or args.html) else None
+        if args.plot and map_fig is not None:
+            write_png(args.plot, map_fig[2])
+        if args.html:
+            write_report(res, case, args.html, map_fig, args.chart or ())
     text = dumps(res) if args.json else axis_text(res, case.name, getattr(args, "verbose", False))
     return Outcome.of(text, infeasible_reason(res))
 

@@ -15,7 +15,7 @@ from mdsel.report.csvout import csv_text, spread_lists
 from mdsel.report.figures import map_figure, pareto_figure, split_pair, tradeoff_figure
 from mdsel.report.jsonout import dumps
 from mdsel.report.machine import infeasible_reason, machine_text
-from mdsel.report.progress import make_progress
+from mdsel.report.progress import Progress, make_progress
 from mdsel.report.text import records_frame
 from mdsel.results import FewestUnits, MachineResult, Optimum
 from mdsel.select.curves import map_grid
@@ -128,13 +128,16 @@ def run(args) -> Outcome:
         check_folder(args.out)  # before any work; checked again when it is written
     charts = getattr(args, "chart", None) or ()
     chart_pairs(charts)
-    case = load_case(args.case)
-    chart_pairs(charts, case.candidates)  # before any work
-    bar = make_progress(not args.json, "trade-off")
-    problem = case.machine_problem()
-    res = solve_machine(
-        problem, args.objective, args.max_units, args.count, args.direct_drive, args.top, bar
-    )
+    with Progress(not args.json, "fewest units for each cap") as bar:  # issue 21
+        bar.phase("reading the case and catalogs")
+        case = load_case(args.case)
+        chart_pairs(charts, case.candidates)  # before any work
+        problem = case.machine_problem()
+        bar.phase("theoretical optima and every pair on every axis")
+        res = solve_machine(
+            problem, args.objective, args.max_units, args.count, args.direct_drive, args.top,
+            bar,
+        )  # fmt: skip
     text = "" if args.json else machine_text(res, getattr(args, "verbose", False))
     if getattr(args, "uncertainty", None):
         from mdsel.report.uncertainty import uncertainty_text
@@ -143,7 +146,9 @@ def run(args) -> Outcome:
         if not args.json and res.uncertainty is not None:
             text = f"{text}\n{uncertainty_text(res.uncertainty)}"
     if args.out:
-        write_out(res, case, args.out, charts)
+        with Progress(not args.json) as bar:
+            bar.phase("writing the report, maps and charts")
+            write_out(res, case, args.out, charts)
     text = dumps(res) if args.json else text
     why = infeasible_reason(res)
     if why is None and res.uncertainty is not None and (failed := study_failure(res.uncertainty)):
