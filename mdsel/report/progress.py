@@ -97,9 +97,8 @@ class Progress:
     ) -> None:  # fmt: skip
         self.stream = sys.stderr if stream is None else stream
         self.on = bool(enabled) and _is_tty(self.stream)
-        self.count_label, self.delay, self.interval, self.width = (
-            count_label, delay, interval, width
-        )
+        self.count_label, self.delay = count_label, delay
+        self.interval, self.width = interval, width
         self.label = "working"
         self.counts: tuple[int, int] | None = None
         self.start = self.phase_start = time.monotonic()
