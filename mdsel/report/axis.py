@@ -19,6 +19,7 @@ from mdsel.report.words import (
     estimated_sentences,
     infeasible_line,
     infeasible_sentences,
+    plain_note,
 )
 from mdsel.results import AxisResult, Optimum, PairRecord, Sensitivity, StageOneFailure
 
@@ -27,16 +28,21 @@ def optimum_line(o: Optimum | StageOneFailure, objective: str, verbose: bool = T
     """One stage-1 combination: its optimum; ``verbose`` adds the active constraints, the
     solver word and the starts."""
     if isinstance(o, StageOneFailure):
-        return f"  {o.motor_family} + {family_label(o)}: {o.error}"
+        return f"  {o.motor_family} + {family_label(o)}: {plain_note(o.error, verbose)}"
     _, s, u = OBJECTIVE_SHOWN[objective]
     value = fmt_energy(o.value) if objective == "energy" else f"{fmt(o.value * s)} {u}"
+    if not verbose:  # plain words (issue 21); the symbols are the glossary's
+        also = "" if objective == "energy" else f", energy {fmt_energy(o.energy_J)}"
+        return (
+            f"  {o.motor_family} + {family_label(o)}: rated torque {fmt(o.M_n_Nm)} N m, "
+            f"ratio {fmt(o.beta)}, {objective.replace('_', ' ')} {value}{also}"
+            + ("" if o.feasible else " (not feasible)")
+        )
     also = "" if objective == "energy" else f", E = {fmt_energy(o.energy_J)}"
     line = (
         f"  {o.motor_family} + {family_label(o)}: M_n* = {fmt(o.M_n_Nm)} N m, "
         f"β* = {fmt(o.beta)}, {objective} = {value}{also}"
     )
-    if not verbose:
-        return line + ("" if o.feasible else " (not feasible)")
     state = "optimal" if o.feasible else f"NOT feasible/converged ({o.message})"
     starts = sum(not s_.skipped for s_ in o.starts or ())
     return f"{line}; active: {', '.join(o.active_constraints) or 'none'}; {state}; {starts} starts"
@@ -57,10 +63,16 @@ def pairs_table(records, marked: bool = False) -> str:
     return glossary_table(records_frame(records), cols)
 
 
-def sensitivity_line(s: Sensitivity) -> str:
-    """How far the optimum moves with the other catalog fit, in one line."""
+def sensitivity_line(s: Sensitivity, verbose: bool = True) -> str:
+    """How far the optimum moves with the other catalog fit, in one line (plain words
+    unless ``verbose``)."""
     if s.error is not None:
         return f"  sensitivity to the catalog fit ({s.fit}): {s.error}"
+    if not verbose:
+        return (
+            f"  refit by {s.fit}, the optimum moves: rated torque {fmt_pct(s.shift_M_n_pct)}, "
+            f"ratio {fmt_pct(s.shift_beta_pct)}, objective {fmt_pct(s.shift_value_pct)}"
+        )
     return (
         f"  sensitivity to the catalog fit (refitted by {s.fit}): M_n* moves "
         f"{fmt_pct(s.shift_M_n_pct)}, β* {fmt_pct(s.shift_beta_pct)}, the objective "
@@ -90,19 +102,29 @@ def axis_text(res: AxisResult, case_name: str, verbose: bool = False) -> str:
     figures, theoretical optima, shortlist, nearest pairs and, in words, what the best pair
     rests on); ``verbose`` adds the method detail (solver, active constraints, β_lim)."""
     lines = answer_lines(res.answer, case_name) if res.answer else []
-    blim = f", β_lim = {beta_lim_text(res)}" if verbose else ""
-    stage = ", stage 1" if verbose else ""
+    ld = res.load
+    if verbose:
+        stage = ", stage 1"
+        load = (
+            f"  t_c = {fmt(ld.cycle_time_s)} s, ω_l,RMS = {fmt(ld.omega_l_rms_rad_s)} "
+            f"rad/s, L_RMS = {fmt(ld.L_rms_Nm)} N m, β_lim = {beta_lim_text(res)}"
+        )
+    else:  # plain words (issue 21)
+        stage = ""
+        load = (
+            f"  cycle {fmt(ld.cycle_time_s)} s, RMS load speed {fmt(ld.omega_l_rms_rad_s)} "
+            f"rad/s, RMS load torque {fmt(ld.L_rms_Nm)} N m"
+        )
     lines += [
         "",
         f"details — axis {res.axis} ({REGENERATION_WORDS.get(res.regeneration, res.regeneration)})",
-        f"  t_c = {fmt(res.load.cycle_time_s)} s, ω_l,RMS = {fmt(res.load.omega_l_rms_rad_s)} "
-        f"rad/s, L_RMS = {fmt(res.load.L_rms_Nm)} N m{blim}",
+        load,
         f"theoretical optimum ({res.objective}{stage}):",
         *[optimum_line(o, res.objective, verbose) for o in res.continuous_optima],
-        *no_component_lines(res.continuous_optima),
+        *no_component_lines(res.continuous_optima, verbose=verbose),
     ]
     if res.sensitivity is not None:
-        lines.append(sensitivity_line(res.sensitivity))
+        lines.append(sensitivity_line(res.sensitivity, verbose))
     stage = " (stage 2)" if verbose else ""
     lines += [
         f"commercial pairs{stage}: {res.pairs_feasible} of {res.pairs_total} feasible",

@@ -14,6 +14,7 @@ import numpy as np
 
 from mdsel.report.glossary import header
 from mdsel.report.numbers import energy_scale, fmt, fmt_energy
+from mdsel.report.words import REGENERATION_WORDS
 from mdsel.units import RAD_S_PER_RPM
 
 MAX_LINE = 90
@@ -83,7 +84,7 @@ def torque_speed_chart(curves, path=None, title: str | None = None):
                 label=f"inverter cap ({literal(s.inverter)}: peak current)")  # fmt: skip
     rated = w <= curves.omega_n_rad_s
     ax.plot(w[rated], curves.M_lim_Nm[rated], color="navy", lw=2,
-            label="M_lim(ω): continuous service (Eq. 20)")  # fmt: skip
+            label="continuous-service limit M_lim(ω)")  # fmt: skip
     ax.plot(w[~rated], curves.M_lim_Nm[~rated], color="navy", lw=1, ls=":",
             label="M_lim beyond rated speed (not allowed for the RMS point)")  # fmt: skip
     ax.fill_between(w[rated], 0, curves.M_lim_Nm[rated], color="navy", alpha=0.07, lw=0)
@@ -154,7 +155,7 @@ def cycle_chart(curves, path=None, title: str | None = None):
                     label=f"braking: {fmt_energy(s.energy.braking_J)} per cycle")  # fmt: skip
     ax.fill_between(t, P, 0, where=P >= 0, color="darkgreen", alpha=0.12, lw=0,
                     label=f"drawing power; E = {fmt_energy(s.energy.total_J)} per cycle "
-                    f"({s.regeneration} regeneration)")  # fmt: skip
+                    f"({REGENERATION_WORDS.get(s.regeneration, s.regeneration)})")  # fmt: skip
     ax.axhline(0, color="k", lw=0.6)
     ax.set_ylabel(f"electric power P_el [{unit}]", fontsize=8)
     ax.legend(fontsize=7, loc="best")

@@ -71,15 +71,18 @@ def common_unit_lines(cu: CommonUnit, verbose: bool = True) -> list[str]:
     ):
         if c is not None:
             active = f"; active: {', '.join(c.active_constraints) or 'none'}" if verbose else ""
-            lines.append(
-                f"{title}: M_n* = {fmt(c.M_n_Nm)} N m, β* = {fmt(c.beta)}, "
-                f"E~ = {fmt_energy(c.energy_J)} ({c.motor_family} + "
-                f"{family_label(c)}){active}"
+            what = (
+                f"M_n* = {fmt(c.M_n_Nm)} N m, β* = {fmt(c.beta)}, E~ = {fmt_energy(c.energy_J)}"
+                if verbose  # the symbols; plain words by default (issue 21)
+                else f"rated torque {fmt(c.M_n_Nm)} N m, ratio {fmt(c.beta)}, machine "
+                f"energy {fmt_energy(c.energy_J)}"
             )
-            lines += no_component_lines([c])
+            lines.append(f"{title}: {what} ({c.motor_family} + {family_label(c)}){active}")
+            lines += no_component_lines([c], verbose=verbose)
     u = cu.commercial
+    energy = "E~ = " if verbose else "machine energy "
     lines.append(
-        f"common unit, commercial: {u.motor} + {u.reducer}, E~ = {fmt_energy(u.energy_J)}"
+        f"common unit, commercial: {u.motor} + {u.reducer}, {energy}{fmt_energy(u.energy_J)}"
         if u
         else "common unit, commercial: none drives every axis"
     )
@@ -154,7 +157,9 @@ def machine_text(res: MachineResult, verbose: bool = False) -> str:
         glossary_table(axis_rows(res), AXIS_COLUMNS),
     ]
     for a in res.axes:
-        lines += no_component_lines([a.continuous_optimum], f"  axis {a.name} optimum: ")
+        lines += no_component_lines(
+            [a.continuous_optimum], f"  axis {a.name} optimum: ", verbose=verbose
+        )
     return "\n".join(wrap(lines))
 
 

@@ -22,7 +22,7 @@ from mdsel.report.text import (
     no_component_lines,
     records_frame,
 )
-from mdsel.report.words import estimated_short, infeasible_sentences
+from mdsel.report.words import REGENERATION_WORDS, estimated_short, infeasible_sentences
 from mdsel.results import (
     AxisResult,
     Failure,
@@ -74,8 +74,8 @@ def axis_body(res: AxisResult, figs=()) -> str:
                 ("cycle time t_c", fmt_unit(ld.cycle_time_s, "s")),
                 ("RMS load speed ω_l,RMS", fmt_unit(ld.omega_l_rms_rad_s, "rad/s")),
                 ("RMS load torque L_RMS", fmt_unit(ld.L_rms_Nm, "N m")),
-                ("speed limit on the ratio β_lim", blim),
-                ("regeneration", res.regeneration),
+                ("highest ratio keeping the RMS speed at rated speed", blim),
+                ("braking energy", REGENERATION_WORDS.get(res.regeneration, res.regeneration)),
                 ("objective", res.objective),
                 ("commercial pairs", f"{res.pairs_feasible} of {res.pairs_total} feasible"),
             ]
@@ -83,7 +83,7 @@ def axis_body(res: AxisResult, figs=()) -> str:
         "<h3>Theoretical optimum (the best a continuous catalog of each family allows)</h3>",
         h.table(_optima_frame(res.continuous_optima), OPTIMA_COLUMNS),
     ]
-    gaps = no_component_lines(res.continuous_optima, "")
+    gaps = no_component_lines(res.continuous_optima, "", verbose=False)
     if gaps:
         parts.append(h.paragraphs(gaps, "bad"))
     unchecked = unchecked_lines(reported_records(res))  # the same list as the text report
@@ -92,8 +92,8 @@ def axis_body(res: AxisResult, figs=()) -> str:
     s = res.sensitivity
     if s is not None and s.error is None:
         parts.append(
-            f"<p class='note'>Refitted by {h.esc(s.fit)}, the optimum moves: M_n* "
-            f"{h.esc(fmt_unit(s.shift_M_n_pct, '%'))}, β* "
+            f"<p class='note'>Refitted by {h.esc(s.fit)}, the optimum moves: rated torque "
+            f"{h.esc(fmt_unit(s.shift_M_n_pct, '%'))}, ratio "
             f"{h.esc(fmt_unit(s.shift_beta_pct, '%'))}, objective "
             f"{h.esc(fmt_unit(s.shift_value_pct, '%'))}.</p>"
         )
@@ -182,8 +182,8 @@ def _axis_facts(a: MachineAxis) -> list[tuple[str, str]]:
         ("RMS load torque L_RMS", fmt_unit(a.L_rms_Nm, "N m")),
         ("RMS load speed ω_l,RMS", fmt_unit(a.omega_l_rms_rad_s, "rad/s")),
         ("load energy E_m", fmt_energy(a.E_m_J)),
-        ("theoretical optimum", f"M_n* = {fmt_unit(o.M_n_Nm, 'N m')}, β* = "
-         f"{fmt(o.beta)}, E* = {fmt_energy(o.energy_J)}" if o else "none"),
+        ("theoretical optimum", f"rated torque {fmt_unit(o.M_n_Nm, 'N m')}, ratio "
+         f"{fmt(o.beta)}, energy {fmt_energy(o.energy_J)}" if o else "none"),
         ("best commercial pair", f"{b.motor}+{b.reducer}, E = "
          f"{fmt_energy(b.energy_J)}" if b else "none feasible"),
     ]  # fmt: skip

@@ -10,7 +10,7 @@ import pandas as pd
 from mdsel.report.answer import answer_lines, fit_table, wrap
 from mdsel.report.glossary import header, term
 from mdsel.report.numbers import energy_scale, fmt
-from mdsel.report.words import REGENERATION_WORDS, estimated_sentences
+from mdsel.report.words import REGENERATION_WORDS, estimated_sentences, plain_note
 from mdsel.results import PairResult
 
 # the columns of a table of pair records (shortlist, nearest), in text and HTML
@@ -168,9 +168,14 @@ def family_label(o) -> str:
     return f"{fam} ({o.segment}, β {fmt(br[0])}–{fmt(br[1])})" if br else fam
 
 
-def no_component_lines(optima, indent: str = "  ") -> list[str]:
-    """In words, each optimum that lies where no component exists (a gap of its family)."""
-    return [f"{indent}! {o.no_component}" for o in optima if o and o.no_component]
+def no_component_lines(optima, indent: str = "  ", verbose: bool = True) -> list[str]:
+    """In words, each optimum that lies where no component exists (a gap of its family);
+    without ``verbose`` in plain words (no symbol, no setting to change)."""
+    return [
+        f"{indent}! {plain_note(o.no_component, verbose)}"
+        for o in optima
+        if o and o.no_component
+    ]
 
 
 def unchecked_text(reducer: str, missing: list[str]) -> str:

@@ -23,6 +23,10 @@ VALUE_WORDS = {
     "k_t2": "torque-current curvature k_t2",
     "k_f1": "iron-loss coefficient k_f1",
     "k_f2": "iron-loss coefficient k_f2",
+    "P_star_W": "admissible loss at stall",
+    "k_i0": "drive idle loss",
+    "k_i1": "drive loss per ampere",
+    "k_i2": "drive loss per ampere squared",
     "eta_inv": "inverse efficiency",
     "eta_dir": "efficiency",
     "M_2_Nm": "second limit-curve torque",
@@ -146,6 +150,24 @@ REGENERATION_WORDS = {
 """The regeneration mode of Eq. 27 in words."""
 
 
+# method phrases of notes made below the report (stage 1's), and their plain words: shown
+# as they are with --verbose only (issue 21)
+METHOD_PHRASES = (
+    (" (set optimizer.reducer_gaps: split to optimise each side)", ""),
+    ("β* = ", "the optimum ratio "),
+    (" (Sec. 3.1); stage 2 only", "; only the commercial pairs are scored"),
+)
+
+
+def plain_note(text: str, verbose: bool = False) -> str:
+    """A note in plain words (METHOD_PHRASES); as it is when ``verbose``."""
+    if verbose:
+        return text
+    for phrase, words in METHOD_PHRASES:
+        text = text.replace(phrase, words)
+    return text
+
+
 LOSS_VALUES = ("R_ohm", "k_f1", "k_f2", "P_star_W", "k_i0", "k_i1", "k_i2")
 NO_LOSS_WORDS = "not computed (no loss data)"
 
@@ -165,7 +187,7 @@ def energy_sentence(pair) -> str | None:
     cols = {_split(e)[1] for e in pair.estimated or ()} & set(LOSS_VALUES)
     if not cols:
         return None
-    words = " and ".join(VALUE_WORDS.get(c, c) for c in LOSS_VALUES if c in cols)
+    words = ", ".join(VALUE_WORDS.get(c, c) for c in LOSS_VALUES if c in cols)
     return f"The energy of {name} rests on estimated losses (the {words})."
 
 
