@@ -257,13 +257,18 @@ _TERMS = [
     # --- the theoretical optimum (stage 1)
     _t(
         "opt_M_n_Nm",
-        "M_n*",
+        "optimum M_n",
         "N m",
         "Rated torque of the theoretical optimum: the best motor "
-        "of the continuous catalog, between commercial sizes (stage 1).",
+        "of the continuous catalog, between commercial sizes (stage 1; M_n* in the paper).",
     ),
-    _t("opt_beta", "β*", "-", "Gear ratio of the theoretical optimum (stage 1)."),
-    _t("opt_energy_J", "E*", "J,kJ", "Energy per cycle at the theoretical optimum (stage 1)."),
+    _t("opt_beta", "optimum β", "-", "Gear ratio of the theoretical optimum (stage 1; β*)."),
+    _t(
+        "opt_energy_J",
+        "optimum E",
+        "J,kJ",
+        "Energy per cycle at the theoretical optimum (stage 1; E*, or E~ for a common unit).",
+    ),
     _t(
         "best_pair",
         "best pair",

@@ -47,8 +47,10 @@ _ERROR = re.compile(r"(LOO|leave-one-out|±)\s*[^;,)]*", re.IGNORECASE)
 
 # what would make a binding check pass, in words (most useful first)
 REMEDY = {
-    "thermal": "a larger motor family (more continuous torque) or a ratio nearer β_lim",
-    "thermal_current": "a larger motor family (more continuous current) or a ratio nearer β_lim",
+    "thermal": "a larger motor family (more continuous torque) or a ratio bringing the RMS "
+    "motor speed to rated speed",
+    "thermal_current": "a larger motor family (more continuous current) or a ratio bringing the RMS "
+    "motor speed to rated speed",
     "thermal_losses": "a larger motor family (less loss per unit torque)",
     "peak_torque": "larger motors or a higher ratio range (less motor torque per load torque)",
     "torque_current": "larger motors or a higher ratio range",
