@@ -49,8 +49,8 @@ _ERROR = re.compile(r"(LOO|leave-one-out|±)\s*[^;,)]*", re.IGNORECASE)
 REMEDY = {
     "thermal": "a larger motor family (more continuous torque) or a ratio bringing the RMS "
     "motor speed to rated speed",
-    "thermal_current": "a larger motor family (more continuous current) or a ratio bringing the RMS "
-    "motor speed to rated speed",
+    "thermal_current": "a larger motor family (more continuous current) or a ratio bringing "
+    "the RMS motor speed to rated speed",
     "thermal_losses": "a larger motor family (less loss per unit torque)",
     "peak_torque": "larger motors or a higher ratio range (less motor torque per load torque)",
     "torque_current": "larger motors or a higher ratio range",
