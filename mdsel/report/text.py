@@ -172,9 +172,7 @@ def no_component_lines(optima, indent: str = "  ", verbose: bool = True) -> list
     """In words, each optimum that lies where no component exists (a gap of its family);
     without ``verbose`` in plain words (no symbol, no setting to change)."""
     return [
-        f"{indent}! {plain_note(o.no_component, verbose)}"
-        for o in optima
-        if o and o.no_component
+        f"{indent}! {plain_note(o.no_component, verbose)}" for o in optima if o and o.no_component
     ]
 
 
