@@ -15,6 +15,14 @@ speed and acceleration are differentiated (``np.gradient``, second order), so th
 must be sampled finely and smoothly; ``index: true`` on the load lets the position not
 come back. ``dt_s`` sets the sampling step of ``segments`` (default t_c/2000).
 
+**Fixed stage.** ``stage: {ratio, J_in_kgm2, J_out_kgm2, eta | eta_dir/eta_inv}`` puts a
+gear pair or belt stage of constant ratio between the load shaft (the reducer output) and
+the mechanism: ``ratio`` i = load-shaft speed / mechanism input speed, ``J_in_kgm2`` the
+part on the load shaft (pinion, driving pulley), ``J_out_kgm2`` the part on the
+mechanism's shaft (gear, driven pulley), η the stage's efficiency (Eq. 4). Two blocks of
+Eq. 3 in front of the mechanism's: τ = 1/i with J_in, then τ = 1 with J_out, so
+L = J_in θ̈_l + (J_out θ̈_l/i + L_mech)/(i η̂) and J_l = J_in + (J_out + J_mech)/i².
+
 **Friction** on the end-effector is Coulomb, ``F_c sgn(ṗ)`` (zero at rest), plus viscous
 ``c ṗ``; it enters Eq. 3 as part of the end-effector load C_p, like the process force.
 """
@@ -23,21 +31,24 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
 from mdsel.exceptions import CaseError, ProfileError
+from mdsel.keys import check_keys
 from mdsel.load import chain as ch
 from mdsel.load import guards
 from mdsel.load import motion as mo
 from mdsel.load.csvprofile import _rows, _text, _value
 from mdsel.load.friction import friction, motion_sign
 from mdsel.load.profile import Profile
-from mdsel.load.specs import _number, _segment
+from mdsel.load.specs import _efficiencies, _number, _segment
 
 MOTION_KEYS = ("segments", "profile_csv", "dt_s", "index")
+STAGE_KEY = "stage"
+STAGE_KEYS = ("ratio", "J_in_kgm2", "J_out_kgm2", "eta", "eta_dir", "eta_inv")
 LINEAR_FORCE, ROTARY_FORCE = "F_process_N", "M_process_Nm"
 
 
@@ -177,6 +188,53 @@ def _from_csv(path: Path, linear: bool, index: bool) -> Motion:
     return Motion(kin, F, f"csv {path.name}: {t.size} positions, differentiated")
 
 
+@dataclass(frozen=True)
+class FixedStage:
+    """A gear pair or belt stage of constant ratio in front of a mechanism (module
+    docstring): ``ratio`` i [-], ``J_in`` on the load shaft and ``J_out`` on the
+    mechanism's shaft [kg·m²], efficiencies [-]."""
+
+    ratio: float
+    J_in: float = 0.0
+    J_out: float = 0.0
+    eta_dir: float = 1.0
+    eta_inv: float = 1.0
+
+    def blocks(self) -> list[ch.Block]:
+        """Block 1: τ = 1/i, J_in, η (Eq. 3-4); block 2: τ = 1, J_out (ideal)."""
+        return [
+            ch.Block(tau=1.0 / self.ratio, J=self.J_in, eta_dir=self.eta_dir, eta_inv=self.eta_inv),
+            ch.Block(J=self.J_out),
+        ]
+
+    def J_l(self, J_mech: float) -> float:
+        """Inertia at the load shaft of this stage and a mechanism of ``J_mech`` at its
+        input: J_in + (J_out + J_mech)/i² (without η) [kg·m²]."""
+        return self.J_in + (self.J_out + J_mech) / self.ratio**2
+
+    def words(self) -> str:
+        return f"fixed stage i = {self.ratio:g}, η = {self.eta_dir:g}/{self.eta_inv:g}"
+
+
+def fixed_stage(spec: Mapping, where: str) -> FixedStage | None:
+    """The ``stage`` key of a mechanism (module docstring), or None without one."""
+    if STAGE_KEY not in spec:
+        return None
+    st = spec[STAGE_KEY]
+    w = f"{where}.{STAGE_KEY}"
+    check_keys(st, STAGE_KEYS, w, required=("ratio",))
+    eta_dir, eta_inv = _efficiencies(st, w)
+    stage = FixedStage(
+        ratio=positive(st, "ratio", w),
+        J_in=nonneg(st, "J_in_kgm2", w),
+        J_out=nonneg(st, "J_out_kgm2", w),
+        eta_dir=eta_dir,
+        eta_inv=eta_inv,
+    )
+    guards.warn_value(stage.ratio, "stage ratio", 1000.0, w, "ratio is speed in / speed out")
+    return stage
+
+
 def chain_profile(
     blocks: Sequence[ch.Block],
     motion: Motion,
@@ -186,16 +244,35 @@ def chain_profile(
     source: str,
     J_l: float,
     M_shaft_friction: float = 0.0,
+    stage: FixedStage | None = None,
 ) -> Profile:
     """:class:`Profile` of a constant-ratio chain driven from its end-effector.
 
     ``C_p``: end-effector load per sample (process + friction) [N or N·m];
-    ``J_l``: the mechanism's inertia reduced to the load shaft (reported, e.g. for the
-    inertia ratio) [kg·m²]; ``M_shaft_friction``: a Coulomb torque at the load shaft
-    (e.g. a ball-screw nut's preload drag) [N·m].
+    ``J_l``: the mechanism's inertia reduced to its input shaft (reported, e.g. for the
+    inertia ratio) [kg·m²]; ``M_shaft_friction``: a Coulomb torque at the mechanism's
+    input shaft (e.g. a ball-screw nut's preload drag) [N·m]; ``stage``: a fixed stage
+    between the load shaft and the mechanism (its blocks go first, J_l is reflected).
     """
+    if stage is not None:
+        blocks = [*stage.blocks(), *blocks]
+        J_l = stage.J_l(J_l)
+        source = f"{source}; {stage.words()}, J_l = {J_l:.4g} kg·m² at the load shaft"
+    return _chain_profile(blocks, motion, C_p, name, source, J_l, M_shaft_friction, stage)
+
+
+def _chain_profile(blocks, motion, C_p, name, source, J_l, M_shaft_friction, stage) -> Profile:
+    """The profile of :func:`chain_profile` (its blocks, stage first, and J_l final)."""
     kin = motion.kin
     states = ch.inverse_kinematics(blocks, kin.theta, kin.theta_dot, kin.theta_ddot)
+    if M_shaft_friction and stage is not None:
+        # a drag at the mechanism's shaft (node 3, behind the stage): a generalised force
+        # there, like dV_3/dθ_3 of Eq. 3
+        node = 2
+        drag = friction(states[node].theta_dot, kin.t, M_shaft_friction, 0.0)
+        dV = drag + ch.evaluate(blocks[node].dV, states[node].theta)
+        blocks = [*blocks[:node], replace(blocks[node], dV=dV), *blocks[node + 1 :]]
+        M_shaft_friction = 0.0
     L = ch.load_torque(blocks, states, C_p)  # Eq. 3-4 from the end-effector backwards
     # Eq. 3 at node 1: a friction torque there is a generalised force like dV_1/dθ_1
     L = L + friction(states[0].theta_dot, kin.t, M_shaft_friction, 0.0)
@@ -233,8 +310,11 @@ __all__ = [
     "LINEAR_FORCE",
     "MOTION_KEYS",
     "ROTARY_FORCE",
+    "STAGE_KEY",
+    "FixedStage",
     "Motion",
     "chain_profile",
+    "fixed_stage",
     "flag",
     "friction",
     "motion_from_spec",

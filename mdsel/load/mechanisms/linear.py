@@ -33,7 +33,9 @@ from mdsel.load import chain as ch
 from mdsel.load import guards
 from mdsel.load.mechanisms.common import (
     MOTION_KEYS,
+    STAGE_KEY,
     chain_profile,
+    fixed_stage,
     flag,
     friction,
     motion_from_spec,
@@ -176,6 +178,7 @@ def _build(
         source=source,
         J_l=drive.J_l,
         M_shaft_friction=drive.M_preload,
+        stage=fixed_stage(spec, where),
     )
 
 
@@ -196,7 +199,7 @@ BALL_SCREW_KEYS = (
 @register("ball_screw")
 def build_ball_screw(spec: Mapping, *, base_dir: Path, where: str, name: str) -> Profile:
     """``type: ball_screw``: τ_1 = lead/2π; J_1 = screw (solid cylinder) + coupling."""
-    check_keys(spec, ("type", *MOTION_KEYS, *CARRIAGE_KEYS, *BALL_SCREW_KEYS), where)
+    check_keys(spec, ("type", *MOTION_KEYS, STAGE_KEY, *CARRIAGE_KEYS, *BALL_SCREW_KEYS), where)
     spec = _with_eta_default(spec, 0.9)
     lead = positive(spec, "lead_m", where)
     guards.warn_value(lead, "lead_m", 0.1, where, "the lead is metres per turn (10 mm = 0.01)")
@@ -235,7 +238,7 @@ def _pulley_drive(spec: Mapping, where: str) -> tuple[float, float]:
 def build_belt(spec: Mapping, *, base_dir: Path, where: str, name: str) -> Profile:
     """``type: belt``: a carriage on a timing belt; τ_1 = r_pulley; the belt moves with it
     (its mass adds to the moving mass; its weight, a closed loop, does not lift)."""
-    check_keys(spec, ("type", *MOTION_KEYS, *CARRIAGE_KEYS, *PULLEY_KEYS), where)
+    check_keys(spec, ("type", *MOTION_KEYS, STAGE_KEY, *CARRIAGE_KEYS, *PULLEY_KEYS), where)
     spec = _with_eta_default(spec, 0.95)
     m_belt = nonneg(spec, "m_belt_kg", where)
     keys = carriage(spec, where, m_extra_kg=m_belt)
@@ -252,7 +255,7 @@ RACK_KEYS = ("r_pinion_m", "J_pinion_kgm2")
 def build_rack_pinion(spec: Mapping, *, base_dir: Path, where: str, name: str) -> Profile:
     """``type: rack_pinion``: τ_1 = the pinion's pitch radius; the moving part (the
     carriage carrying the motor, or the rack) is ``m_carriage_kg``."""
-    check_keys(spec, ("type", *MOTION_KEYS, *CARRIAGE_KEYS, *RACK_KEYS), where)
+    check_keys(spec, ("type", *MOTION_KEYS, STAGE_KEY, *CARRIAGE_KEYS, *RACK_KEYS), where)
     spec = _with_eta_default(spec, 0.95)
     r = positive(spec, "r_pinion_m", where)
     guards.warn_value(r, "r_pinion_m", 0.5, where, "the pitch radius is in metres")
@@ -275,7 +278,7 @@ def build_conveyor(spec: Mapping, *, base_dir: Path, where: str, name: str) -> P
     """``type: conveyor``: a belt conveyor carrying ``m_load_kg``; μ acts on the weight of
     the load and of the whole belt (conservative), gravity on the load only (the belt is a
     loop); moves default to ``index: true``."""
-    check_keys(spec, ("type", *MOTION_KEYS, *CONVEYOR_KEYS), where)
+    check_keys(spec, ("type", *MOTION_KEYS, STAGE_KEY, *CONVEYOR_KEYS), where)
     spec = _with_eta_default(spec, 0.95)
     r = positive(spec, "r_pulley_m", where)
     guards.warn_value(r, "r_pulley_m", 1.0, where, "the radius is in metres")
@@ -325,7 +328,7 @@ def _roll_inertia(spec: Mapping, where: str, r: float, winder: bool) -> float:
 
 def _roll(spec: Mapping, *, base_dir: Path, where: str, name: str, winder: bool) -> Profile:
     allowed = set(ROLL_KEYS) - ({"r_core_m", "J_core_kgm2"} if not winder else set())
-    check_keys(spec, ("type", *MOTION_KEYS, *sorted(allowed)), where)
+    check_keys(spec, ("type", *MOTION_KEYS, STAGE_KEY, *sorted(allowed)), where)
     spec = _with_eta_default(spec, 1.0)
     r = positive(spec, "r_roll_m", where)
     guards.warn_value(r, "r_roll_m", 2.0, where, "the radius is in metres")
@@ -358,6 +361,7 @@ def _roll(spec: Mapping, *, base_dir: Path, where: str, name: str, winder: bool)
         source=source,
         J_l=drive.J_l,
         M_shaft_friction=drive.M_preload,
+        stage=fixed_stage(spec, where),
     )
 
 

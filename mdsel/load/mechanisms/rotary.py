@@ -25,7 +25,9 @@ from mdsel.keys import check_keys
 from mdsel.load import chain as ch
 from mdsel.load.mechanisms.common import (
     MOTION_KEYS,
+    STAGE_KEY,
     chain_profile,
+    fixed_stage,
     flag,
     friction,
     motion_from_spec,
@@ -93,7 +95,7 @@ def table_inertia(spec: Mapping, where: str) -> tuple[float, float]:
 @register("rotary_table")
 def build_rotary_table(spec: Mapping, *, base_dir: Path, where: str, name: str) -> Profile:
     """``type: rotary_table`` (module docstring)."""
-    check_keys(spec, ("type", *MOTION_KEYS, *TABLE_KEYS), where)
+    check_keys(spec, ("type", *MOTION_KEYS, STAGE_KEY, *TABLE_KEYS), where)
     J_table, m = table_inertia(spec, where)
     ratio = positive(spec, "ratio", where, 1.0)
     J_drive = nonneg(spec, "J_drive_kgm2", where)
@@ -121,7 +123,8 @@ def build_rotary_table(spec: Mapping, *, base_dir: Path, where: str, name: str) 
         f"rotary_table: {motion.source}; table J = {J_table:.4g} kg·m², ratio {ratio:g}, "
         f"J_l = {J_l:.4g} kg·m² at the load shaft, η = {eta_dir:g}/{eta_inv:g}"
     )
-    return chain_profile(blocks, motion, C_p, name=name, source=source, J_l=J_l)
+    stage = fixed_stage(spec, where)
+    return chain_profile(blocks, motion, C_p, name=name, source=source, J_l=J_l, stage=stage)
 
 
 __all__ = ["TABLE_KEYS", "build_rotary_table", "table_inertia"]
