@@ -59,13 +59,16 @@ def screenshots(tmp: Path) -> None:
     run("axis", ROOT / "cases" / "winch_phase_2000.yaml", "--html", html, "--chart", "M7+R6")
     screenshot(html, FIG / "report_axis_desktop.png", 1100)
     screenshot(html, FIG / "report_axis_phone.png", 390, 2600)
+    # the first screen of the Yaskawa and IMA reports on a desktop (1400 px) and a phone
+    # (390 px): the answer comes first (issue 21)
     yask = tmp / "yaskawa.html"
     run("axis", ROOT / "cases" / "yaskawa_ballscrew_feed.yaml", "--html", yask)
-    screenshot(yask, FIG / "report_yaskawa_first_page.png", 1100, 1400)
-    screenshot(yask, FIG / "report_yaskawa_phone.png", 390, 1600)
+    screenshot(yask, FIG / "report_yaskawa_first_page.png", 1400, 1100)
+    screenshot(yask, FIG / "report_yaskawa_phone.png", 390, 1300)
     if not (tmp / "ima").exists():
         run("machine", ROOT / "cases" / "ima.yaml", "--out", tmp / "ima")
-    screenshot(tmp / "ima" / "report.html", FIG / "report_ima_first_page.png", 1100, 1800)
+    screenshot(tmp / "ima" / "report.html", FIG / "report_ima_first_page.png", 1400, 1100)
+    screenshot(tmp / "ima" / "report.html", FIG / "report_ima_phone.png", 390, 1300)
     screenshot(tmp / "ima" / "report.html", FIG / "report_machine_desktop.png", 1100, 5000)
 
 

@@ -23,7 +23,8 @@ h1 { font-size: 1.45rem; margin: .3rem 0 .2rem; }
 h2 { font-size: 1.2rem; margin-top: 2rem; border-bottom: 2px solid var(--rule); }
 h3 { font-size: 1rem; margin: 1.2rem 0 .4rem; }
 p.meta, figcaption, .note { color: var(--muted); font-size: .9rem; }
-nav a { margin-right: .8rem; white-space: nowrap; }
+nav { display: flex; flex-wrap: wrap; gap: .2rem .8rem; }
+nav a { white-space: nowrap; }
 .scroll { overflow-x: auto; -webkit-overflow-scrolling: touch; margin: .4rem 0 1rem; }
 table { border-collapse: collapse; font-size: .88rem; font-variant-numeric: tabular-nums; }
 th, td { padding: .25rem .6rem; border-bottom: 1px solid var(--rule); text-align: left;
@@ -44,8 +45,12 @@ figure img { max-width: 100%; height: auto; border: 1px solid var(--rule); }
   body { max-width: none; font-size: 10pt; padding: 0; }
   nav { display: none; }
   .scroll { overflow: visible; }
-  section, figure, table { break-inside: avoid; }
-  h2 { break-before: page; } section:first-of-type h2 { break-before: auto; }
+  figure, table, .card, dl.facts { break-inside: avoid; }
+  h3 { break-after: avoid; }
+  /* a summary first (the answer box, then the machine summary), then one section per page:
+     each axis, the details, the glossary */
+  section { break-before: page; }
+  main > section:first-of-type, section#answer + section#machine { break-before: auto; }
   a { color: inherit; text-decoration: none; }
 }
 """

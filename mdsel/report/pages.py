@@ -206,7 +206,8 @@ def machine_page(res: MachineResult, machine_figs=(), axis_figs=None, files=()) 
         body = h.facts(items) + _figures(axis_figs.get(a.name, ()))
         secs.append((f"axis-{a.name}", f"Axis {a.name}", body))
     title = res.case
-    sub = f"mdsel machine report — {res.regeneration} regeneration, objective {res.objective}"
+    regen = REGENERATION_WORDS.get(res.regeneration, res.regeneration)
+    sub = f"mdsel machine report — {regen}, objective {res.objective}"
     return h.page(title, sub, secs, files, ANSWER_CSS)
 
 

@@ -142,3 +142,58 @@ def test_answer_box_first_readable_on_a_phone_and_on_page_one(browser, report, t
     streams = [zlib.decompress(s) for s in re.findall(rb"stream\r?\n(.*?)endstream", pdf, re.S)
                if s[:2] in (b"x\x9c", b"x\xda")]  # fmt: skip
     assert streams
+
+
+def _pdf_pages(browser) -> list[str]:
+    """The text of each page of the page printed to PDF (pypdf, in the test extras)."""
+    import base64
+    import io
+
+    pypdf = pytest.importorskip("pypdf")
+    pdf = base64.b64decode(browser.print_page())
+    return [p.extract_text() for p in pypdf.PdfReader(io.BytesIO(pdf)).pages]
+
+
+@pytest.fixture(scope="module")
+def machine_report(tmp_path_factory):
+    """The IMA machine report (without its charts: what is tested is the layout)."""
+    from mdsel.report.pages import machine_page
+    from mdsel.select.machine import solve_machine
+
+    case = load_case(CASES / "ima.yaml")
+    res = solve_machine(case.machine_problem(), top=3)
+    path = tmp_path_factory.mktemp("machine") / "report.html"
+    path.write_text(machine_page(res), encoding="utf-8")
+    return path, res
+
+
+def test_machine_report_prints_a_summary_then_one_page_per_axis(browser, machine_report):
+    """Issue 21: the PDF starts with the answer (page 1), the machine summary follows it
+    without a page break, and every axis section starts a page of its own; at 390 px
+    nothing is wider than the screen (the navigation wraps)."""
+    path, res = machine_report
+    browser.set_window_size(*PHONE)
+    browser.get(path.as_uri())
+    js = browser.execute_script
+    width = js("return window.innerWidth")
+    assert js("return document.documentElement.scrollWidth") <= width + 1
+    ids = js("return [...document.querySelectorAll('main > section')].map(s => s.id)")
+    axes = [a.name for a in res.axes]
+    assert ids[:2] == ["answer", "machine"] and ids[2:] == [f"axis-{a}" for a in axes]
+    widest = js(
+        "return Math.max(...[...document.querySelectorAll('#answer *')]"
+        ".map(e => e.getBoundingClientRect().right))"
+    )
+    assert widest <= width + 1
+    pages = _pdf_pages(browser)
+    first = res.answer.axes[0]
+    assert "Answer" in pages[0] and f"Axis {first.axis}: {first.pair.replace('+', ' + ')}" in (
+        pages[0]
+    )
+    starts = [p.strip().splitlines()[0] for p in pages if p.strip()]
+    for a in axes:  # each axis section begins a page, in order
+        assert f"Axis {a}" in starts, (a, starts)
+    assert starts.index(f"Axis {axes[0]}") > 0
+    summary = pages[: starts.index(f"Axis {axes[0]}")]
+    assert any("fewest" in p.lower() for p in summary)  # the machine summary before the axes
+    assert len(pages) >= 1 + len(axes)
