@@ -187,9 +187,8 @@ def test_machine_report_prints_a_summary_then_one_page_per_axis(browser, machine
     assert widest <= width + 1
     pages = _pdf_pages(browser)
     first = res.answer.axes[0]
-    assert "Answer" in pages[0] and f"Axis {first.axis}: {first.pair.replace('+', ' + ')}" in (
-        pages[0]
-    )
+    card = f"Axis {first.axis}: {first.pair.replace('+', ' + ')}"
+    assert "Answer" in pages[0] and card in pages[0]
     starts = [p.strip().splitlines()[0] for p in pages if p.strip()]
     for a in axes:  # each axis section begins a page, in order
         assert f"Axis {a}" in starts, (a, starts)
