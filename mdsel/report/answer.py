@@ -222,9 +222,16 @@ ANSWER_CSS = """
 .answer .card.bad { border-left: 3px solid #b3261e; padding-left: .5rem; }
 .answer ul.bom { margin: .2rem 0 .4rem 1.1rem; padding: 0; }
 .answer table.util { width: 100%; max-width: 42rem; table-layout: fixed; }
-.answer table.util td, .answer table.util th { white-space: normal; overflow-wrap: anywhere;
+.answer table.util td, .answer table.util th { white-space: normal; overflow-wrap: break-word;
   padding: .15rem .3rem; }
 .answer table.util th:first-child { width: 40%; }
+@media (max-width: 40rem) {  /* a phone: numbers and words whole, the check column narrower */
+  .answer { padding: .3rem .45rem; }
+  .answer table.util { font-size: .78rem; }
+  .answer table.util th:first-child { width: 33%; }
+  .answer table.util td.num { white-space: nowrap; }
+  .answer table.util td, .answer table.util th { padding: .15rem .2rem; }
+}
 .answer tr.exceeded td, .answer tr.no-value td { color: #b3261e; font-weight: 600; }
 .answer tr.unchecked td { color: var(--muted, #5b6470); }
 """

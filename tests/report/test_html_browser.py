@@ -134,6 +134,10 @@ def test_answer_box_first_readable_on_a_phone_and_on_page_one(browser, report, t
     )
     assert widest <= width + 1  # readable without sideways scrolling
     assert js("return document.querySelector('#answer table').scrollWidth") <= width
+    # every value and word of the utilisation table whole inside its cell (no clipping)
+    clipped = "return [...document.querySelectorAll('#answer td, #answer th')]" \
+        ".filter(c => c.scrollWidth > c.clientWidth + 1).map(c => c.textContent)"  # fmt: skip
+    assert js(clipped) == []
     pdf = base64.b64decode(browser.print_page())
     pages = len(re.findall(rb"/Type\s*/Page[^s]", pdf))
     assert pages >= 2  # the answer on page 1, the details after a page break
@@ -185,6 +189,9 @@ def test_machine_report_prints_a_summary_then_one_page_per_axis(browser, machine
         ".map(e => e.getBoundingClientRect().right))"
     )
     assert widest <= width + 1
+    clipped = "return [...document.querySelectorAll('#answer td, #answer th')]" \
+        ".filter(c => c.scrollWidth > c.clientWidth + 1).map(c => c.textContent)"  # fmt: skip
+    assert js(clipped) == []
     pages = _pdf_pages(browser)
     first = res.answer.axes[0]
     card = f"Axis {first.axis}: {first.pair.replace('+', ' + ')}"
