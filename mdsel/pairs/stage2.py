@@ -13,6 +13,7 @@ from mdsel.objectives import OBJECTIVES
 from mdsel.pairs.candidates import Candidates
 from mdsel.pairs.evaluate import EvalSettings
 from mdsel.pairs.fast import evaluate_fast
+from mdsel.pairs.verdict import add_verdicts
 from mdsel.results import PairViolations, Violation
 
 OBJECTIVE_COLUMN = {name: o.column for name, o in OBJECTIVES.items()}
@@ -51,6 +52,7 @@ def evaluate_all(
     )
     res["motor_family"] = candidates.motors["family"].to_numpy()[im]
     res["reducer_family"] = candidates.reducers["family"].to_numpy()[ir]
+    add_verdicts(res, profile, candidates, settings, im, ir)  # "feasible within estimate error"
     return res
 
 

@@ -14,6 +14,7 @@ from mdsel.exceptions import InfeasibleError
 from mdsel.model.axis import cycle_energy, shared_bus_energy
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
 from mdsel.pairs.stage2 import binding, objective_column, pair_violations
+from mdsel.pairs.verdict import add_verdicts
 from mdsel.results import (
     Answer,
     CommercialUnit,
@@ -48,6 +49,8 @@ def axes_matrix(
         evaluate_pairs(a.profile, cand.motors, cand.reducers, im, ir, settings)
         for a in problem.axes
     ]
+    for a, f in zip(problem.axes, frames, strict=True):  # "feasible within estimate error"
+        add_verdicts(f, a.profile, cand, settings, im, ir)
     units = pd.DataFrame(
         {
             "motor": cand.motors.index.to_numpy()[im],

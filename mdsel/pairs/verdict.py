@@ -1,0 +1,161 @@
+"""Verdicts that own their uncertainty: "feasible within estimate error".
+
+A check whose bound rests on an estimated catalog value (provenance ``estimated:<law>``,
+with the law's stated error in its :class:`~mdsel.catalog.estimate.Estimate` record) can
+pass or fail only by less than that error. Per pair and per active check of
+:data:`mdsel.model.limits.LIMITS`, with no per-check code:
+
+1. every estimated motor or reducer value the pair model reads (:data:`MOTOR_KEYS`,
+   :data:`REDUCER_KEYS`) is moved, one at a time, by its stated 90th-percentile error,
+   up (×(1 + e)) and down (÷(1 + e)), and the limit columns are recomputed by the model's
+   own :func:`~mdsel.model.pair.limit_columns`; the limit's error is the largest relative
+   change of its bound, and the estimate behind it the value that moves it most. A bound
+   that is itself a catalog column the limit columns do not compute (a check added with
+   its own column) takes its own record's error;
+2. a feasible pair is "feasible within estimate error" when some check's relative margin
+   (limit − value)/limit is smaller than its limit's error; an infeasible pair is
+   "infeasible within estimate error" when every check it fails, fails by less than its
+   limit's error (and its energy is finite). Elsewhere the verdict is plain.
+
+The ``feasible`` column is not touched: selection is unchanged. ``docs/model.md``
+("Verdicts within estimate error") gives the choice of error (p90, the conservative one).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from mdsel.catalog.estimate import Estimate
+from mdsel.model.limits import MARGIN_COLUMNS, active_limits
+from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, limit_columns
+from mdsel.pairs.evaluate import EvalSettings, gather
+
+FEASIBLE = "feasible"
+INFEASIBLE = "infeasible"
+WITHIN = " within estimate error"
+VERDICT_COLUMNS = ("verdict", "verdict_check", "verdict_estimate", "verdict_error_pct")
+"""The result columns a verdict adds: the verdict in words, the check (a key of ``LIMITS``)
+and the estimated value (``component.column: rule``) behind it, and that limit's error [%]
+(NaN and "" where the verdict is plain)."""
+P90_Z = 1.6449  # |z| of a standard normal exceeds this 10 % of the time
+
+
+def stated_error(rec: Estimate) -> float:
+    """The error an estimate is taken with [%]: its stated 90th percentile of |relative
+    error|; for a band set by judgement (no stated error, a 1-σ log scatter), the 90th
+    percentile of the scatter the uncertainty study draws, exp(1.645 σ) − 1; 0 for a
+    convention held fixed (no error, no scatter)."""
+    if rec.p90_pct is not None:
+        return float(rec.p90_pct)
+    if rec.median_pct is not None:
+        return float(rec.median_pct)
+    return 100.0 * math.expm1(P90_Z * rec.sigma_log) if rec.sigma_log > 0 else 0.0
+
+
+def _errors(cand, frame: pd.DataFrame, families: dict, keys) -> dict[str, np.ndarray]:
+    """Per column of ``keys``, the stated error of each row of ``frame`` [%] (0: not
+    estimated, or no record)."""
+    out = {}
+    fam = frame["family"].to_numpy() if "family" in frame else np.full(len(frame), "")
+    for col in keys:
+        e = np.zeros(len(frame))
+        for i, name in enumerate(frame.index):
+            cat = families.get(fam[i])
+            rec = cat.estimates.get((str(name), col)) if cat is not None else None
+            if rec is not None:
+                e[i] = stated_error(rec)
+        if e.any():
+            out[col] = e
+    return out
+
+
+def _limit_errors(profile, cand, settings: EvalSettings, im, ir, checks) -> dict:
+    """Per check: (relative error of its bound [%] per pair, the column behind it)."""
+    m = gather(cand.motors, MOTOR_KEYS, im)
+    r = gather(cand.reducers, REDUCER_KEYS, ir)
+    n = len(im)
+    base = limit_columns(profile, m, r, n, settings.inertia_ratio_max)
+    err = {k: np.zeros(n) for k in checks}
+    who = {k: np.full(n, "", dtype=object) for k in checks}
+    moves = [("m", c, e[im]) for c, e in _errors(cand, cand.motors, cand.families, MOTOR_KEYS).items()]
+    moves += [("r", c, e[ir]) for c, e in _errors(cand, cand.reducers, cand.reducer_families, REDUCER_KEYS).items()]  # fmt: skip
+    for side, col, e in moves:
+        for factor in (1 + e / 100, 1 / (1 + e / 100)):
+            mm, rr = (dict(m), r) if side == "m" else (m, dict(r))
+            (mm if side == "m" else rr)[col] = (m if side == "m" else r)[col] * factor
+            moved = limit_columns(profile, mm, rr, n, settings.inertia_ratio_max)
+            for k, c in checks.items():
+                if c.limit not in base:
+                    continue
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    rel = np.abs(moved[c.limit] - base[c.limit]) / np.abs(base[c.limit]) * 100
+                rel = np.where(np.isfinite(rel), rel, 0.0)
+                better = rel > err[k]
+                err[k] = np.where(better, rel, err[k])
+                who[k] = np.where(better, f"{side}:{col}", who[k])
+    for k, c in checks.items():  # a bound that is a catalog column itself
+        if c.limit in base:
+            continue
+        for side, col, e in moves:
+            if col == c.limit:
+                err[k], who[k] = e, np.where(e > 0, f"{side}:{col}", "")
+    return {k: (err[k], who[k]) for k in checks}
+
+
+def _named(cand, side_col: str, motor: str, reducer: str) -> str:
+    """``SGMSH-10AA.M_0_Nm: <rule and its error>`` for the value ``m:M_0_Nm`` of a pair."""
+    side, col = side_col.split(":", 1)
+    name, prov = (motor, cand.motor_prov) if side == "m" else (reducer, cand.reducer_prov)
+    p = prov.at[name, col] if col in prov and name in prov.index else ""
+    return f"{name}.{col}: {str(p).removeprefix('estimated:')}"
+
+
+def add_verdicts(res: pd.DataFrame, profile, cand, settings: EvalSettings, im, ir) -> None:
+    """Add :data:`VERDICT_COLUMNS` to the scored pairs ``res`` (rows: pairs ``im``, ``ir``
+    of ``cand`` on ``profile``, with margins and ``feasible``)."""
+    checks = {k: c for k, c in active_limits(settings.thermal).items() if MARGIN_COLUMNS[k] in res}
+    n = len(res)
+    errs = _limit_errors(profile, cand, settings, np.asarray(im), np.asarray(ir), checks)
+    feasible = res["feasible"].to_numpy(bool)
+    # ratio = |relative margin| / limit's error (< 1: within error). A feasible pair names
+    # its tightest check; an infeasible one the check it fails by most (all must be < 1)
+    tight = np.full(n, np.inf)
+    tight_k = np.full(n, "", dtype=object)
+    worst = np.full(n, -1.0)
+    worst_k = np.full(n, "", dtype=object)
+    fails_outside = np.zeros(n, dtype=bool)
+    for k, c in checks.items():
+        err = errs[k][0]
+        limit = res[c.limit].to_numpy(float)
+        margin = res[MARGIN_COLUMNS[k]].to_numpy(float)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            ratio = np.abs(margin / limit) * 100 / err
+        ratio = np.where(np.isfinite(ratio) & (err > 0), ratio, np.inf)
+        fails = (margin < 0) | (np.isnan(margin) & ~np.isnan(limit))  # or no value
+        fails_outside |= fails & ~(ratio < 1)
+        take = ~fails & (margin >= 0) & (ratio < tight)
+        tight, tight_k = np.where(take, ratio, tight), np.where(take, k, tight_k)
+        take = fails & (ratio > worst)
+        worst, worst_k = np.where(take, ratio, worst), np.where(take, k, worst_k)
+    energy, p_star = res["energy_J"].to_numpy(float), res["P_star_W"].to_numpy(float)
+    finite = np.isfinite(energy) | np.isnan(p_star)  # torque-only sizing: no energy
+    within = np.where(feasible, tight < 1, ~fails_outside & finite & (worst >= 0))
+    best_k = np.where(feasible, tight_k, worst_k)
+    words = np.where(feasible, FEASIBLE, INFEASIBLE).astype(object)
+    res["verdict"] = np.where(within, words + WITHIN, words)
+    res["verdict_check"] = np.where(within, best_k, "")
+    err_pct = np.full(n, np.nan)
+    named = np.full(n, "", dtype=object)
+    motors, reducers = res["motor"].to_numpy(), res["reducer"].to_numpy()
+    for i in np.flatnonzero(within):
+        e, w = errs[best_k[i]]
+        err_pct[i] = e[i]
+        named[i] = _named(cand, w[i], str(motors[i]), str(reducers[i]))
+    res["verdict_estimate"] = named
+    res["verdict_error_pct"] = err_pct
+
+
+__all__ = ["FEASIBLE", "INFEASIBLE", "VERDICT_COLUMNS", "WITHIN", "add_verdicts", "stated_error"]
