@@ -201,6 +201,16 @@ class AxisAnswer(Result):
         The estimated catalog values the unit rests on (provenance entries).
     basis : str
         How the unit was chosen, in words.
+    verdict : str
+        ``feasible``, ``infeasible``, or either followed by ``within estimate error``
+        (:mod:`mdsel.pairs.verdict`): a check passes, or every failed check fails, by less
+        than the stated error of the estimated catalog value behind its limit.
+    verdict_check : str or None
+        Within estimate error: the check (a key of ``LIMITS``) it is about.
+    verdict_estimate : str or None
+        Within estimate error: the estimated value behind that limit, ``part.column: rule``.
+    verdict_error_pct : float or None
+        Within estimate error: that limit's error (the estimate moved by its p90) [%].
     """
 
     axis: str
@@ -214,6 +224,15 @@ class AxisAnswer(Result):
     binding: tuple[str, ...]
     estimated: tuple[str, ...]
     basis: str
+    verdict: str = "feasible"
+    verdict_check: str | None = field(default=None, metadata=OPTIONAL)
+    verdict_estimate: str | None = field(default=None, metadata=OPTIONAL)
+    verdict_error_pct: float | None = field(default=None, metadata=OPTIONAL)
+
+    @property
+    def within_estimate_error(self) -> bool:
+        """The verdict rests on an estimate's error (feasible or not)."""
+        return self.verdict.endswith("within estimate error")
 
 
 @dataclass(frozen=True)
@@ -228,11 +247,14 @@ class Answer(Result):
         Energy per cycle of every axis together [J] (None: not computed).
     feasible : bool
         Every axis's unit passes every check.
+    within_estimate_error : int
+        How many axes' verdicts are "within estimate error" (:class:`AxisAnswer`).
     """
 
     axes: tuple[AxisAnswer, ...]
     energy_J: float | None
     feasible: bool
+    within_estimate_error: int = 0
 
     def to_frame(self) -> pd.DataFrame:
         """One row per axis and check: the axis's pair, parts (part numbers; empty where
@@ -242,6 +264,7 @@ class Answer(Result):
         rows = []
         for a in self.axes:
             head = {"axis": a.axis, "pair": a.pair, "feasible": a.feasible,
+                    "verdict": a.verdict,
                     **{p.role.replace(" ", "_"): p.part for p in a.parts},
                     "energy_J": a.energy_J, "inertia_ratio": a.inertia_ratio,
                     "braking_J": a.braking_J}  # fmt: skip
@@ -546,6 +569,9 @@ class PairRecord(Result):
         Estimated catalog values and unchecked gearbox ratings, in words.
     binding : str, optional
         For an infeasible pair, the checks it fails, in words ("" when feasible).
+    verdict : str, optional
+        ``feasible``, ``infeasible``, or either ``within estimate error``
+        (:mod:`mdsel.pairs.verdict`).
     """
 
     motor: str
@@ -562,6 +588,7 @@ class PairRecord(Result):
     estimated: tuple[str, ...] | None = field(default=None, metadata=OPTIONAL)
     unchecked: tuple[str, ...] | None = field(default=None, metadata=OPTIONAL)
     binding: str | None = field(default=None, metadata=OPTIONAL)  # failed checks, in words
+    verdict: str | None = field(default=None, metadata=OPTIONAL)  # mdsel.pairs.verdict
 
     @classmethod
     def from_frame(cls, df: pd.DataFrame, columns=None) -> tuple[PairRecord, ...]:
@@ -954,6 +981,10 @@ class FewestUnits(Result):
         Relative gap of the energy stage [-].
     estimated, unchecked : dict of str to tuple of str
         Per unit, the estimated catalog values and lacking gearbox ratings, in words.
+    units_within_estimate_error : int
+        How many of ``units`` have a verdict "within estimate error" on an axis they drive.
+    within_estimate_error : dict of str to str
+        Those units -> the axis, the check and the estimated value, in words.
     """
 
     count: int
@@ -968,6 +999,8 @@ class FewestUnits(Result):
     mip_gap: float | None
     estimated: dict[str, tuple[str, ...]]
     unchecked: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    units_within_estimate_error: int = 0
+    within_estimate_error: dict[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

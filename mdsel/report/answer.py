@@ -13,7 +13,7 @@ import html as _html
 import mdsel.results as _results
 from mdsel.report.glossary import NOT_APPLICABLE, NOT_GIVEN
 from mdsel.report.numbers import fmt, fmt_energy, fmt_unit
-from mdsel.report.words import estimated_short
+from mdsel.report.words import PLAIN_WORDS, estimated_short
 from mdsel.results import Answer, AxisAnswer, Check, Part
 
 WIDTH = 100
@@ -87,8 +87,24 @@ def _check_rows(a: AxisAnswer) -> list[list[str]]:
     ]
 
 
-def _axis_lines(a: AxisAnswer, verbose: bool) -> list[str]:
+def verdict_words(a: AxisAnswer) -> str:
+    """The verdict of one axis in words: ``feasible``, ``NOT feasible: <checks>``, or
+    ``feasible within estimate error (thermal (RMS torque) within the 21 % its limit moves
+    with the estimated admissible loss of SGMSH-10AA)`` (:mod:`mdsel.pairs.verdict`)."""
     state = "feasible" if a.feasible else "NOT feasible: " + ", ".join(a.binding)
+    if not a.within_estimate_error or not a.verdict_estimate:
+        return state
+    head = "feasible" if a.feasible else "NOT feasible"
+    where, _ = a.verdict_estimate.split(": ", 1)
+    part, col = where.rsplit(".", 1) if "." in where else (where, "")
+    check = next((c.words for c in a.checks if c.check == a.verdict_check), a.verdict_check)
+    err = f"{fmt(a.verdict_error_pct, 2)} % " if a.verdict_error_pct is not None else ""
+    return (f"{head} within estimate error ({check} within the {err}its limit moves with the "
+            f"estimated {PLAIN_WORDS.get(col, col)} of {part})")  # fmt: skip
+
+
+def _axis_lines(a: AxisAnswer, verbose: bool) -> list[str]:
+    state = verdict_words(a)
     lines = [
         f"axis {a.axis}: {a.pair.replace('+', ' + ')}, {fmt_energy(a.energy_J)} per cycle, {state}",
         f"  ({a.basis})",
@@ -108,7 +124,8 @@ def _machine_lines(ans: Answer) -> list[str]:
     for a in ans.axes:
         motor, gear, drive = (p.part or "—" for p in a.parts[:3])
         rows.append([a.axis, motor, gear if a.parts[1].part else "direct", drive,
-                     fmt_energy(a.energy_J), "yes" if a.feasible else "NO"])  # fmt: skip
+                     fmt_energy(a.energy_J), ("yes" if a.feasible else "NO")
+                     + (" ~" if a.within_estimate_error else "")])  # fmt: skip
     lines = fit_table(("axis", "motor", "gearbox", "drive", "E per cycle", "feasible"),
                       rows, (False, False, False, False, True, False))  # fmt: skip
     checks: dict[str, list[str]] = {}
@@ -126,6 +143,10 @@ def _machine_lines(ans: Answer) -> list[str]:
     if resist:
         lines.append("  braking resistor: not selected (braking resistors are not in the catalogs "
                      "yet)")  # fmt: skip
+    if ans.within_estimate_error:  # "yes ~": the verdict rests on an estimate's error
+        lines.append(f"  ~ {ans.within_estimate_error} of {len(ans.axes)} axes within estimate "
+                     "error:")  # fmt: skip
+        lines += [f"    {a.axis}: {verdict_words(a)}" for a in ans.axes if a.within_estimate_error]
     est: dict[str, None] = {}
     for a in ans.axes:
         est.update(dict.fromkeys(estimated_short(a.estimated)))
@@ -137,6 +158,8 @@ def answer_lines(ans: Answer, title: str = "", verbose: bool = False) -> list[st
     """The answer box as text lines (within :data:`WIDTH` columns but for long words)."""
     n = len(ans.axes)
     state = "every check passes" if ans.feasible else "NOT feasible"
+    if ans.within_estimate_error:
+        state += f", {ans.within_estimate_error} within estimate error"
     head = f"ANSWER{' — ' + title if title else ''}"
     lines = [head, f"  {n} {'axis' if n == 1 else 'axes'}, {fmt_energy(ans.energy_J)} per cycle, "
              f"{state}"]  # fmt: skip
@@ -181,7 +204,7 @@ def _e(x) -> str:
 
 
 def _axis_html(a: AxisAnswer) -> str:
-    state = "feasible" if a.feasible else "NOT feasible: " + ", ".join(a.binding)
+    state = verdict_words(a)
     bad = "" if a.feasible else " bad"
     parts = "".join(f"<li>{_e(part_text(p))}</li>" for p in a.parts)
     rows = "".join(
@@ -206,6 +229,8 @@ def answer_html(ans: Answer, title: str = "", heading: bool = True) -> str:
     one card per axis (parts, energy, utilisation table); narrow enough for a phone."""
     n = len(ans.axes)
     state = "every check passes" if ans.feasible else "NOT feasible"
+    if ans.within_estimate_error:
+        state += f", {ans.within_estimate_error} within estimate error"
     head = (
         f"<p class='summary'><b>{n} {'axis' if n == 1 else 'axes'}, "
         f"{_e(fmt_energy(ans.energy_J))} per cycle</b>, {_e(state)}</p>"

@@ -78,7 +78,23 @@ def axis_answer(axis: str, row, cand: Candidates, thermal: str, basis: str) -> A
         binding=tuple(c.words for c in checks if c.status in ("exceeded", "no value")),
         estimated=tuple(cand.estimated(cand.motor_index(motor), cand.reducer_index(reducer))),
         basis=basis,
+        **verdict_fields(row),
     )
+
+
+def verdict_fields(row) -> dict:
+    """The verdict of a scored row (:mod:`mdsel.pairs.verdict`) as :class:`AxisAnswer`
+    fields; a row without verdict columns gets the plain verdict of its ``feasible``."""
+    plain = "feasible" if bool(row["feasible"]) else "infeasible"
+    verdict = str(row.get("verdict") or plain)
+    if not verdict.endswith("within estimate error"):
+        return {"verdict": verdict}
+    return {
+        "verdict": verdict,
+        "verdict_check": str(row["verdict_check"]),
+        "verdict_estimate": str(row["verdict_estimate"]),
+        "verdict_error_pct": _number(row.get("verdict_error_pct")),
+    }
 
 
 def failed_words(frame: pd.DataFrame) -> list[str]:
@@ -101,9 +117,15 @@ def answer(axes: list[AxisAnswer]) -> Answer:
     """The answer box of ``axes``: their energies summed (None if one is not computed)."""
     energies = [a.energy_J for a in axes]
     total = None if any(e is None for e in energies) else float(sum(energies))  # type: ignore[arg-type]
-    return Answer(axes=tuple(axes), energy_J=total, feasible=all(a.feasible for a in axes))
+    return Answer(
+        axes=tuple(axes),
+        energy_J=total,
+        feasible=all(a.feasible for a in axes),
+        within_estimate_error=sum(a.within_estimate_error for a in axes),
+    )
 
 
 __all__ = [
     "NO_DRIVE", "NO_RESISTOR", "answer", "axis_answer", "failed_words", "least_failing", "parts",
+    "verdict_fields",
 ]  # fmt: skip

@@ -183,7 +183,7 @@ def pair_records(df, extra=()) -> tuple[PairRecord, ...]:
     ``PAIR_KEYS`` and ``extra`` (e.g. ``gap_pct``, ``distance``) that the table has."""
     if "feasible" in df and "binding" not in df:
         df = df.assign(binding=failed_words(df))
-    return PairRecord.from_frame(df, [*PAIR_KEYS, *extra, "binding"])
+    return PairRecord.from_frame(df, [*PAIR_KEYS, *extra, "binding", "verdict"])
 
 
 def solve_axis(

@@ -12,6 +12,7 @@ from mdsel.assign.milp import fewest_units, tradeoff
 from mdsel.assign.milp.parts import check_count
 from mdsel.exceptions import InfeasibleError
 from mdsel.model.axis import cycle_energy, shared_bus_energy
+from mdsel.model.limits import LIMITS
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
 from mdsel.pairs.stage2 import binding, objective_column, pair_violations
 from mdsel.pairs.verdict import add_verdicts
@@ -231,10 +232,25 @@ def machine_answer(problem: MachineProblem, frames, col: str, assignment=None) -
     return answer(axes)
 
 
-def _fewest_record(problem: MachineProblem, fu, units: pd.DataFrame, label, max_units):
+def units_within_error(problem: MachineProblem, frames, assignment, label) -> dict[str, str]:
+    """The units of an assignment (unit position per axis) whose verdict on an axis they
+    drive is "within estimate error": unit label -> axis, verdict, check and estimate."""
+    out: dict[str, str] = {}
+    for a, u in enumerate(assignment):
+        row = frames[a].iloc[int(u)]
+        if str(row.get("verdict", "")).endswith("within estimate error"):
+            words = LIMITS[str(row["verdict_check"])].words
+            why = f"{problem.axes[a].name}: {row['verdict']} ({words}; {row['verdict_estimate']})"
+            out[label[int(u)]] = out[label[int(u)]] + "; " + why if label[int(u)] in out else why
+    return out
+
+
+def _fewest_record(problem: MachineProblem, fu, units: pd.DataFrame, label, max_units, frames):
     """The MILP's fewest-units answer ``fu`` as a :class:`~mdsel.results.FewestUnits`, with
-    the estimated values and the unchecked ratings of its units."""
+    the estimated values and the unchecked ratings of its units, and those of its units
+    whose verdict is within estimate error (on ``frames``, the axes' scored units)."""
     cand = problem.candidates
+    within = units_within_error(problem, frames, fu.assignment, label)
     return FewestUnits(
         count=fu.count,
         count_kind=fu.count_kind,
@@ -255,6 +271,8 @@ def _fewest_record(problem: MachineProblem, fu, units: pd.DataFrame, label, max_
             for u in fu.units
             if cand.unchecked(int(units.iloc[u]["ir"]))
         },
+        units_within_estimate_error=len(within),
+        within_estimate_error=within,
     )
 
 
@@ -335,7 +353,7 @@ def solve_machine(
         box = machine_answer(problem, frames, col)
         return MachineResult(**base, fewest_units=fail, tradeoff=(), answer=box)
     label = [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
-    fewest = _fewest_record(problem, fu, units, label, max_units)
+    fewest = _fewest_record(problem, fu, units, label, max_units, frames)
     tr = tradeoff(feas, energy, um, ur, count=kind, progress=progress)
     points = tuple(
         TradeoffPoint(p.max_units, p.energy_J, p.count, tuple(label[u] for u in p.units), p.status)

@@ -9,6 +9,7 @@ import numpy as np
 from mdsel.model.limits import MARGIN_COLUMNS
 from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, vendor_figures
 from mdsel.pairs.evaluate import evaluate_pairs, gather, violations
+from mdsel.pairs.verdict import add_verdicts
 from mdsel.results import AxisLoad, EnergyTerms, PairResult, VendorFigures, Violation, py
 from mdsel.select.answer import answer, axis_answer
 from mdsel.select.problem import AxisProblem, require
@@ -53,6 +54,7 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
     ax, cand, settings = problem.axis, problem.candidates, problem.settings
     im, ir = cand.motor_index(motor), cand.reducer_index(reducer)
     res = evaluate_pairs(ax.profile, cand.motors, cand.reducers, [im], [ir], settings)
+    add_verdicts(res, ax.profile, cand, settings, [im], [ir])  # within estimate error?
     r = {str(k): py(v) for k, v in res.iloc[0].items()}
     m_par = gather(cand.motors, MOTOR_KEYS, [im])
     r_par = gather(cand.reducers, REDUCER_KEYS, [ir])
