@@ -55,7 +55,23 @@ def stated_error(rec: Estimate) -> float:
     return 100.0 * math.expm1(P90_Z * rec.sigma_log) if rec.sigma_log > 0 else 0.0
 
 
-def _errors(cand, frame: pd.DataFrame, families: dict, keys) -> dict[str, np.ndarray]:
+def _record(cat, prov: pd.DataFrame, name: str, col: str) -> Estimate | None:
+    """The estimate record of ``name.col``; a column whose provenance was copied from an
+    estimated one (``M_max_eff_Nm`` from ``M_max_Nm``) takes that column's record."""
+    rec = cat.estimates.get((name, col))
+    if rec is not None or col not in prov or name not in prov.index:
+        return rec
+    p = prov.at[name, col]
+    if not (isinstance(p, str) and p.startswith("estimated:")):
+        return None
+    row = prov.loc[name]
+    return next(
+        (cat.estimates[(name, c)] for c, q in row.items() if q == p and (name, c) in cat.estimates),
+        None,
+    )
+
+
+def _errors(frame: pd.DataFrame, prov: pd.DataFrame, families: dict, keys) -> dict:
     """Per column of ``keys``, the stated error of each row of ``frame`` [%] (0: not
     estimated, or no record)."""
     out = {}
@@ -64,7 +80,7 @@ def _errors(cand, frame: pd.DataFrame, families: dict, keys) -> dict[str, np.nda
         e = np.zeros(len(frame))
         for i, name in enumerate(frame.index):
             cat = families.get(fam[i])
-            rec = cat.estimates.get((str(name), col)) if cat is not None else None
+            rec = _record(cat, prov, str(name), col) if cat is not None else None
             if rec is not None:
                 e[i] = stated_error(rec)
         if e.any():
@@ -73,15 +89,18 @@ def _errors(cand, frame: pd.DataFrame, families: dict, keys) -> dict[str, np.nda
 
 
 def _limit_errors(profile, cand, settings: EvalSettings, im, ir, checks) -> dict:
-    """Per check: (relative error of its bound [%] per pair, the column behind it)."""
+    """Per check and direction (``down``: the bound can fall, what a passing check risks;
+    ``up``: it can rise, what a failing one hopes for): (the largest relative move of the
+    bound [%] per pair, the value behind it as ``m:column`` or ``r:column``)."""
     m = gather(cand.motors, MOTOR_KEYS, im)
     r = gather(cand.reducers, REDUCER_KEYS, ir)
     n = len(im)
     base = limit_columns(profile, m, r, n, settings.inertia_ratio_max)
-    err = {k: np.zeros(n) for k in checks}
-    who = {k: np.full(n, "", dtype=object) for k in checks}
-    moves = [("m", c, e[im]) for c, e in _errors(cand, cand.motors, cand.families, MOTOR_KEYS).items()]
-    moves += [("r", c, e[ir]) for c, e in _errors(cand, cand.reducers, cand.reducer_families, REDUCER_KEYS).items()]  # fmt: skip
+    out = {(k, d): (np.zeros(n), np.full(n, "", dtype=object)) for k in checks for d in (1, -1)}
+    motor_e = _errors(cand.motors, cand.motor_prov, cand.families, MOTOR_KEYS)
+    reducer_e = _errors(cand.reducers, cand.reducer_prov, cand.reducer_families, REDUCER_KEYS)
+    moves = [("m", c, e[im]) for c, e in motor_e.items()]
+    moves += [("r", c, e[ir]) for c, e in reducer_e.items()]
     for side, col, e in moves:
         for factor in (1 + e / 100, 1 / (1 + e / 100)):
             mm, rr = (dict(m), r) if side == "m" else (m, dict(r))
@@ -91,18 +110,24 @@ def _limit_errors(profile, cand, settings: EvalSettings, im, ir, checks) -> dict
                 if c.limit not in base:
                     continue
                 with np.errstate(invalid="ignore", divide="ignore"):
-                    rel = np.abs(moved[c.limit] - base[c.limit]) / np.abs(base[c.limit]) * 100
+                    rel = (moved[c.limit] - base[c.limit]) / np.abs(base[c.limit]) * 100
                 rel = np.where(np.isfinite(rel), rel, 0.0)
-                better = rel > err[k]
-                err[k] = np.where(better, rel, err[k])
-                who[k] = np.where(better, f"{side}:{col}", who[k])
+                for d in (1, -1):
+                    err, who = out[(k, d)]
+                    better = d * rel > err
+                    out[(k, d)] = (
+                        np.where(better, d * rel, err),
+                        np.where(better, f"{side}:{col}", who),
+                    )
     for k, c in checks.items():  # a bound that is a catalog column itself
         if c.limit in base:
             continue
         for side, col, e in moves:
             if col == c.limit:
-                err[k], who[k] = e, np.where(e > 0, f"{side}:{col}", "")
-    return {k: (err[k], who[k]) for k in checks}
+                who = np.where(e > 0, f"{side}:{col}", "")
+                out[(k, 1)] = e, who
+                out[(k, -1)] = 100 * (1 - 1 / (1 + e / 100)), who
+    return out
 
 
 def _named(cand, side_col: str, motor: str, reducer: str) -> str:
@@ -128,9 +153,10 @@ def add_verdicts(res: pd.DataFrame, profile, cand, settings: EvalSettings, im, i
     worst_k = np.full(n, "", dtype=object)
     fails_outside = np.zeros(n, dtype=bool)
     for k, c in checks.items():
-        err = errs[k][0]
         limit = res[c.limit].to_numpy(float)
         margin = res[MARGIN_COLUMNS[k]].to_numpy(float)
+        # a passing check risks a lower bound, a failing one hopes for a higher one
+        err = np.where(margin >= 0, errs[(k, -1)][0], errs[(k, 1)][0])
         with np.errstate(invalid="ignore", divide="ignore"):
             ratio = np.abs(margin / limit) * 100 / err
         ratio = np.where(np.isfinite(ratio) & (err > 0), ratio, np.inf)
@@ -151,7 +177,7 @@ def add_verdicts(res: pd.DataFrame, profile, cand, settings: EvalSettings, im, i
     named = np.full(n, "", dtype=object)
     motors, reducers = res["motor"].to_numpy(), res["reducer"].to_numpy()
     for i in np.flatnonzero(within):
-        e, w = errs[best_k[i]]
+        e, w = errs[(best_k[i], -1 if feasible[i] else 1)]
         err_pct[i] = e[i]
         named[i] = _named(cand, w[i], str(motors[i]), str(reducers[i]))
     res["verdict_estimate"] = named

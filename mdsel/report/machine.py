@@ -104,6 +104,12 @@ def fewest_units_lines(fu: FewestUnits | Failure | None, verbose: bool = True) -
     for ax, u in fu.assignment.items():
         by_unit.setdefault(u, []).append(ax)
     lines += [f"  {u}: axes {', '.join(axes)}" for u, axes in by_unit.items()]
+    if fu.units_within_estimate_error:
+        n = fu.units_within_estimate_error
+        lines.append(f"  ~ {n} of its {len(fu.units)} units feasible within estimate error:")
+        lines += [f"    {u}: {why}" for u, why in fu.within_estimate_error.items()]
+    else:
+        lines.append("  none of its units is within estimate error")
     for unit, est in fu.estimated.items():
         if est and verbose:
             lines.append(f"  ~ {unit} rests on {len(est)} estimated catalog values:")

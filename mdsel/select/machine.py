@@ -232,6 +232,24 @@ def machine_answer(problem: MachineProblem, frames, col: str, assignment=None) -
     return answer(axes)
 
 
+def label_of(units: pd.DataFrame) -> list[str]:
+    """The unit labels ``motor+reducer`` of a unit table."""
+    return [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
+
+
+def unit_verdict(frames, u: int) -> str:
+    """The verdict of unit ``u`` over every axis (``frames``): infeasible if one axis is
+    (within estimate error if every failing axis is), else feasible within estimate error
+    if one axis is, else feasible."""
+    v = [str(f["verdict"].iloc[u]) if "verdict" in f else "" for f in frames]
+    if any(x.startswith("infeasible") for x in v):
+        bad = [x for x in v if x.startswith("infeasible")]
+        return (
+            "infeasible within estimate error" if all("within" in x for x in bad) else "infeasible"
+        )
+    return "feasible within estimate error" if any("within" in x for x in v) else "feasible"
+
+
 def units_within_error(problem: MachineProblem, frames, assignment, label) -> dict[str, str]:
     """The units of an assignment (unit position per axis) whose verdict on an axis they
     drive is "within estimate error": unit label -> axis, verdict, check and estimate."""
@@ -323,6 +341,8 @@ def solve_machine(
     ok_optima = [o for o in optima if isinstance(o, Optimum)]
     ratio = np.stack([f["inertia_ratio"].to_numpy(float) for f in frames])
     common, sl = _common_unit(problem, ok_optima, units, feas, energy, value, objective, top, ratio)
+    at = {lab: u for u, lab in enumerate(label_of(units))}
+    sl = tuple(replace(r, verdict=unit_verdict(frames, at[f"{r.motor}+{r.reducer}"])) for r in sl)
     uncovered = tuple(
         UncoveredAxis(a.name, a.binding_constraints or {}, pair_violations(fr))
         for a, f, fr in zip(axes, feas, frames, strict=True)
