@@ -1,0 +1,84 @@
+"""Verdicts within estimate error (mdsel/pairs/verdict.py), against hand values."""
+
+import math
+from pathlib import Path
+
+import pytest
+
+from mdsel.case import load_case
+from mdsel.catalog.estimate import Estimate
+from mdsel.pairs.verdict import stated_error
+from mdsel.select.axis import solve_axis
+
+ROOT = Path(__file__).resolve().parents[2]
+SGMSH = ROOT / "tests" / "data" / "yaskawa_sgmsh_rms.yaml"
+
+
+def test_stated_error_is_the_p90_or_the_p90_of_the_drawn_band():
+    assert stated_error(Estimate("law", median_pct=22.0, p90_pct=40.0)) == 40.0
+    assert stated_error(Estimate("law", median_pct=22.0)) == 22.0
+    # a band set by judgement, drawn with σ = ln 1.5: its p90 is 1.5^1.6449 − 1 = 94.8 %
+    assert stated_error(Estimate("band", sigma_log=math.log(1.5))) == pytest.approx(94.83, abs=0.01)
+    assert stated_error(Estimate("convention")) == 0.0  # held fixed: no error
+
+
+@pytest.fixture(scope="module")
+def sgmsh():
+    problem = load_case(SGMSH).axis_problem("feed")
+    return problem, solve_axis(problem)
+
+
+def test_sgmsh_above_rated_torque_is_feasible_within_estimate_error(sgmsh):
+    """Issue 20: SGMSH-10AA at T_rms above its rated 3.18 N m passes only because its stall
+    point (hence its continuous-service curve) is estimated from the P* law."""
+    problem, res = sgmsh
+    a = res.answer.axes[0]
+    assert a.pair == "SGMSH-10AA+direct" and a.feasible
+    row = res.pairs.set_index("motor").loc["SGMSH-10AA"]
+    assert row["M_rms_Nm"] > 3.18  # the sheet's rated torque
+    assert a.verdict == "feasible within estimate error"
+    assert a.verdict_check in ("thermal", "thermal_current")
+    assert a.verdict_estimate.startswith("SGMSH-10AA.P_star_W: pstar_M0(")
+    # by hand, Eq. 19 with R, k_f1 held: I_lim = sqrt((P* − k_f1 ω)/(d_r R)); P* divided by
+    # 1 + p90 (39.62 %, the law's stored error) moves the bound down by
+    m = problem.candidates.motors.loc["SGMSH-10AA"]
+    rec = problem.candidates.families["yaskawa_sgmsh_200v"].estimates[("SGMSH-10AA", "P_star_W")]
+    assert rec.p90_pct == pytest.approx(39.62)
+    w = row["omega_m_rms_rad_s"]
+    iron = m["k_f1"] * w + m["k_f2"] * w**2
+    drop = 1 - math.sqrt((m["P_star_W"] / 1.3962 - iron) / (m["P_star_W"] - iron))
+    assert a.verdict_error_pct == pytest.approx(100 * drop, rel=1e-6)  # 18.33 %
+    # and the margin is smaller: 1.3 % of the limit
+    assert row["margin_thermal_current_A"] / row["I_lim_A"] < drop
+    # the other motors are far from their limits: plain verdicts
+    others = res.pairs[res.pairs["motor"] != "SGMSH-10AA"]
+    assert (others["verdict"] == "feasible").all() and (others["verdict_check"] == "").all()
+    # the shortlist record carries it too; feasible (and selection) are unchanged
+    assert res.shortlist[0].verdict == "feasible within estimate error"
+    assert res.shortlist[0].feasible is True
+
+
+def test_a_small_failure_resting_on_an_estimate_is_infeasible_within_error(tmp_path):
+    text = SGMSH.read_text(encoding="utf-8").replace("m_carriage_kg: 1860", "m_carriage_kg: 1900")
+    text = text.replace("../../mdsel/catalogs/", f"{ROOT}/mdsel/catalogs/")
+    (tmp_path / "c.yaml").write_text(text, encoding="utf-8")
+    res = solve_axis(load_case(tmp_path / "c.yaml").axis_problem("feed"))
+    row = res.pairs.set_index("motor").loc["SGMSH-10AA"]
+    assert not row["feasible"]
+    assert 0 < -row["margin_thermal_Nm"] / row["M_lim_Nm"] < 0.05  # fails by a few %
+    assert row["verdict"] == "infeasible within estimate error"
+    assert row["verdict_check"] in ("thermal", "thermal_current")
+
+
+def test_verdict_columns_agree_with_feasible_and_plain_verdicts_name_nothing():
+    """The winch on Phase U3 (2000 rpm winding): every pair has one of the four verdicts,
+    a plain one names no check or estimate, and ``feasible`` is untouched."""
+    res = solve_axis(load_case(ROOT / "cases" / "winch_phase_2000.yaml").axis_problem())
+    v = res.pairs["verdict"]
+    assert set(v) <= {
+        "feasible", "infeasible", "feasible within estimate error",
+        "infeasible within estimate error",
+    }  # fmt: skip
+    plain = res.pairs[v.isin(["feasible", "infeasible"])]
+    assert (plain["verdict_estimate"] == "").all() and plain["verdict_error_pct"].isna().all()
+    assert ((res.pairs["feasible"]) == v.str.startswith("feasible")).all()
