@@ -25,6 +25,7 @@ from mdsel.pairs.candidates import Candidates
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
 from mdsel.pairs.fast import evaluate_fast, fill_exact
 from mdsel.pairs.stage2 import evaluate_all, nearest, pareto, shortlist
+from mdsel.pairs.verdict import VERDICT_COLUMNS
 from mdsel.report.progress import make_progress
 from mdsel.report.text import table
 
@@ -248,7 +249,8 @@ def test_evaluate_all_and_consumers_never_show_nan(synthetic):
     res = evaluate_all(profile, cand, s, progress=lambda d, t: calls.append((d, t)))
     im, ir = cand.pairs()
     ref = evaluate_pairs(profile, motors, reducers, im, ir, s)
-    assert list(res.columns) == [*ref.columns, "motor_family", "reducer_family"]
+    # the families, then the verdict columns (mdsel/pairs/verdict.py) after the model's
+    assert list(res.columns) == [*ref.columns, "motor_family", "reducer_family", *VERDICT_COLUMNS]
     assert calls[-1] == (len(ref), len(ref))
     assert all(a[0] <= b[0] for a, b in itertools.pairwise(calls))
     # NaN energy ("not computed") only where infeasible: shortlist and Pareto never see it
