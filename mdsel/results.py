@@ -495,6 +495,9 @@ class PairResult(ShowsAnswer, Result):
         T_L, T_P, T_S, T_rms and J_L at the motor shaft, as a maker's sizing sheet prints.
     answer : Answer, optional
         The answer box: bill of materials, energy, utilisation per check (first in JSON).
+    verdict : str, optional
+        ``feasible``, ``infeasible``, or either ``within estimate error``
+        (:mod:`mdsel.pairs.verdict`; the check and estimate are in ``answer``).
     """
 
     case: str
@@ -537,6 +540,7 @@ class PairResult(ShowsAnswer, Result):
     omega_in_n_rad_s: float | None = None
     vendor: VendorFigures | None = field(default=None, metadata=OPTIONAL)
     answer: Answer | None = field(default=None, metadata=OPTIONAL)
+    verdict: str | None = field(default=None, metadata=OPTIONAL)
 
 
 @dataclass(frozen=True)

@@ -93,6 +93,7 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
         cycle_rate_note=cycle_rate_note(cand, ir, ax.profile.t_c),
         vendor=VendorFigures(**vendor),
         answer=answer([axis_answer(ax.name, r, cand, settings.thermal, "the pair asked for")]),
+        verdict=str(r["verdict"]),
     )
 
 
