@@ -30,6 +30,7 @@ import pandas as pd
 
 from mdsel.catalog.estimate import Estimate
 from mdsel.model.limits import MARGIN_COLUMNS, active_limits
+from mdsel.model.moments import moments_of
 from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, limit_columns
 from mdsel.pairs.evaluate import EvalSettings, gather
 
@@ -55,16 +56,14 @@ def stated_error(rec: Estimate) -> float:
     return 100.0 * math.expm1(P90_Z * rec.sigma_log) if rec.sigma_log > 0 else 0.0
 
 
-def _record(cat, prov: pd.DataFrame, name: str, col: str) -> Estimate | None:
-    """The estimate record of ``name.col``; a column whose provenance was copied from an
-    estimated one (``M_max_eff_Nm`` from ``M_max_Nm``) takes that column's record."""
+def _record(cat, row: dict, name: str, col: str) -> Estimate | None:
+    """The estimate record of ``name.col`` (``row``: the component's provenance by column);
+    a column whose provenance was copied from an estimated one (``M_max_eff_Nm`` from
+    ``M_max_Nm``) takes that column's record."""
     rec = cat.estimates.get((name, col))
-    if rec is not None or col not in prov or name not in prov.index:
+    p = row.get(col)
+    if rec is not None or not (isinstance(p, str) and p.startswith("estimated:")):
         return rec
-    p = prov.at[name, col]
-    if not (isinstance(p, str) and p.startswith("estimated:")):
-        return None
-    row = prov.loc[name]
     return next(
         (cat.estimates[(name, c)] for c, q in row.items() if q == p and (name, c) in cat.estimates),
         None,
@@ -74,38 +73,48 @@ def _record(cat, prov: pd.DataFrame, name: str, col: str) -> Estimate | None:
 def _errors(frame: pd.DataFrame, prov: pd.DataFrame, families: dict, keys) -> dict:
     """Per column of ``keys``, the stated error of each row of ``frame`` [%] (0: not
     estimated, or no record)."""
-    out = {}
     fam = frame["family"].to_numpy() if "family" in frame else np.full(len(frame), "")
-    for col in keys:
-        e = np.zeros(len(frame))
-        for i, name in enumerate(frame.index):
-            cat = families.get(fam[i])
-            rec = _record(cat, prov, str(name), col) if cat is not None else None
+    rows = prov.to_dict("index") if len(prov) else {}
+    e = {col: np.zeros(len(frame)) for col in keys}
+    for i, name in enumerate(frame.index):
+        cat = families.get(fam[i])
+        if cat is None or not cat.estimates:
+            continue
+        row = rows.get(name, {})
+        for col in keys:
+            rec = _record(cat, row, str(name), col)
             if rec is not None:
-                e[i] = stated_error(rec)
-        if e.any():
-            out[col] = e
-    return out
+                e[col][i] = stated_error(rec)
+    return {col: v for col, v in e.items() if v.any()}
 
 
-def _limit_errors(profile, cand, settings: EvalSettings, im, ir, checks) -> dict:
+def stated_errors(cand) -> tuple[dict, dict]:
+    """The stated errors [%] of the estimated motor and reducer values of ``cand``, per
+    column, one per row (0: not estimated): compute once, pass to :func:`add_verdicts`."""
+    return (
+        _errors(cand.motors, cand.motor_prov, cand.families, MOTOR_KEYS),
+        _errors(cand.reducers, cand.reducer_prov, cand.reducer_families, REDUCER_KEYS),
+    )
+
+
+def _limit_errors(profile, cand, settings: EvalSettings, im, ir, checks, errors) -> dict:
     """Per check and direction (``down``: the bound can fall, what a passing check risks;
     ``up``: it can rise, what a failing one hopes for): (the largest relative move of the
     bound [%] per pair, the value behind it as ``m:column`` or ``r:column``)."""
     m = gather(cand.motors, MOTOR_KEYS, im)
     r = gather(cand.reducers, REDUCER_KEYS, ir)
     n = len(im)
-    base = limit_columns(profile, m, r, n, settings.inertia_ratio_max)
+    mo = moments_of(profile, None)  # once: every move below reuses the profile's moments
+    base = limit_columns(profile, m, r, n, settings.inertia_ratio_max, mo)
     out = {(k, d): (np.zeros(n), np.full(n, "", dtype=object)) for k in checks for d in (1, -1)}
-    motor_e = _errors(cand.motors, cand.motor_prov, cand.families, MOTOR_KEYS)
-    reducer_e = _errors(cand.reducers, cand.reducer_prov, cand.reducer_families, REDUCER_KEYS)
+    motor_e, reducer_e = errors if errors is not None else stated_errors(cand)
     moves = [("m", c, e[im]) for c, e in motor_e.items()]
     moves += [("r", c, e[ir]) for c, e in reducer_e.items()]
     for side, col, e in moves:
         for factor in (1 + e / 100, 1 / (1 + e / 100)):
             mm, rr = (dict(m), r) if side == "m" else (m, dict(r))
             (mm if side == "m" else rr)[col] = (m if side == "m" else r)[col] * factor
-            moved = limit_columns(profile, mm, rr, n, settings.inertia_ratio_max)
+            moved = limit_columns(profile, mm, rr, n, settings.inertia_ratio_max, mo)
             for k, c in checks.items():
                 if c.limit not in base:
                     continue
@@ -138,12 +147,15 @@ def _named(cand, side_col: str, motor: str, reducer: str) -> str:
     return f"{name}.{col}: {str(p).removeprefix('estimated:')}"
 
 
-def add_verdicts(res: pd.DataFrame, profile, cand, settings: EvalSettings, im, ir) -> None:
+def add_verdicts(
+    res: pd.DataFrame, profile, cand, settings: EvalSettings, im, ir, errors=None
+) -> None:
     """Add :data:`VERDICT_COLUMNS` to the scored pairs ``res`` (rows: pairs ``im``, ``ir``
-    of ``cand`` on ``profile``, with margins and ``feasible``)."""
+    of ``cand`` on ``profile``, with margins and ``feasible``); ``errors``: the candidates'
+    :func:`stated_errors` (None: computed here)."""
     checks = {k: c for k, c in active_limits(settings.thermal).items() if MARGIN_COLUMNS[k] in res}
     n = len(res)
-    errs = _limit_errors(profile, cand, settings, np.asarray(im), np.asarray(ir), checks)
+    errs = _limit_errors(profile, cand, settings, np.asarray(im), np.asarray(ir), checks, errors)
     feasible = res["feasible"].to_numpy(bool)
     # ratio = |relative margin| / limit's error (< 1: within error). A feasible pair names
     # its tightest check; an infeasible one the check it fails by most (all must be < 1)
@@ -184,4 +196,12 @@ def add_verdicts(res: pd.DataFrame, profile, cand, settings: EvalSettings, im, i
     res["verdict_error_pct"] = err_pct
 
 
-__all__ = ["FEASIBLE", "INFEASIBLE", "VERDICT_COLUMNS", "WITHIN", "add_verdicts", "stated_error"]
+__all__ = [
+    "FEASIBLE",
+    "INFEASIBLE",
+    "VERDICT_COLUMNS",
+    "WITHIN",
+    "add_verdicts",
+    "stated_error",
+    "stated_errors",
+]

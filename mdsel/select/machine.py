@@ -15,7 +15,7 @@ from mdsel.model.axis import cycle_energy, shared_bus_energy
 from mdsel.model.limits import LIMITS
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
 from mdsel.pairs.stage2 import binding, objective_column, pair_violations
-from mdsel.pairs.verdict import add_verdicts
+from mdsel.pairs.verdict import add_verdicts, stated_errors
 from mdsel.results import (
     Answer,
     CommercialUnit,
@@ -50,8 +50,9 @@ def axes_matrix(
         evaluate_pairs(a.profile, cand.motors, cand.reducers, im, ir, settings)
         for a in problem.axes
     ]
+    errors = stated_errors(cand)
     for a, f in zip(problem.axes, frames, strict=True):  # "feasible within estimate error"
-        add_verdicts(f, a.profile, cand, settings, im, ir)
+        add_verdicts(f, a.profile, cand, settings, im, ir, errors)
     units = pd.DataFrame(
         {
             "motor": cand.motors.index.to_numpy()[im],
