@@ -15,7 +15,7 @@ pass or fail only by less than that error. Per pair and per active check of
 2. a feasible pair is "feasible within estimate error" when some check's relative margin
    (limit − value)/limit is smaller than its limit's error; an infeasible pair is
    "infeasible within estimate error" when every check it fails, fails by less than its
-   limit's error (and its energy is finite). Elsewhere the verdict is plain.
+   limit's error (and some current gives its torques). Elsewhere the verdict is plain.
 
 The ``feasible`` column is not touched: selection is unchanged. ``docs/model.md``
 ("Verdicts within estimate error") gives the choice of error (p90, the conservative one).
@@ -178,9 +178,10 @@ def add_verdicts(
         tight, tight_k = np.where(take, ratio, tight), np.where(take, k, tight_k)
         take = fails & (ratio > worst)
         worst, worst_k = np.where(take, ratio, worst), np.where(take, k, worst_k)
-    energy, p_star = res["energy_J"].to_numpy(float), res["P_star_W"].to_numpy(float)
-    finite = np.isfinite(energy) | np.isnan(p_star)  # torque-only sizing: no energy
-    within = np.where(feasible, tight < 1, ~fails_outside & finite & (worst >= 0))
+    # an infinite energy (no current at all) is never within error; NaN is "not computed"
+    # (a pair the fast path proved infeasible): its checks decide
+    no_current = np.isinf(res["energy_J"].to_numpy(float))
+    within = np.where(feasible, tight < 1, ~fails_outside & ~no_current & (worst >= 0))
     best_k = np.where(feasible, tight_k, worst_k)
     words = np.where(feasible, FEASIBLE, INFEASIBLE).astype(object)
     res["verdict"] = np.where(within, words + WITHIN, words)

@@ -59,15 +59,21 @@ def test_sgmsh_above_rated_torque_is_feasible_within_estimate_error(sgmsh):
 
 
 def test_a_small_failure_resting_on_an_estimate_is_infeasible_within_error(tmp_path):
-    text = SGMSH.read_text(encoding="utf-8").replace("m_carriage_kg: 1860", "m_carriage_kg: 1900")
+    text = SGMSH.read_text(encoding="utf-8").replace("m_carriage_kg: 1860", "m_carriage_kg: 2050")
     text = text.replace("../../mdsel/catalogs/", f"{ROOT}/mdsel/catalogs/")
     (tmp_path / "c.yaml").write_text(text, encoding="utf-8")
-    res = solve_axis(load_case(tmp_path / "c.yaml").axis_problem("feed"))
+    problem = load_case(tmp_path / "c.yaml").axis_problem("feed")
+    res = solve_axis(problem)
     row = res.pairs.set_index("motor").loc["SGMSH-10AA"]
     assert not row["feasible"]
-    assert 0 < -row["margin_thermal_Nm"] / row["M_lim_Nm"] < 0.05  # fails by a few %
+    assert 0.05 < -row["margin_thermal_Nm"] / row["M_lim_Nm"] < 0.1  # fails by 8 %
     assert row["verdict"] == "infeasible within estimate error"
     assert row["verdict_check"] in ("thermal", "thermal_current")
+    # a failing check hopes for a higher bound: P* times 1 + p90 (Eq. 19, R and k_f1 held)
+    m = problem.candidates.motors.loc["SGMSH-10AA"]
+    iron = m["k_f1"] * row["omega_m_rms_rad_s"]
+    rise = math.sqrt((m["P_star_W"] * 1.3962 - iron) / (m["P_star_W"] - iron)) - 1
+    assert row["verdict_error_pct"] == pytest.approx(100 * rise, rel=1e-6)  # 21.03 %
 
 
 def test_verdict_columns_agree_with_feasible_and_plain_verdicts_name_nothing():
