@@ -242,6 +242,15 @@ _TERMS = [
         "identifiers",
     ),
     _t(
+        "verdict",
+        "verdict",
+        "",
+        "feasible, infeasible, or either within estimate error: a check passes (or every "
+        "failed check fails) by less than the error of the estimated catalog value behind "
+        "its limit (docs/model.md).",
+        "identifiers",
+    ),
+    _t(
         "margin",
         "margin",
         "%",
