@@ -29,6 +29,8 @@ def _why(col: str, value: float, feasible, no_loss: bool = False) -> str:
         return "not given (no loss data)"
     if no_loss and col in LOSS_RESULTS:
         return "not computed (no loss data)"
+    if col.startswith("verdict_"):  # mdsel.pairs.verdict: only a verdict within error has one
+        return "plain verdict"
     limitish = col in _limit_columns() or col.startswith("margin_")
     if np.isinf(value):
         if limitish:

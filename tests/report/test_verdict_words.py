@@ -58,3 +58,13 @@ def test_fewest_units_say_how_many_units_are_within_estimate_error():
     assert "  ~ 1 of its 2 units feasible within estimate error:" in lines
     assert f"    A+x: {why}" in lines
     assert "  none of its units is within estimate error" in fewest_units_lines(_fewest(0, {}))
+
+
+def test_csv_says_why_a_verdict_has_no_error(sgmsh):
+    from mdsel.report.csvout import clean_frame
+
+    out = clean_frame(sgmsh.pairs)
+    plain = out[out["verdict"] == "feasible"]
+    assert len(plain) and plain["reason"].str.contains("plain verdict: verdict_error_pct").all()
+    within = out[out["verdict"] == "feasible within estimate error"]
+    assert not within["reason"].fillna("").str.contains("verdict_error_pct").any()
