@@ -7,7 +7,7 @@ from dataclasses import asdict
 import numpy as np
 import pandas as pd
 
-from mdsel.report.answer import answer_lines, fit_table, wrap
+from mdsel.report.answer import answer_lines, fit_table, verdict_words, wrap
 from mdsel.report.glossary import header, term
 from mdsel.report.numbers import energy_scale, fmt
 from mdsel.report.words import REGENERATION_WORDS, estimated_sentences
@@ -78,6 +78,12 @@ def glossary_table(df: pd.DataFrame, keys, indent: str = "  ") -> str:
     return "\n".join(fit_table(headers, rows, [n for _, _, n in cols], indent))
 
 
+def _within(r: PairResult) -> str:
+    """`` — feasible within estimate error (…)`` when the verdict rests on an estimate."""
+    a = r.answer.axes[0] if r.answer is not None and r.answer.axes else None
+    return f" — {verdict_words(a)}" if a is not None and a.within_estimate_error else ""
+
+
 def pair_summary(r: PairResult, verbose: bool = False) -> str:
     """The terminal report of ``mdsel evaluate``: the answer box, then every check, the
     figures of a maker's sizing sheet and the energy split; ``verbose`` adds β_lim and the
@@ -118,7 +124,7 @@ def pair_summary(r: PairResult, verbose: bool = False) -> str:
         f"{fmt(e['copper_J'] / k)} + iron {fmt(e['iron_J'] / k)} + inverter "
         f"{fmt(e['inverter_J'] / k)} + inertia {fmt(e['inertia_damping_J'] / k)} {unit}; "
         f"braking {fmt(e['braking_J'] / k)} {unit}",
-        f"  feasible: {'yes' if r.feasible else 'NO'}",
+        f"  feasible: {'yes' if r.feasible else 'NO'}" + _within(r),
     ]
     for v in r.violations:
         lines.append(f"    violated {v.constraint}: {fmt(v.value)} > {fmt(v.limit)} {v.unit}")

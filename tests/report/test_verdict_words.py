@@ -68,3 +68,16 @@ def test_csv_says_why_a_verdict_has_no_error(sgmsh):
     assert len(plain) and plain["reason"].str.contains("plain verdict: verdict_error_pct").all()
     within = out[out["verdict"] == "feasible within estimate error"]
     assert not within["reason"].fillna("").str.contains("verdict_error_pct").any()
+
+
+def test_evaluate_says_feasible_within_estimate_error_not_just_yes():
+    """Issue 20: 'feasible: yes' with T_rms above the rated torque, resting on an estimate."""
+    from mdsel.report.text import pair_summary
+    from mdsel.select.pair import evaluate_pair
+
+    problem = load_case(ROOT / "tests" / "data" / "yaskawa_sgmsh_rms.yaml").axis_problem()
+    r = evaluate_pair(problem, "SGMSH-10AA", "direct")
+    assert r.M_rms_Nm > 3.18 and r.feasible and r.verdict == "feasible within estimate error"
+    text = " ".join(pair_summary(r).split())
+    assert "feasible: yes — feasible within estimate error (thermal" in text
+    assert r.to_frame()["verdict"].iloc[0] == "feasible within estimate error"
