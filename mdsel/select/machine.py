@@ -12,8 +12,10 @@ from mdsel.assign.milp import fewest_units, tradeoff
 from mdsel.assign.milp.parts import check_count
 from mdsel.exceptions import InfeasibleError
 from mdsel.model.axis import cycle_energy, shared_bus_energy
+from mdsel.model.limits import LIMITS
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
 from mdsel.pairs.stage2 import binding, objective_column, pair_violations
+from mdsel.pairs.verdict import add_verdicts, stated_errors
 from mdsel.results import (
     Answer,
     CommercialUnit,
@@ -49,6 +51,9 @@ def axes_matrix(
         evaluate_pairs(a.profile, cand.motors, cand.reducers, im, ir, settings)
         for a in problem.axes
     ]
+    errors = stated_errors(cand)
+    for a, f in zip(problem.axes, frames, strict=True):  # "feasible within estimate error"
+        add_verdicts(f, a.profile, cand, settings, im, ir, errors)
     units = pd.DataFrame(
         {
             "motor": cand.motors.index.to_numpy()[im],
@@ -229,10 +234,43 @@ def machine_answer(problem: MachineProblem, frames, col: str, assignment=None) -
     return answer(axes)
 
 
-def _fewest_record(problem: MachineProblem, fu, units: pd.DataFrame, label, max_units):
+def label_of(units: pd.DataFrame) -> list[str]:
+    """The unit labels ``motor+reducer`` of a unit table."""
+    return [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
+
+
+def unit_verdict(frames, u: int) -> str:
+    """The verdict of unit ``u`` over every axis (``frames``): infeasible if one axis is
+    (within estimate error if every failing axis is), else feasible within estimate error
+    if one axis is, else feasible."""
+    v = [str(f["verdict"].iloc[u]) if "verdict" in f else "" for f in frames]
+    if any(x.startswith("infeasible") for x in v):
+        bad = [x for x in v if x.startswith("infeasible")]
+        return (
+            "infeasible within estimate error" if all("within" in x for x in bad) else "infeasible"
+        )
+    return "feasible within estimate error" if any("within" in x for x in v) else "feasible"
+
+
+def units_within_error(problem: MachineProblem, frames, assignment, label) -> dict[str, str]:
+    """The units of an assignment (unit position per axis) whose verdict on an axis they
+    drive is "within estimate error": unit label -> axis, verdict, check and estimate."""
+    out: dict[str, str] = {}
+    for a, u in enumerate(assignment):
+        row = frames[a].iloc[int(u)]
+        if str(row.get("verdict", "")).endswith("within estimate error"):
+            words = LIMITS[str(row["verdict_check"])].words
+            why = f"{problem.axes[a].name}: {row['verdict']} ({words}; {row['verdict_estimate']})"
+            out[label[int(u)]] = out[label[int(u)]] + "; " + why if label[int(u)] in out else why
+    return out
+
+
+def _fewest_record(problem: MachineProblem, fu, units: pd.DataFrame, label, max_units, frames):
     """The MILP's fewest-units answer ``fu`` as a :class:`~mdsel.results.FewestUnits`, with
-    the estimated values and the unchecked ratings of its units."""
+    the estimated values and the unchecked ratings of its units, and those of its units
+    whose verdict is within estimate error (on ``frames``, the axes' scored units)."""
     cand = problem.candidates
+    within = units_within_error(problem, frames, fu.assignment, label)
     return FewestUnits(
         count=fu.count,
         count_kind=fu.count_kind,
@@ -253,6 +291,8 @@ def _fewest_record(problem: MachineProblem, fu, units: pd.DataFrame, label, max_
             for u in fu.units
             if cand.unchecked(int(units.iloc[u]["ir"]))
         },
+        units_within_estimate_error=len(within),
+        within_estimate_error=within,
     )
 
 
@@ -303,6 +343,8 @@ def solve_machine(
     ok_optima = [o for o in optima if isinstance(o, Optimum)]
     ratio = np.stack([f["inertia_ratio"].to_numpy(float) for f in frames])
     common, sl = _common_unit(problem, ok_optima, units, feas, energy, value, objective, top, ratio)
+    at = {lab: u for u, lab in enumerate(label_of(units))}
+    sl = tuple(replace(r, verdict=unit_verdict(frames, at[f"{r.motor}+{r.reducer}"])) for r in sl)
     uncovered = tuple(
         UncoveredAxis(a.name, a.binding_constraints or {}, pair_violations(fr))
         for a, f, fr in zip(axes, feas, frames, strict=True)
@@ -333,7 +375,7 @@ def solve_machine(
         box = machine_answer(problem, frames, col)
         return MachineResult(**base, fewest_units=fail, tradeoff=(), answer=box)
     label = [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
-    fewest = _fewest_record(problem, fu, units, label, max_units)
+    fewest = _fewest_record(problem, fu, units, label, max_units, frames)
     tr = tradeoff(feas, energy, um, ur, count=kind, progress=progress)
     points = tuple(
         TradeoffPoint(p.max_units, p.energy_J, p.count, tuple(label[u] for u in p.units), p.status)
