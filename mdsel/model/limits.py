@@ -94,6 +94,12 @@ LIMITS: dict[str, Limit] = {
     # vendors' load-to-motor inertia ratio (J_r + J_l/β²)/J_m, when the case bounds it;
     # not a stage-1 constraint (reported at every scored pair, checked in stage 2)
     "inertia_ratio": Limit("inertia_ratio", "inertia_ratio_max", "inertia_ratio_max", stage1=False),
+    # beyond the paper (mdsel.model.voltage, docs/model.md): at every sample |M(t)| ≤
+    # M_v(ω_m(t)), the voltage-limited peak torque on the DC link (I_d = 0); value and
+    # limit are |M| and M_v at the sample of least margin; NaN (unchecked) where the motor
+    # has no k_e, L or pole pairs or no DC link is known. Not a stage-1 constraint: it
+    # needs every sample of the cycle, which stage 1's closed forms do not keep
+    "voltage_torque": Limit("M_volt_Nm", "M_volt_lim_Nm", "M_max_capped_Nm", stage1=False),
 }
 """Every check, by name. The thermal criterion of the settings picks one of the two
 thermal checks; all others are always active (unchecked where the limit is NaN)."""

@@ -34,6 +34,7 @@ from mdsel.model.motor import (
     torque_vertex,
 )
 from mdsel.model.ratings import idle_energy
+from mdsel.model.voltage import worst_sample
 
 REGENERATION = ("net", "none", "shared_bus")
 ENERGY_TERMS = ("E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter")
@@ -61,7 +62,13 @@ MOTOR_KEYS = (
     "omega_n_rad_s",
     "mass_kg",
     "m_inv_kg",
+    # the voltage-limited envelope (mdsel.model.voltage; NaN: unchecked)
+    "k_e_Vs_rad",
+    "L_H",
+    "pole_pairs",
+    "V_DC_V",
 )
+VOLTAGE_KEYS = ("k_e_Vs_rad", "R_ohm", "L_H", "pole_pairs", "V_DC_V")
 REDUCER_KEYS = (
     "beta",
     "J_r_kgm2",
@@ -214,7 +221,7 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
     cls, refl, _ = mo.classes(r["eta_dir"], r["eta_inv"])
     cm = class_moments(refl, cls)
 
-    keys = ("M_rms", "I2", "abs_I", "M_peak", "I_peak", "E_pos", "E_b")
+    keys = ("M_rms", "I2", "abs_I", "M_peak", "I_peak", "E_pos", "E_b", "M_v", "M_v_lim")
     out = {k: np.empty(n) for k in keys}
     P_keep = np.empty((n, profile.n)) if keep_power else None
     step = max(1, settings.chunk_values // max(profile.n, 1))
@@ -232,6 +239,7 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
         out["M_peak"][s] = np.abs(p["M"]).max(axis=1)
         out["I_peak"][s] = p["I"].max(axis=1)
         out["E_pos"][s], out["E_b"][s] = cycle_energy(p["P_el"], w, "none")  # Eq. 27
+        out["M_v"][s], out["M_v_lim"][s] = _voltage_check(p["M"], p["omega_m"], col)
         if P_keep is not None:
             P_keep[s] = p["P_el"]
 
@@ -246,6 +254,8 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
             "energy_J": E["E_net"] if mode == "net" else out["E_pos"],  # Eq. 27
             **{k: E[k] for k in ENERGY_TERMS},
             "E_braking": out["E_b"],
+            "M_volt_Nm": out["M_v"],
+            "M_volt_lim_Nm": out["M_v_lim"],
         }
     )
     # mean motor losses for the loss-based thermal check (copper + iron, Eq. 11)
@@ -254,6 +264,30 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
     if keep_power:
         res["P_el_samples"] = P_keep
     return res
+
+
+def voltage_known(m: dict) -> np.ndarray:
+    """Pairs whose motor and DC link give the voltage envelope (finite k_e, R, L, pole
+    pairs, V_DC): the ones the check ``voltage_torque`` applies to."""
+    known = np.ones(np.shape(m["k_t1"]), dtype=bool)
+    for k in VOLTAGE_KEYS:
+        known &= np.isfinite(m[k])
+    return known
+
+
+def _voltage_check(M, omega_m, col: dict):
+    """(|M|, M_v) at each pair's sample of least voltage margin (beyond the paper,
+    :func:`mdsel.model.voltage.worst_sample`); NaN for pairs without the envelope's data."""
+    n = M.shape[0]
+    value, limit = np.full(n, np.nan), np.full(n, np.nan)
+    rows = np.flatnonzero(voltage_known({k: v[:, 0] for k, v in col.items()}))
+    if rows.size:
+        c = {k: np.broadcast_to(v, (n, 1))[rows] for k, v in col.items()}
+        value[rows], limit[rows] = worst_sample(
+            M[rows], np.broadcast_to(omega_m, M.shape)[rows], c["k_e_Vs_rad"], c["R_ohm"],
+            c["L_H"], c["pole_pairs"], c["V_DC_V"], c["k_t1"], c["k_t2"], c["M_max_eff_Nm"],
+        )  # fmt: skip
+    return value, limit
 
 
 def limit_columns(
@@ -379,6 +413,7 @@ __all__ = [
     "REDUCER_KEYS",
     "REGENERATION",
     "THERMAL",
+    "VOLTAGE_KEYS",
     "EvalSettings",
     "ProfileLike",
     "class_moments",
@@ -389,4 +424,5 @@ __all__ = [
     "rating_columns",
     "rating_values",
     "score_pairs",
+    "voltage_known",
 ]

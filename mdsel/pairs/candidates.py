@@ -27,6 +27,7 @@ from mdsel.exceptions import CatalogError
 from mdsel.model.inverter import assign_inverter
 from mdsel.model.motor import torque_from_current
 from mdsel.model.reducer import DIRECT_DRIVE
+from mdsel.model.voltage import dc_link_from_line
 from mdsel.objectives import OBJECTIVES
 
 DIRECT = "direct"
@@ -175,7 +176,30 @@ def attach_inverters(motors: Catalog, inverters: Catalog) -> tuple[pd.DataFrame,
     d["inverter_limited"] = capped
     p["M_max_eff_Nm"] = np.where(capped, "derived:inverter current limit", p["M_max_Nm"])
     p["inverter_limited"] = "derived:Sec. 3.1"
+    _dc_link(d, p, motors, inv, inverters.prov, idx)
     return d, p
+
+
+def _dc_link(d, p, motors: Catalog, inv: pd.DataFrame, inv_prov, idx) -> None:
+    """The DC link of each motor's assigned inverter, ``V_DC_V``, for the voltage-limited
+    envelope (:mod:`mdsel.model.voltage`): the drive's where its family gives it, else
+    1.35 × the motor family's rated line voltage (``supply_voltage_V``, a B6 rectifier's
+    mean: an estimate, docs/model.md), else NaN (the check is unchecked)."""
+    n = len(d)
+    V_inv = inv["V_DC_V"].to_numpy(dtype=float)[idx] if "V_DC_V" in inv else np.full(n, np.nan)
+    prov_inv = inv_prov["V_DC_V"].iloc[idx].to_numpy() if "V_DC_V" in inv_prov else np.full(n, "")
+    V_line = motors.meta.get("supply_voltage_V")
+    V_est = float(dc_link_from_line(V_line)) if V_line else np.nan
+    given = np.isfinite(V_inv)
+    # only where the motor gives the envelope's data: elsewhere the check is unchecked and
+    # no DC link (nor its estimate) enters the pair's result
+    used = np.ones(n, dtype=bool)
+    for col in ("k_e_Vs_rad", "L_H", "pole_pairs"):
+        used &= d[col].to_numpy(dtype=float) > 0 if col in d else False
+    d["V_DC_V"] = np.where(used, np.where(given, V_inv, V_est), np.nan)
+    est = f"estimated:V_DC = 1.35 V_line (B6 rectifier mean) of the sheet's {V_line} V supply"
+    est = est if np.isfinite(V_est) else ""
+    p["V_DC_V"] = np.where(used, np.where(given, prov_inv, est), "")
 
 
 def build_candidates(

@@ -68,7 +68,9 @@ so ``feasible`` is decided exactly as there.
 
 Result: the frame of :func:`~mdsel.pairs.evaluate.evaluate_pairs` (same columns, order,
 values to rounding), except that **for pairs proven infeasible, the columns that would need
-per-sample work are NaN ("not computed")**: always ``E_braking``; ``energy_J`` with
+per-sample work are NaN ("not computed")**: always ``E_braking`` and the voltage check's
+``M_volt_Nm``, ``M_volt_lim_Nm`` (pairs with a voltage envelope that are not pruned all
+go to the exact path); ``energy_J`` with
 regeneration "none"; ``energy_J`` and ``E_inverter`` where k_i1 ≠ 0; ``energy_J``,
 ``E_copper``, ``P_loss_mean_W`` (and ``E_inverter`` if k_i2 ≠ 0) where k_t2 ≠ 0. Every
 margin and ``feasible`` are always computed. (With ``thermal="losses"`` pairs with
@@ -106,6 +108,7 @@ from mdsel.model.pair import (
     energy_terms,
     limit_columns,
     score_pairs,
+    voltage_known,
 )
 from mdsel.pairs.evaluate import evaluate_pairs, gather
 
@@ -197,6 +200,12 @@ def evaluate_fast(
     _energy_columns(res, mo, m, r, cf, settings, mode)
 
     pruned, exact, surv = _classify(res, settings, cf)
+    # the voltage-limited torque (LIMITS["voltage_torque"]) is checked at every sample: the
+    # pairs whose motor gives its envelope and are not proven infeasible go to the exact
+    # path (pruned ones keep it NaN, "not computed", like their per-sample energies)
+    volt = voltage_known(m) & ~pruned
+    exact |= volt
+    surv &= ~volt
     st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()))
     done = int(pruned.sum())
     if progress is not None:
@@ -362,8 +371,10 @@ def _closed_columns(profile, mo, m, r, n, settings, cf: _ClosedForms, M_peak, I_
         # Eq. 8 with k_t2 = 0 (homogeneous): I_RMS = g⁻¹(M_RMS); else from the samples
         I_rms = np.where(cf.linear, _linear_current(cf.M_rms, cf.k_t1, m["k_t2"]), np.nan)
     res.update({"M_rms_Nm": cf.M_rms, "I_rms_A": I_rms, "M_peak_Nm": M_peak, "I_peak_A": I_peak})
-    for k in ("energy_J", *ENERGY_TERMS, "E_braking", "P_loss_mean_W"):  # score_pairs' order
+    # score_pairs' order; the voltage check (M_volt_*) needs the samples: the exact path
+    for k in ("energy_J", *ENERGY_TERMS, "E_braking", "M_volt_Nm", "M_volt_lim_Nm"):
         res[k] = np.full(n, np.nan)
+    res["P_loss_mean_W"] = np.full(n, np.nan)
     return {k: np.array(v, dtype=float) for k, v in res.items()}  # own, writable columns
 
 

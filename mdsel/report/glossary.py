@@ -166,6 +166,19 @@ _TERMS = [
         "Peak torque the motor may give, capped by what its "
         "inverter's peak current can feed (Eq. 6).",
     ),
+    _t(
+        "M_volt_Nm",
+        "|M|(ω_v)",
+        "N m",
+        "Motor-torque magnitude at the sample nearest the voltage-limited envelope.",
+    ),
+    _t(
+        "M_volt_lim_Nm",
+        "M_v",
+        "N m",
+        "Voltage-limited peak torque at that sample's speed (I_d = 0, DC link V_DC/√6 "
+        "phase RMS; beyond the paper, docs/model.md).",
+    ),
     _t("M_max_Nm", "M_max (motor)", "N m", "Peak torque of the motor alone, from its catalog."),
     _t("omega_m_rms_rad_s", "ω_m,RMS", "rad/s", "RMS motor speed, β·ω_l,RMS."),
     _t("omega_m_peak_rad_s", "ω_m,max", "rad/s", "Largest motor speed over the cycle, β·|ω_l|max."),
@@ -340,6 +353,12 @@ _CHECKS = {
         "Mean copper + iron losses ≤ P*, the loss that heats the motor to its limit (Eq. 16-17).",
     ),
     "peak_torque": ("peak torque", "|M|max ≤ M_max (Eq. 26)."),
+    "voltage_torque": (
+        "voltage-limited torque",
+        "|M(t)| ≤ M_v(ω_m(t)) at every sample: the peak torque the DC link's voltage "
+        "can drive against the back-EMF and the winding's R and L (I_d = 0, no field "
+        "weakening; beyond the paper, docs/model.md).",
+    ),
     "torque_current": (
         "torque-current law",
         "|M|max below the vertex of the quadratic "

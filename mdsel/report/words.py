@@ -35,6 +35,10 @@ VALUE_WORDS = {
     "omega_in_max_rad_s": "maximum input speed n1max",
     "M_idle_Nm": "idle torque T012",
     "omega_idle_rad_s": "idle-torque speed",
+    "k_e_Vs_rad": "voltage constant k_e",
+    "L_H": "winding inductance L",
+    "pole_pairs": "pole pairs",
+    "V_DC_V": "DC-link voltage",
 }
 # the laws and their cross-maker error table (tools/fit_laws.py writes it)
 DOCS = "docs/validation.md"
@@ -48,6 +52,8 @@ REMEDY = {
     "thermal_losses": "a larger motor family (less loss per unit torque)",
     "peak_torque": "larger motors or a higher ratio range (less motor torque per load torque)",
     "torque_current": "larger motors or a higher ratio range",
+    "voltage_torque": "a lower ratio or motors of a higher speed class (lower k_e), or a drive "
+    "with a higher DC-link voltage",
     "inverter": "a larger inverter family (more peak current)",
     "speed": "a lower ratio range or faster motors (higher top speed)",
     "rms_speed": "a lower ratio range or motors with a higher rated speed",
