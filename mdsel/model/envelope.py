@@ -1,8 +1,9 @@
 """Curves of one motor over speed and one pair over the cycle, for charts (Sec. 2.2-2.3).
 
 Composed from the model's own functions (Eq. 1-2, 6-8, 19-20, 24), so that a chart shows
-what the checks use. The motor's peak torque is taken as constant up to its top speed: the
-catalogs give no voltage-limit (field-weakening) curve, so none is modelled.
+what the checks use. The motor's peak torque M_max is constant up to its top speed
+(Eq. 26); its fall with speed on the drive's DC link, where the catalog gives k_e, L and
+pole pairs, is :func:`mdsel.model.voltage.voltage_torque` (beyond the paper).
 """
 
 from __future__ import annotations

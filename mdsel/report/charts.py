@@ -68,6 +68,10 @@ def torque_speed_chart(curves, path=None, title: str | None = None):
         tops.append(np.nanmax(curves.M_inverter_Nm))
         ax.plot(w, curves.M_inverter_Nm, color="darkorange", ls="--", lw=1.5,
                 label=f"inverter cap ({literal(s.inverter)}: peak current)")  # fmt: skip
+    M_v = getattr(curves, "M_voltage_Nm", None)
+    if M_v is not None:  # beyond the paper: mdsel.model.voltage (I_d = 0)
+        label = f"M_v(ω): voltage limit (V_DC = {fmt(curves.V_DC_V)} V, I_d = 0)"
+        ax.plot(w, M_v, color="purple", lw=1.5, label=label)
     rated = w <= curves.omega_n_rad_s
     ax.plot(w[rated], curves.M_lim_Nm[rated], color="navy", lw=2,
             label="M_lim(ω): continuous service (Eq. 20)")  # fmt: skip
@@ -88,7 +92,10 @@ def torque_speed_chart(curves, path=None, title: str | None = None):
                     textcoords="offset points", fontsize=7)  # fmt: skip
     ax.set_xlim(0, w[-1])
     ax.set_ylim(0, 1.1 * np.nanmax([*tops, abs(M_pk), M_rms]))
-    ax.set_xlabel("motor speed |ω_m| [rad/s]  (no voltage limit drawn: the catalogs give none)")
+    ax.set_xlabel(
+        "motor speed |ω_m| [rad/s]"
+        + ("" if M_v is not None else "  (no voltage limit drawn: the catalogs give none)")
+    )
     ax.set_ylabel("motor torque |M| [N m]")
     _rpm_axis(ax)
     ax.set_title(literal(title) if title else _pair_title(s), fontsize=9)

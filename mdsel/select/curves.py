@@ -13,6 +13,8 @@ import numpy as np
 
 from mdsel.model.envelope import continuous_envelope, pair_cycle, peak_envelope
 from mdsel.model.limits import scaled_margins
+from mdsel.model.pair import VOLTAGE_KEYS
+from mdsel.model.voltage import voltage_torque
 from mdsel.results import PairResult
 from mdsel.select.pair import evaluate_pair
 from mdsel.select.problem import AxisProblem
@@ -29,6 +31,10 @@ class PairCurves:
     omega_n_rad_s: float  # rated speed: M_lim is known up to here (Eq. 19-20)
     cycle: dict  # t, theta_l, omega_l, L, omega_m, M, I, P_el, ... (arrays over t)
     summary: PairResult  # evaluate_pair's result (M_rms_Nm, M_lim_Nm, margins, energy_J, ...)
+    # voltage-limited peak torque M_v(ω), motoring (mdsel.model.voltage; beyond the paper);
+    # None where the motor or its drive gives no envelope (the check is unchecked)
+    M_voltage_Nm: np.ndarray | None = None
+    V_DC_V: float = float("nan")  # the DC link it is drawn for [V]
 
     @property
     def peak_point(self) -> tuple[float, float]:
@@ -62,7 +68,15 @@ def pair_curves(problem: AxisProblem, motor: str, reducer: str, n: int = 200) ->
         grid, float(m["P_star_W"]), params["R_ohm"], params["d_r"], params["k_f1"],
         params["k_f2"], params["k_t1"], params["k_t2"],
     )  # fmt: skip
+    volt = {k: float(m[k]) if k in m else np.nan for k in VOLTAGE_KEYS}
+    M_v = voltage_torque(grid, volt["k_e_Vs_rad"], volt["R_ohm"], volt["L_H"], volt["pole_pairs"],
+                         volt["V_DC_V"], params["k_t1"], params["k_t2"],
+                         float(m["M_max_eff_Nm"]))  # fmt: skip
     return PairCurves(
+        M_voltage_Nm=None
+        if np.isnan(M_v).all()
+        else np.where(np.isnan(peak["M_motor"]), np.nan, M_v),
+        V_DC_V=volt["V_DC_V"],
         omega_grid_rad_s=grid,
         M_motor_Nm=peak["M_motor"],
         M_inverter_Nm=peak["M_inverter"],
