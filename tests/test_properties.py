@@ -1025,8 +1025,10 @@ def test_fuzz_gearbox_ratings_then_a_pair(fuzz_dir, columns, data, cubic):
     if not math.isfinite(res.I_peak_A):  # beyond the vertex of Eq. 8: undefined, said so
         assert "torque_current" in failed and not res.feasible
     for key, margin in res.margins.items():  # NaN only where a limit is unknown: unchecked
-        unknown = (key.startswith("reducer_") and res.unchecked) or (
-            key == "inertia_ratio" and res.inertia_ratio_max is None
+        unknown = (
+            (key.startswith("reducer_") and res.unchecked)
+            or (key == "inertia_ratio" and res.inertia_ratio_max is None)
+            or key == "voltage_torque"  # the fuzz motor gives no k_e, L: unchecked
         )
         assert margin is None or unknown or not math.isnan(margin), key
     assert res.feasible == (not failed)

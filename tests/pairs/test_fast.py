@@ -32,8 +32,16 @@ CASES = Path(__file__).resolve().parents[2] / "cases"
 ENERGY = ("energy_J", "E_load", "E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter",
           "E_braking")  # fmt: skip
 # columns the fast path may leave NaN on pairs it proved infeasible
-NOT_COMPUTED = {"energy_J", "E_copper", "E_inverter", "E_braking", "P_loss_mean_W", "M_volt_Nm",
-                "M_volt_lim_Nm", "margin_voltage_torque"}
+NOT_COMPUTED = {
+    "energy_J",
+    "E_copper",
+    "E_inverter",
+    "E_braking",
+    "P_loss_mean_W",
+    "M_volt_Nm",
+    "M_volt_lim_Nm",
+    "margin_voltage_torque",
+}
 
 
 def assert_same(ref: pd.DataFrame, res: pd.DataFrame):
