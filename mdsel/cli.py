@@ -11,14 +11,13 @@ import argparse
 import contextlib
 import io
 import os
-import signal
 import sys
 from pathlib import Path
 
 from mdsel.commands import Outcome
 from mdsel.exceptions import MdselError
 from mdsel.objectives import OBJECTIVES
-from mdsel.outdir import Terminated
+from mdsel.outdir import Terminated, terminate_raises
 from mdsel.threads import pin_blas_threads
 
 INTERNAL_ERROR = 70
@@ -161,6 +160,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--reducer", required=True, help="reducer name, label (R6) or 'direct'")
     e.add_argument("--axis", help="axis name (needed when the case has several)")
     e.add_argument("--json", action="store_true", help="print one JSON object")
+    e.add_argument("--verbose", action="store_true", help="add the method detail")
     e.set_defaults(func=_evaluate)
 
     objectives = list(OBJECTIVES)
@@ -177,6 +177,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="also chart this pair (torque-speed, cycle) in the HTML report; repeatable",
     )
     a.add_argument("--json", action="store_true")
+    a.add_argument("--verbose", action="store_true", help="add the method detail")
     a.add_argument(
         "--top", type=_bounded_int(1, MAX_TOP), default=10,
         help=f"shortlist length (1 to {MAX_TOP:,})",
@@ -202,6 +203,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="also chart this pair on every axis in the --out report; repeatable",
     )
     m.add_argument("--json", action="store_true")
+    m.add_argument("--verbose", action="store_true", help="add the method detail")
     m.add_argument(
         "--top", type=_bounded_int(1, MAX_TOP), default=10,
         help=f"shortlist length (1 to {MAX_TOP:,})",
@@ -281,31 +283,12 @@ def _quiet_native_stdout():
         os.close(devnull)
 
 
-def _raise_terminated(signum, frame):
-    raise Terminated
-
-
-@contextlib.contextmanager
-def _sigterm_raises():
-    """SIGTERM anywhere in a command (a study on Dask included) raises :class:`Terminated`,
-    so clean-up runs and the run ends with ``mdsel: terminated`` (143)."""
-    try:
-        old = signal.signal(signal.SIGTERM, _raise_terminated)
-    except ValueError:  # not the main thread (embedded): leave signals alone
-        yield
-        return
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, old)
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     _check_combinations(args)
     pin_blas_threads()
-    with _sigterm_raises():
+    with terminate_raises():  # SIGTERM anywhere in a command (a Dask study included)
         return _run(args)
 
 

@@ -61,6 +61,12 @@ def py(v: Any) -> Any:
     return v.item() if isinstance(v, np.generic) else v
 
 
+RENDERERS: dict[str, Any] = {}
+"""How results show themselves: ``"text"`` and ``"html"`` -> a function of a result with an
+``answer`` (its answer box). Filled by :mod:`mdsel.report.answer` when it is imported (``import
+mdsel`` does so on first use of the API); without it a result shows a one-line summary."""
+
+
 class Result:
     """Base of the result dataclasses: ``to_dict`` and ``to_frame``."""
 
@@ -81,12 +87,171 @@ class Result:
                 out.update(to_json(v))
             else:
                 out[f.name] = to_json(v)
+        if "answer" in out:  # the answer box comes first
+            out = {"answer": out.pop("answer"), **out}
         return out
 
     def to_frame(self) -> pd.DataFrame:
         """One row of the scalar entries of :meth:`to_dict`."""
         d = self.to_dict()
         return pd.DataFrame([{k: v for k, v in d.items() if not isinstance(v, dict | list)}])
+
+
+class ShowsAnswer:
+    """A result whose ``repr`` is its answer box (text, and HTML in a notebook)."""
+
+    answer: Any
+
+    def __repr__(self) -> str:
+        render = RENDERERS.get("text")
+        if render is not None and getattr(self, "answer", None) is not None:
+            return render(self)
+        a = getattr(self, "answer", None)
+        units = ", ".join(f"{x.axis}: {x.pair}" for x in a.axes) if a else "no answer"
+        return f"<{type(self).__name__} {getattr(self, 'case', '')}: {units}>"
+
+    def _repr_html_(self) -> str | None:
+        render = RENDERERS.get("html")
+        if render is None or getattr(self, "answer", None) is None:
+            return None
+        return render(self)
+
+
+# --- the answer box ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Check(Result):
+    """One row of a utilisation table: a check of :data:`mdsel.model.limits.LIMITS` at the
+    chosen unit (:func:`mdsel.model.limits.utilisation`).
+
+    Attributes
+    ----------
+    check : str
+        Name of the check (a key of ``LIMITS``).
+    words : str
+        The check in plain words.
+    value, limit : float or None
+        The quantity checked and its bound (None: not finite or not given) [``unit``].
+    unit : str
+        Their unit (SI; ``-`` for a ratio).
+    pct : float or None
+        The value as a percentage of the limit, 100 value/limit [%] (None: unchecked).
+    status : str
+        ``ok``, ``exceeded``, ``unchecked`` (no such limit given), ``no limit`` (unlimited
+        bound) or ``no value`` (the quantity could not be computed).
+    """
+
+    check: str
+    words: str
+    value: float | None
+    limit: float | None
+    unit: str
+    pct: float | None
+    status: str
+
+
+@dataclass(frozen=True)
+class Part(Result):
+    """One line of a bill of materials.
+
+    Attributes
+    ----------
+    role : str
+        ``motor``, ``gearbox``, ``drive`` or ``braking resistor``.
+    part : str or None
+        The catalog name (part number); None: not selected.
+    family : str or None
+        The catalog (family) it comes from.
+    note : str, optional
+        In words, why a part is not selected or what it carries.
+    """
+
+    role: str
+    part: str | None
+    family: str | None
+    note: str | None = field(default=None, metadata=OPTIONAL)
+
+
+@dataclass(frozen=True)
+class AxisAnswer(Result):
+    """The chosen unit of one axis: bill of materials, energy and utilisation.
+
+    Attributes
+    ----------
+    axis : str
+        Name of the axis.
+    pair : str
+        The unit as ``motor+reducer`` (``direct``: direct drive).
+    feasible : bool
+        Every active check passes.
+    energy_J : float or None
+        Energy per cycle (Eq. 27) [J] (None: not computed).
+    inertia_ratio : float or None
+        (J_r + J_l/β²)/J_m at this unit [-].
+    braking_J : float or None
+        Energy per cycle the axis returns while braking (what a resistor burns) [J].
+    parts : tuple of Part
+        Motor, gearbox, drive, braking resistor.
+    checks : tuple of Check
+        One row per active check, value, limit and % of limit.
+    binding : tuple of str
+        The checks that fail, in words (empty when feasible).
+    estimated : tuple of str
+        The estimated catalog values the unit rests on (provenance entries).
+    basis : str
+        How the unit was chosen, in words.
+    """
+
+    axis: str
+    pair: str
+    feasible: bool
+    energy_J: float | None
+    inertia_ratio: float | None
+    braking_J: float | None
+    parts: tuple[Part, ...]
+    checks: tuple[Check, ...]
+    binding: tuple[str, ...]
+    estimated: tuple[str, ...]
+    basis: str
+
+
+@dataclass(frozen=True)
+class Answer(Result):
+    """The answer box: per axis the chosen unit, and the energy of them all.
+
+    Attributes
+    ----------
+    axes : tuple of AxisAnswer
+        One per axis.
+    energy_J : float or None
+        Energy per cycle of every axis together [J] (None: not computed).
+    feasible : bool
+        Every axis's unit passes every check.
+    """
+
+    axes: tuple[AxisAnswer, ...]
+    energy_J: float | None
+    feasible: bool
+
+    def to_frame(self) -> pd.DataFrame:
+        """One row per axis and check: the axis's pair, parts (part numbers; empty where
+        not selected), energy [J], inertia ratio, then the check's value, limit, unit, % of
+        limit and status, under the names of :class:`AxisAnswer`, :class:`Part` (``role``
+        as the column) and :class:`Check` (``answer.csv`` of ``mdsel machine --out``)."""
+        rows = []
+        for a in self.axes:
+            head = {"axis": a.axis, "pair": a.pair, "feasible": a.feasible,
+                    **{p.role.replace(" ", "_"): p.part for p in a.parts},
+                    "energy_J": a.energy_J, "inertia_ratio": a.inertia_ratio,
+                    "braking_J": a.braking_J}  # fmt: skip
+            rows += [{**head, **c.to_dict()} for c in a.checks]
+        df = pd.DataFrame(rows)
+        num = ["energy_J", "inertia_ratio", "braking_J", "value", "limit", "pct"]
+        for c in num:  # None (not computed) as NaN, as in every frame
+            if c in df:
+                df[c] = pd.to_numeric(df[c], errors="coerce").astype(float)
+        return df
 
 
 # --- one pair ------------------------------------------------------------------------------
@@ -159,6 +324,33 @@ class EnergyTerms(Result):
 
 
 @dataclass(frozen=True)
+class VendorFigures(Result):
+    """The figures a maker's sizing sheet prints, at the motor shaft
+    (:func:`mdsel.model.pair.vendor_figures`).
+
+    Attributes
+    ----------
+    T_L_Nm : float
+        Peak load torque reflected to the motor, max |L/(β η̂)| (Eq. 1-2) [N m].
+    T_P_Nm : float
+        Peak accelerating motor torque, max M (Eq. 22) [N m].
+    T_S_Nm : float
+        Peak decelerating motor torque, min M (signed; negative when braking) [N m].
+    T_rms_Nm : float
+        RMS motor torque (Eq. 25) [N m].
+    J_L_motor_kgm2 : float or None
+        Load inertia at the motor shaft, J_r + J_l/β² (None: the load inertia is not
+        known) [kg m²].
+    """
+
+    T_L_Nm: float
+    T_P_Nm: float
+    T_S_Nm: float
+    T_rms_Nm: float
+    J_L_motor_kgm2: float | None
+
+
+@dataclass(frozen=True)
 class Violation(Result):
     """A failed check (:data:`mdsel.model.limits.LIMITS`): ``margin = limit − value`` < 0.
 
@@ -212,8 +404,8 @@ class Infeasible(Result):
     pairs: tuple[PairViolations, ...]
 
 
-@dataclass(frozen=True)
-class PairResult(Result):
+@dataclass(frozen=True, repr=False)
+class PairResult(ShowsAnswer, Result):
     """One motor-reducer pair scored exactly on one axis (``mdsel evaluate``).
 
     Attributes
@@ -276,6 +468,10 @@ class PairResult(Result):
         Reducer maximum input speed n1max [rad/s].
     omega_m_mean_rad_s, omega_in_n_rad_s : float, optional
         Mean input speed and its limit n1N [rad/s].
+    vendor : VendorFigures, optional
+        T_L, T_P, T_S, T_rms and J_L at the motor shaft, as a maker's sizing sheet prints.
+    answer : Answer, optional
+        The answer box: bill of materials, energy, utilisation per check (first in JSON).
     """
 
     case: str
@@ -316,6 +512,8 @@ class PairResult(Result):
     omega_in_max_rad_s: float | None = None
     omega_m_mean_rad_s: float | None = None
     omega_in_n_rad_s: float | None = None
+    vendor: VendorFigures | None = field(default=None, metadata=OPTIONAL)
+    answer: Answer | None = field(default=None, metadata=OPTIONAL)
 
 
 @dataclass(frozen=True)
@@ -346,6 +544,8 @@ class PairRecord(Result):
         Distance to the optimum in (log M_n, log β) [-].
     estimated, unchecked : tuple of str, optional
         Estimated catalog values and unchecked gearbox ratings, in words.
+    binding : str, optional
+        For an infeasible pair, the checks it fails, in words ("" when feasible).
     """
 
     motor: str
@@ -361,6 +561,7 @@ class PairRecord(Result):
     distance: float | None = field(default=None, metadata=OPTIONAL)
     estimated: tuple[str, ...] | None = field(default=None, metadata=OPTIONAL)
     unchecked: tuple[str, ...] | None = field(default=None, metadata=OPTIONAL)
+    binding: str | None = field(default=None, metadata=OPTIONAL)  # failed checks, in words
 
     @classmethod
     def from_frame(cls, df: pd.DataFrame, columns=None) -> tuple[PairRecord, ...]:
@@ -556,8 +757,8 @@ class Sensitivity(Result):
 # --- one axis ------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class AxisResult(Result):
+@dataclass(frozen=True, repr=False)
+class AxisResult(ShowsAnswer, Result):
     """Both stages on one axis (``mdsel axis``).
 
     Attributes
@@ -585,6 +786,9 @@ class AxisResult(Result):
     infeasible : Infeasible, optional
         When no pair is feasible: per check the pairs it rules out, and every pair's failed
         checks.
+    answer : Answer, optional
+        The answer box: the best pair's bill of materials, energy and utilisation per check
+        (first in JSON).
     pairs : DataFrame or None
         Every scored catalog pair (the columns of :func:`mdsel.model.pair.score_pairs` plus
         names and families); ``to_frame()`` returns it (not in JSON).
@@ -605,6 +809,7 @@ class AxisResult(Result):
     sensitivity: Sensitivity | None = field(default=None, metadata=OPTIONAL)
     nearest: tuple[PairRecord, ...] | None = field(default=None, metadata=OPTIONAL)
     infeasible: Infeasible | None = field(default=None, metadata=OPTIONAL)
+    answer: Answer | None = field(default=None, metadata=OPTIONAL)
     pairs: pd.DataFrame | None = field(default=None, repr=False, compare=False, metadata=NOT_JSON)
 
     @property
@@ -831,8 +1036,8 @@ class SharedBus(Result):
     peak_regenerated_W: float
 
 
-@dataclass(frozen=True)
-class MachineResult(Result):
+@dataclass(frozen=True, repr=False)
+class MachineResult(ShowsAnswer, Result):
     """Everything ``mdsel machine`` reports.
 
     Attributes
@@ -855,6 +1060,9 @@ class MachineResult(Result):
         Energy with one DC bus.
     uncertainty : dict, optional
         The uncertainty study (:mod:`mdsel.study.uncertainty`), when asked for.
+    answer : Answer, optional
+        The answer box: per axis the unit of the fewest-units machine, its bill of
+        materials, energy and utilisation per check (first in JSON).
     frames : tuple of DataFrame
         Per axis, every unit scored on it (rows as ``units``; not in JSON);
         ``to_frame()`` stacks them with an ``axis`` column.
@@ -876,6 +1084,7 @@ class MachineResult(Result):
     tradeoff: tuple[TradeoffPoint, ...]
     shared_bus: SharedBus | Failure | None = field(default=None, metadata=OPTIONAL)
     uncertainty: dict | None = field(default=None, metadata=OPTIONAL)
+    answer: Answer | None = field(default=None, metadata=OPTIONAL)
     frames: tuple[pd.DataFrame, ...] = field(
         default=(), repr=False, compare=False, metadata=NOT_JSON
     )
@@ -896,8 +1105,12 @@ class MachineResult(Result):
 
 __all__ = [
     "OBJECTIVES",
+    "RENDERERS",
+    "Answer",
+    "AxisAnswer",
     "AxisLoad",
     "AxisResult",
+    "Check",
     "CommercialUnit",
     "CommonUnit",
     "EnergyTerms",
@@ -910,13 +1123,16 @@ __all__ = [
     "PairRecord",
     "PairResult",
     "PairViolations",
+    "Part",
     "Result",
     "Sensitivity",
     "SharedBus",
+    "ShowsAnswer",
     "StageOneFailure",
     "StartRecord",
     "TradeoffPoint",
     "UncoveredAxis",
+    "VendorFigures",
     "Violation",
     "py",
     "to_json",

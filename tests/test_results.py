@@ -40,8 +40,8 @@ def test_pair_result_holds_the_checks_that_fail(infeasible):
     assert not r.feasible and {"thermal", "peak_torque"} <= {v.constraint for v in r.violations}
     for v in r.violations:
         assert isinstance(v, Violation) and v.value > v.limit, v
-    assert r.margins["thermal"] == pytest.approx(r.M_lim_Nm - r.M_rms_Nm)
-    assert r.margins["thermal"] < 0
+    assert r.margins["thermal_Nm"] == pytest.approx(r.M_lim_Nm - r.M_rms_Nm)
+    assert r.margins["thermal_Nm"] < 0
 
 
 def test_to_dict_is_plain_json(infeasible):
@@ -51,8 +51,8 @@ def test_to_dict_is_plain_json(infeasible):
     # the flattened load figures, the renamed peak limit and the margins are there
     assert d["cycle_time_s"] == pytest.approx(141.3188, abs=1e-4)
     assert "M_max_capped_Nm" in d and "M_max_Nm" not in d
-    assert d["margins"]["thermal"] == pytest.approx(d["M_lim_Nm"] - d["M_rms_Nm"])
-    assert d["margins"]["thermal"] < 0 and not d["feasible"]
+    assert d["margins"]["thermal_Nm"] == pytest.approx(d["M_lim_Nm"] - d["M_rms_Nm"])
+    assert d["margins"]["thermal_Nm"] < 0 and not d["feasible"]
 
 
 def test_to_frame_is_one_row_of_scalars(infeasible):

@@ -37,8 +37,8 @@ from mdsel.model.ratings import idle_energy
 from mdsel.model.voltage import worst_sample
 
 REGENERATION = ("net", "none", "shared_bus")
-ENERGY_TERMS = ("E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter")
-"""The energy terms of a result besides ``E_load`` and ``E_braking`` (:func:`energy_terms`)."""
+ENERGY_TERMS = ("E_reducer_J", "E_inertia_J", "E_copper_J", "E_iron_J", "E_inverter_J")
+"""The energy terms of a result besides ``E_load_J`` and ``E_braking_J`` (:func:`energy_terms`)."""
 THERMAL = ("rms_torque", "losses")
 
 MOTOR_KEYS = (
@@ -184,7 +184,7 @@ def energy_terms(mo: ProfileMoments, m: dict, r: dict, refl, int_I2, int_abs_I, 
     these terms: :func:`score_pairs` gives it the integrals from the samples, the fast path
     (:mod:`mdsel.pairs.fast`) from closed forms.
 
-    Returns ``E_reducer, E_inertia, E_copper, E_iron, E_inverter`` and ``E_net`` =
+    Returns ``E_reducer_J, E_inertia_J, E_copper_J, E_iron_J, E_inverter_J`` and ``E_net`` =
     ∫ P_el dt (Eq. 27 with regeneration counted, by linearity the sum of the terms).
     """
     beta = r["beta"]
@@ -197,11 +197,11 @@ def energy_terms(mo: ProfileMoments, m: dict, r: dict, refl, int_I2, int_abs_I, 
     E_iron = iron_energy(beta, m["k_f1"], m["k_f2"], mo.abs_w, mo.ww)  # Eq. 10-11
     E_inverter = inverter_energy(mo.t_c, int_abs_I, int_I2, m["k_i0"], m["k_i1"], m["k_i2"])
     return {
-        "E_reducer": refl["E_reducer"],
-        "E_inertia": E_inertia,
-        "E_copper": E_copper,
-        "E_iron": E_iron,
-        "E_inverter": E_inverter,
+        "E_reducer_J": refl["E_reducer"],
+        "E_inertia_J": E_inertia,
+        "E_copper_J": E_copper,
+        "E_iron_J": E_iron,
+        "E_inverter_J": E_inverter,
         "E_net": E_mech + E_copper + E_iron + E_inverter,  # Eq. 13-14, 24 integrated: Eq. 27
     }
 
@@ -253,13 +253,13 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
             "I_peak_A": out["I_peak"],
             "energy_J": E["E_net"] if mode == "net" else out["E_pos"],  # Eq. 27
             **{k: E[k] for k in ENERGY_TERMS},
-            "E_braking": out["E_b"],
+            "E_braking_J": out["E_b"],
             "M_volt_Nm": out["M_v"],
             "M_volt_lim_Nm": out["M_v_lim"],
         }
     )
     # mean motor losses for the loss-based thermal check (copper + iron, Eq. 11)
-    res["P_loss_mean_W"] = (res["E_copper"] + res["E_iron"]) / t_c
+    res["P_loss_mean_W"] = (res["E_copper_J"] + res["E_iron_J"]) / t_c
     mark_feasible(res, settings.thermal, n)
     if keep_power:
         res["P_el_samples"] = P_keep
@@ -288,6 +288,35 @@ def _voltage_check(M, omega_m, col: dict):
             c["L_H"], c["pole_pairs"], c["V_DC_V"], c["k_t1"], c["k_t2"], c["M_max_eff_Nm"],
         )  # fmt: skip
     return value, limit
+
+
+def vendor_figures(profile: ProfileLike, m: dict, r: dict, settings: EvalSettings) -> dict:
+    """The figures a maker's sizing sheet prints, at the motor shaft, for n pairs (``m``,
+    ``r`` as in :func:`score_pairs`): ``T_L_Nm`` = max |L/(β η̂_r)|, the load torque
+    reflected through the reducer (Eq. 1-2, the load term of Eq. 22); ``T_P_Nm`` = max M,
+    the peak accelerating torque, and ``T_S_Nm`` = min M, the peak decelerating torque
+    (signed, negative when the motor brakes), both of Eq. 22; ``T_rms_Nm`` = M_RMS
+    (Eq. 25); ``J_L_motor_kgm2`` = J_r + J_l/β², the load inertia at the motor shaft (Eq. 1;
+    NaN where the profile does not know J_l)."""
+    n = np.asarray(r["beta"]).size
+    m = {k: _vector(m.get(k, np.nan), n)[:, None] for k in MOTOR_KEYS}
+    r = {k: _vector(r.get(k, np.nan), n) for k in REDUCER_KEYS}
+    cls, refl, _ = moments_of(profile, None).classes(r["eta_dir"], r["eta_inv"])
+    L_hat_u = np.stack([x.L_hat for x in refl])  # Eq. 1-2 per efficiency class
+    beta = r["beta"][:, None]
+    idle = r["M_idle_Nm"][:, None] if settings.idle_loss else None
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        p = power_terms(beta, m, r["J_r_kgm2"][:, None], profile.omega_l,
+                        profile.omega_l_dot, L_hat_u[cls], M_idle=idle)  # fmt: skip
+        J_l = getattr(profile, "J_l", None)
+        J_l = np.nan if J_l is None else float(J_l)
+        return {
+            "T_L_Nm": np.abs(L_hat_u[cls] / beta).max(axis=1),  # Eq. 1-2
+            "T_P_Nm": p["M"].max(axis=1),  # Eq. 22
+            "T_S_Nm": p["M"].min(axis=1),  # Eq. 22
+            "T_rms_Nm": np.sqrt((p["M"] * p["M"]) @ profile.w / profile.t_c),  # Eq. 25
+            "J_L_motor_kgm2": np.nan_to_num(r["J_r_kgm2"]) + J_l / r["beta"] ** 2,  # Eq. 1
+        }
 
 
 def limit_columns(
@@ -375,7 +404,7 @@ def limit_values(
         "M_out_cont_Nm": r["M_out_cont_Nm"],
         **rating_values(consts, r, zeros),
         "P_star_W": m["P_star_W"],
-        "E_load": zeros + consts["E_m"],
+        "E_load_J": zeros + consts["E_m"],
         # Eq. 28: m_mot + m_inv + m_gear (a part without a mass adds none)
         "mass_kg": m["mass_kg"] + np.nan_to_num(m["m_inv_kg"]) + np.nan_to_num(r["mass_kg"]),
         # load inertia at the motor shaft over the motor's: (J_r + J_l/β²)/J_m
@@ -424,5 +453,6 @@ __all__ = [
     "rating_columns",
     "rating_values",
     "score_pairs",
+    "vendor_figures",
     "voltage_known",
 ]

@@ -3,28 +3,21 @@ with its unit, a ``reason`` column saying why cells are empty, lists spread over
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 
 from mdsel.keys import formula_safe
 from mdsel.model.limits import LIMITS
 
-ENERGY_TERMS = ("E_load", "E_reducer", "E_inertia", "E_copper", "E_iron", "E_inverter",
-                "E_braking")  # fmt: skip
-
-
-def csv_name(col: str) -> str:
-    """The CSV column name of a result column, with its unit where the name lacks it."""
-    if col in ENERGY_TERMS:
-        return f"{col}_J"
-    if col.startswith("margin_") and col[len("margin_") :] in LIMITS:
-        suffix = LIMITS[col[len("margin_") :]].suffix
-        return f"{col}_{suffix}" if suffix else col
-    return col
+ENERGY_TERMS = ("E_load_J", "E_reducer_J", "E_inertia_J", "E_copper_J", "E_iron_J",
+                "E_inverter_J", "E_braking_J")  # fmt: skip
 
 
 # the results that need the motor's loss data (Eq. 10-18, 27): not computed without it
-LOSS_RESULTS = {"energy_J", "P_loss_mean_W", "I_lim_A2", *ENERGY_TERMS} - {"E_load", "E_reducer"}
+LOSS_RESULTS = {"energy_J", "P_loss_mean_W", "I_lim_A2", *ENERGY_TERMS}
+LOSS_RESULTS -= {"E_load_J", "E_reducer_J"}
 
 
 def _limit_columns() -> set[str]:
@@ -50,7 +43,7 @@ def _why(col: str, value: float, feasible, no_loss: bool = False) -> str:
 
 def clean_frame(df: pd.DataFrame) -> pd.DataFrame:
     """Non-finite numbers become empty cells; ``reason`` lists, per row, which columns are
-    empty and why; column names get their units."""
+    empty and why."""
     out = df.copy()
     num = [c for c in out.columns if pd.api.types.is_float_dtype(out[c])]
     values = out[num].to_numpy(float) if num else np.empty((len(out), 0))
@@ -65,13 +58,13 @@ def clean_frame(df: pd.DataFrame) -> pd.DataFrame:
             why = _why(
                 num[j], values[i, j], None if feas is None else bool(feas[i]), bool(no_loss[i])
             )
-            groups.setdefault(why, []).append(csv_name(num[j]))
+            groups.setdefault(why, []).append(num[j])
         reasons.append("; ".join(f"{w}: {' '.join(cols)}" for w, cols in groups.items()))
     for k, c in enumerate(num):
         out[c] = np.where(bad[:, k], np.nan, values[:, k])
     if bad.any():
         out["reason"] = reasons
-    return out.rename(columns=csv_name)
+    return out  # column names as the result's (they carry their units at the source)
 
 
 def spread_lists(records, key: str, prefix: str) -> pd.DataFrame:
@@ -98,9 +91,14 @@ def formula_free(df: pd.DataFrame) -> pd.DataFrame:
     return out
 
 
+def csv_text(df: pd.DataFrame) -> str:
+    """``clean_frame(df)`` as CSV text: empty cells for NaN, no index, no formulas."""
+    return formula_free(clean_frame(df)).to_csv(index=False, na_rep="", lineterminator="\n")
+
+
 def write_csv(df: pd.DataFrame, path) -> None:
-    """``clean_frame(df)`` to ``path``: empty cells for NaN, no index, no formulas."""
-    formula_free(clean_frame(df)).to_csv(path, index=False, na_rep="")
+    """:func:`csv_text` of ``df`` to ``path``."""
+    Path(path).write_text(csv_text(df), encoding="utf-8")
 
 
-__all__ = ["clean_frame", "csv_name", "formula_free", "spread_lists", "write_csv"]
+__all__ = ["clean_frame", "csv_text", "formula_free", "spread_lists", "write_csv"]

@@ -36,7 +36,7 @@ def test_rms_current_binds_when_rms_torque_passes():
     np.testing.assert_allclose(res["M_lim_Nm"], 1.6, rtol=1e-12)
     np.testing.assert_allclose(res["I_rms_A"], I_RMS, rtol=1e-12)
     np.testing.assert_allclose(res["I_lim_A"], 2.0, rtol=1e-12)
-    assert res["margin_thermal"][0] > 0
+    assert res["margin_thermal_Nm"][0] > 0
     assert not res["feasible"][0]
     row = {k: v[0] for k, v in res.items()}
     (v,) = violations(row)
@@ -47,7 +47,7 @@ def test_rms_current_binds_when_rms_torque_passes():
 def test_rms_current_check_only_under_rms_torque_and_in_the_fast_path():
     r = {k: np.array([v]) for k, v in REDUCER.items()}
     res = score_pairs(PROFILE, MOTOR, r, EvalSettings(thermal="losses"))
-    assert "margin_thermal_current" not in res
+    assert "margin_thermal_current_A" not in res
     motors = pd.DataFrame({k: [v] for k, v in MOTOR.items()}, index=["M1"])
     reducers = pd.DataFrame({k: [v] for k, v in REDUCER.items()}, index=["R1"])
     fast = evaluate_fast(PROFILE, motors, reducers, np.array([0]), np.array([0]))
@@ -66,7 +66,7 @@ def test_rms_current_checked_without_loss_data():
     res = score_pairs(PROFILE, {k: np.array([v]) for k, v in m.items()}, r)
     np.testing.assert_allclose(res["M_lim_Nm"], 1.6, rtol=1e-12)
     np.testing.assert_allclose(res["I_lim_A"], 2.0, rtol=1e-12)
-    assert res["margin_thermal"][0] > 0 and not res["feasible"][0]
+    assert res["margin_thermal_Nm"][0] > 0 and not res["feasible"][0]
     (v,) = violations({k: val[0] for k, val in res.items()})
     assert v["constraint"] == "thermal_current"
     assert math.isclose(v["margin"], 2.0 - I_RMS, rel_tol=1e-12)
@@ -117,7 +117,7 @@ def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
     hits, total, worst = 0, 0, 0.0
     for axis in prob.axes:
         res = evaluate_all(axis.profile, cand, prob.settings)
-        hit = ((res["margin_thermal"] >= 0) & (res["margin_thermal_current"] < 0)).to_numpy()
+        hit = ((res["margin_thermal_Nm"] >= 0) & (res["margin_thermal_current_A"] < 0)).to_numpy()
         total += len(res)
         if not hit.any():
             continue
@@ -131,6 +131,24 @@ def test_ima_pairs_that_pass_on_rms_torque_and_fail_on_rms_current():
             axis.profile, cand.motors, cand.reducers, im[hit], ir[hit], prob.settings
         )
         assert not exact["feasible"].any()
-        assert (exact["margin_thermal_current"] < 0).all() and (exact["margin_thermal"] >= 0).all()
+        assert (exact["margin_thermal_current_A"] < 0).all()
+        assert (exact["margin_thermal_Nm"] >= 0).all()
     assert (hits, total) == (10, 1768)
     assert worst - 1 == pytest.approx(0.0463, abs=5e-4)
+
+
+def test_utilisation_rows_against_hand_values():
+    from mdsel.model.limits import margin_column, utilisation
+
+    row = {"M_rms_Nm": 3.0, "M_lim_Nm": 4.0, "M_peak_Nm": 9.0, "M_max_capped_Nm": 6.0,
+           "M_vertex_Nm": np.inf, "I_peak_A": 2.0, "I_inv_max_A": np.nan}  # fmt: skip
+    rows = {r["check"]: r for r in utilisation(row)}
+    assert rows["thermal"]["pct"] == pytest.approx(75.0) and rows["thermal"]["status"] == "ok"
+    assert rows["peak_torque"]["pct"] == pytest.approx(150.0)
+    assert rows["peak_torque"]["status"] == "exceeded"
+    assert rows["torque_current"]["status"] == "no limit"
+    assert rows["inverter"]["status"] == "unchecked" and rows["inverter"]["pct"] is None
+    assert rows["thermal"]["words"] == "thermal (RMS torque)" and rows["thermal"]["unit"] == "N m"
+    assert "thermal_losses" not in rows  # not active under the RMS-torque criterion
+    assert margin_column("thermal") == "margin_thermal_Nm"
+    assert margin_column("inertia_ratio") == "margin_inertia_ratio"

@@ -107,10 +107,10 @@ def test_check_in_the_pair_model(L, margin):
     red = {"beta": np.array([5.0, 5.0]), "J_r_kgm2": 0.0, "eta_dir": 1.0, "eta_inv": 1.0}
     res = score_pairs(prof, MOTOR, red)
     assert res["M_volt_Nm"][0] == pytest.approx(abs(L) / 5)
-    assert res["margin_voltage_torque"][0] == pytest.approx(margin, rel=1e-6)
+    assert res["margin_voltage_torque_Nm"][0] == pytest.approx(margin, rel=1e-6)
     assert res["feasible"][0] == (margin >= 0)
     # no k_e: unchecked (NaN), never failed
-    assert np.isnan(res["margin_voltage_torque"][1]) and np.isnan(res["M_volt_lim_Nm"][1])
+    assert np.isnan(res["margin_voltage_torque_Nm"][1]) and np.isnan(res["M_volt_lim_Nm"][1])
     assert res["feasible"][1]
 
 
@@ -132,7 +132,7 @@ def test_fast_path_decides_as_the_model():
     im, ir = (a.ravel() for a in np.meshgrid(range(5), range(3), indexing="ij"))
     ref = evaluate_pairs(prof, motors, reducers, im, ir)
     res = evaluate_fast(prof, motors, reducers, im, ir)
-    m = ref["margin_voltage_torque"].to_numpy()
+    m = ref["margin_voltage_torque_Nm"].to_numpy()
     assert (m < 0).any() and (m >= 0).any() and np.isnan(m).sum() == 3  # M3: no k_e
     np.testing.assert_array_equal(res["feasible"], ref["feasible"])
-    np.testing.assert_allclose(res["margin_voltage_torque"], m, rtol=1e-12)
+    np.testing.assert_allclose(res["margin_voltage_torque_Nm"], m, rtol=1e-12)
