@@ -189,8 +189,8 @@ CHECK_OF_MARGIN: dict[str, str] = {col: name for name, col in MARGIN_COLUMNS.ite
 
 SHOWN_ORDER = (
     "thermal", "thermal_current", "thermal_losses", "peak_torque", "torque_current",
-    "voltage_torque", "speed", "rms_speed", "reducer_peak_torque", "reducer_cont_torque", "reducer_speed",
-    "reducer_mean_speed", "inertia_ratio", "inverter",
+    "voltage_torque", "speed", "rms_speed", "reducer_peak_torque", "reducer_cont_torque",
+    "reducer_speed", "reducer_mean_speed", "inertia_ratio", "inverter",
 )  # fmt: skip
 """The order of the checks in a utilisation table (motor, gearbox, inertia, drive)."""
 
