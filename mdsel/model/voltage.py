@@ -10,6 +10,8 @@ voltage bounds the current too, so that the torque available falls with speed:
   L_ph = L/2, back-EMF E_ph = k_e ω_m/√3 with k_e the line-to-line RMS voltage constant
   [V s/rad] (for a sinusoidal PMSM k_t = √3 k_e; the model keeps its own torque law,
   Eq. 6, and uses k_e only for the voltage);
+* k_e at operating temperature (:func:`operating_voltage_constant`), not the sheets'
+  20 °C value: the magnets of a motor at its rated point are hot;
 * the largest phase voltage the inverter makes in the linear range of space-vector
   modulation, V_ph,max = V_DC/√6 RMS (V_DC/√3 peak);
 * the steady-state phasor equation with I_d = 0, current I (RMS) in phase with E:
@@ -34,6 +36,20 @@ SQRT6 = float(np.sqrt(6.0))
 B6_MEAN = 1.35
 """V_DC / V_line of a six-pulse (B6) diode rectifier's mean output, 3√2/π ≈ 1.35: the
 DC link estimated from a motor's rated line voltage where the drive gives none."""
+
+
+def operating_voltage_constant(k_e, M_0, I_0):
+    """Back-EMF constant at operating temperature [V s/rad]: min(k_e, M_0/(√3 I_0)).
+
+    Beyond the paper (docs/model.md, "Voltage-limited torque"): the sheets print k_e at
+    20 °C but the stall point (M_0, I_0) at 100 K winding overtemperature; both torque and
+    back-EMF constants go with the magnet flux (k_t = √3 k_e for a sinusoidal PMSM), which
+    falls as the magnets warm. M_0/(√3 I_0) is the flux the hot stall point shows; it is
+    never taken above the printed k_e. NaN M_0 or I_0 keeps k_e."""
+    k_e = np.asarray(k_e, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        hot = np.asarray(M_0, dtype=float) / (SQRT3 * np.asarray(I_0, dtype=float))
+    return np.where(np.isfinite(hot) & (hot > 0), np.fmin(k_e, hot), k_e)
 
 
 def dc_link_from_line(V_line):
@@ -101,6 +117,7 @@ def worst_sample(M, omega_m, k_e, R, L, pole_pairs, V_DC, k_t1, k_t2, M_max):
 __all__ = [
     "B6_MEAN",
     "dc_link_from_line",
+    "operating_voltage_constant",
     "voltage_current",
     "voltage_torque",
     "worst_sample",

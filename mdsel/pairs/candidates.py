@@ -27,7 +27,7 @@ from mdsel.exceptions import CatalogError
 from mdsel.model.inverter import assign_inverter
 from mdsel.model.motor import torque_from_current
 from mdsel.model.reducer import DIRECT_DRIVE
-from mdsel.model.voltage import dc_link_from_line
+from mdsel.model.voltage import dc_link_from_line, operating_voltage_constant
 from mdsel.objectives import OBJECTIVES
 
 DIRECT = "direct"
@@ -184,7 +184,8 @@ def _dc_link(d, p, motors: Catalog, inv: pd.DataFrame, inv_prov, idx) -> None:
     """The DC link of each motor's assigned inverter, ``V_DC_V``, for the voltage-limited
     envelope (:mod:`mdsel.model.voltage`): the drive's where its family gives it, else
     1.35 × the motor family's rated line voltage (``supply_voltage_V``, a B6 rectifier's
-    mean: an estimate, docs/model.md), else NaN (the check is unchecked)."""
+    mean: an estimate, docs/model.md), else NaN (the check is unchecked); and the motors'
+    k_e at operating temperature (:func:`~mdsel.model.voltage.operating_voltage_constant`)."""
     n = len(d)
     V_inv = inv["V_DC_V"].to_numpy(dtype=float)[idx] if "V_DC_V" in inv else np.full(n, np.nan)
     prov_inv = inv_prov["V_DC_V"].iloc[idx].to_numpy() if "V_DC_V" in inv_prov else np.full(n, "")
@@ -197,6 +198,13 @@ def _dc_link(d, p, motors: Catalog, inv: pd.DataFrame, inv_prov, idx) -> None:
     for col in ("k_e_Vs_rad", "L_H", "pole_pairs"):
         used &= d[col].to_numpy(dtype=float) > 0 if col in d else False
     d["V_DC_V"] = np.where(used, np.where(given, V_inv, V_est), np.nan)
+    if "k_e_Vs_rad" in d and {"M_0_Nm", "I_0_A"} <= set(d.columns):
+        k_e = d["k_e_Vs_rad"].to_numpy(dtype=float)
+        hot = operating_voltage_constant(k_e, d["M_0_Nm"], d["I_0_A"])
+        lower = hot < k_e
+        d["k_e_Vs_rad"] = hot
+        old = p["k_e_Vs_rad"] if "k_e_Vs_rad" in p else ""
+        p["k_e_Vs_rad"] = np.where(lower, "derived:k_e at 100 K = M_0/(√3 I_0)", old)
     est = f"estimated:V_DC = 1.35 V_line (B6 rectifier mean) of the sheet's {V_line} V supply"
     est = est if np.isfinite(V_est) else ""
     p["V_DC_V"] = np.where(used, np.where(given, prov_inv, est), "")

@@ -14,7 +14,12 @@ import pytest
 
 from mdsel.load.profile import Profile
 from mdsel.model.pair import score_pairs
-from mdsel.model.voltage import dc_link_from_line, voltage_current, voltage_torque
+from mdsel.model.voltage import (
+    dc_link_from_line,
+    operating_voltage_constant,
+    voltage_current,
+    voltage_torque,
+)
 from mdsel.pairs.evaluate import evaluate_pairs
 from mdsel.pairs.fast import evaluate_fast
 
@@ -75,16 +80,35 @@ def _rated_rows() -> pd.DataFrame:
 
 def test_rated_points_of_ms2n_and_am8000_at_400v():
     # every row of the 400 V tables: is the rated current I_n available at the rated speed
-    # on a 540 V link (1.35 × 400 V)? Measured, not tuned (docs/model.md reports it): 158
-    # of 251 rows; at √2 · 400 = 566 V, 244; at 600 V, all 251. The sheets' rated speeds
-    # assume a higher link than the B6 mean, or some d-axis current.
+    # n_n (a maker's printed fact) on a 540 V link (1.35 × 400 V, also the ctrlX XCS2's
+    # printed DC bus)? Measured, not tuned (docs/model.md reports it). With the sheets'
+    # 20 °C k_e only 158 of 251 rows pass (at √2 · 400 = 566 V, 244; at 600 V, 251): the
+    # model was too conservative. The makers print k_e at 20 °C but M_0, I_0 at 100 K
+    # winding overtemperature (Rexroth MS2N PR11 ch. 6, "Km at 20 °C, M0 and I0 at 100 K";
+    # Beckhoff AM8000 BA 4.9.1 sec. 4.1, "100 K ... except the voltage constant (20 °C)",
+    # both via the open drive-train catalogue's notes): with the hot flux
+    # k_e = min(k_e, M_0/(√3 I_0)) 250 of 251 pass; the one left, MS2N07-C0BNL, needs
+    # 542 V (0.4 % above 540 V). Hot R too (×1.39 at 100 K) would leave 247 (worst 549 V).
     d = _rated_rows()
     w = d["n_n_rpm"].to_numpy() * math.pi / 30
-    args = (d["k_e_Vs_rad"], d["R_ohm"], d["L_H"], d["pole_pairs"])
-    I = voltage_current(w, *args, 540.0)
-    assert len(d) == 251 and np.isfinite(I).all()
-    assert int((I >= d["I_n_A"]).sum()) == 158
-    assert int((voltage_current(w, *args, 600.0) >= d["I_n_A"]).sum()) == 251
+    rest = (d["R_ohm"], d["L_H"], d["pole_pairs"])
+    cold = voltage_current(w, d["k_e_Vs_rad"], *rest, 540.0)
+    assert len(d) == 251 and np.isfinite(cold).all()
+    assert int((cold >= d["I_n_A"]).sum()) == 158
+    assert int((voltage_current(w, d["k_e_Vs_rad"], *rest, 600.0) >= d["I_n_A"]).sum()) == 251
+    k_e = operating_voltage_constant(d["k_e_Vs_rad"], d["M_0_Nm"], d["I_0_A"])
+    hot = voltage_current(w, k_e, *rest, 540.0) >= d["I_n_A"]
+    assert int(hot.sum()) == 250 and list(d["name"][~hot]) == ["MS2N07-C0BNL"]
+    assert (voltage_current(w, k_e, *rest, 545.0) >= d["I_n_A"]).all()
+
+
+def test_operating_voltage_constant_by_hand():
+    # MS2N03-A0BYN: k_e 0.181437 V s/rad (20 °C), M_0 0.53 N m at I_0 1.85 A (100 K):
+    # M_0/(√3 I_0) = 0.53/(1.73205 · 1.85) = 0.165402 < k_e: the hot value
+    assert operating_voltage_constant(0.181436635, 0.53, 1.85) == pytest.approx(0.165402, rel=1e-5)
+    # never above the printed k_e; no stall point: k_e as printed
+    assert operating_voltage_constant(0.1, 0.53, 1.85) == 0.1
+    assert operating_voltage_constant(0.1, np.nan, 1.85) == 0.1
 
 
 T = np.linspace(0.0, 1.0, 101)
