@@ -32,7 +32,9 @@ TOP_KEYS = (
     "optimizer",
     "inertia_ratio_max",
 )
-CATALOG_KEYS = ("motors", "reducers", "inverters", "direct_drive", "compatibility", "mgdb")
+CATALOG_KEYS = (
+    "motors", "reducers", "inverters", "drives", "direct_drive", "compatibility", "mgdb",
+)  # fmt: skip
 BUS_KEYS = ("V_DC_V", "f_s_Hz", "regeneration")
 OPTIMIZER_KEYS = ("n_starts", "seed", "fit", "grid", "seed_grid", "reducer_gaps")
 AXIS_KEYS = ("name", "mechanism", "description", "load")
@@ -262,7 +264,22 @@ def _catalogs_inner(spec: dict, base: Path, where: str, losses: bool = True):
     inv = _paths(spec.get("inverters"), base, f"{where}.inverters")
     if len(inv) > 1:
         raise CaseError("give at most one inverter catalog", f"{where}.inverters")
-    if not inv:
+    drv = _paths(spec.get("drives"), base, f"{where}.drives")
+    if inv and drv:
+        raise CaseError(
+            "give either inverters (one assigned per motor, Sec. 3.1) or drives (chosen "
+            "with the pair), not both",
+            f"{where}.drives",
+        )
+    drives = [load_catalog(p) for p in drv]
+    for path, c in zip(drv, drives, strict=True):
+        if c.kind != "inverter":
+            raise CaseError(
+                f"{path.name} is a {c.kind} catalog, listed as drives", f"{where}.drives"
+            )
+    if drives:
+        inverters = drives[0]
+    elif not inv:
         inverters = ideal_inverters()
     else:
         inverters = load_catalog(inv[0])
@@ -274,7 +291,7 @@ def _catalogs_inner(spec: dict, base: Path, where: str, losses: bool = True):
     direct = spec.get("direct_drive", False)
     if not isinstance(direct, bool):
         raise CaseError(f"direct_drive must be true or false, got {direct!r}", where)
-    cand = build_candidates(motors, reducers, inverters, direct, losses)
+    cand = build_candidates(motors, reducers, inverters, direct, losses, drives=drives or None)
     comp: Path | list[list[str]] | None = compat_rows  # a file, MGDB's rows, or every pair
     if spec.get("compatibility") is not None:
         files = _paths(spec["compatibility"], base, f"{where}.compatibility")

@@ -296,6 +296,8 @@ def _start_record(s, seed_value: float | None = None) -> StartRecord:
 def motor_frame(motors: pd.DataFrame, family: str) -> pd.DataFrame:
     """The numeric columns of one family (after inverter assignment) for fitting."""
     d = motors[motors["family"] == family]
+    if "drive_default" in d:  # drives chosen with the pair: one row per motor, Sec. 3.1's
+        d = d[d["drive_default"].fillna(True).astype(bool)]
     keep = [c for c in MOTOR_KEYS if c in d] + ["omega_n_rad_s"]
     return d[list(dict.fromkeys(keep))].astype(float)
 

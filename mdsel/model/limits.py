@@ -158,6 +158,25 @@ LIMITS: dict[str, Limit] = {
         stage1=False,
         words="inertia ratio",
     ),
+    # beyond the paper (mdsel.pairs.drives, docs/model.md): a drive chosen with the pair
+    # carries the cycle's RMS current continuously, I_RMS ≤ I_n,drive (the peak is the
+    # check "inverter", I_peak ≤ I_max,drive); where the sheet gives an overload time, no
+    # stretch above I_n lasts longer than it. NaN (unchecked) where no drive is chosen
+    "drive_rms_current": Limit(
+        "I_rms_A",
+        "I_drive_n_A",
+        "I_drive_n_A",
+        rounded=True,
+        stage1=False,
+        words="drive continuous current",
+    ),
+    "drive_overload": Limit(
+        "t_overload_s",
+        "t_drive_max_s",
+        "t_drive_max_s",
+        stage1=False,
+        words="drive overload time",
+    ),
     # beyond the paper (mdsel.model.voltage, docs/model.md): at every sample |M(t)| ≤
     # M_v(ω_m(t)), the voltage-limited peak torque on the DC link (I_d = 0); value and
     # limit are |M| and M_v at the sample of least margin; NaN (unchecked) where the motor
@@ -190,9 +209,13 @@ CHECK_OF_MARGIN: dict[str, str] = {col: name for name, col in MARGIN_COLUMNS.ite
 SHOWN_ORDER = (
     "thermal", "thermal_current", "thermal_losses", "peak_torque", "torque_current",
     "voltage_torque", "speed", "rms_speed", "reducer_peak_torque", "reducer_cont_torque",
-    "reducer_speed", "reducer_mean_speed", "inertia_ratio", "inverter",
+    "reducer_speed", "reducer_mean_speed", "inertia_ratio", "inverter", "drive_rms_current",
+    "drive_overload",
 )  # fmt: skip
 """The order of the checks in a utilisation table (motor, gearbox, inertia, drive)."""
+DRIVE_CHECKS = ("drive_rms_current", "drive_overload")
+"""The checks of a drive chosen with the pair (:mod:`mdsel.pairs.drives`): a pair without
+one has none of them (not shown, never failed)."""
 
 
 def active_limits(thermal: str = "rms_torque") -> dict[str, Limit]:
@@ -318,6 +341,7 @@ def _finite(x) -> float | None:
 
 __all__ = [
     "CHECK_OF_MARGIN",
+    "DRIVE_CHECKS",
     "LIMITS",
     "MARGIN_COLUMNS",
     "SHOWN_ORDER",

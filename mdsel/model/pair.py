@@ -67,6 +67,9 @@ MOTOR_KEYS = (
     "L_H",
     "pole_pairs",
     "V_DC_V",
+    # a drive chosen with the pair (mdsel.pairs.drives; NaN: no such drive, unchecked)
+    "I_drive_n_A",
+    "t_drive_max_s",
 )
 VOLTAGE_KEYS = ("k_e_Vs_rad", "R_ohm", "L_H", "pole_pairs", "V_DC_V")
 REDUCER_KEYS = (
@@ -221,7 +224,7 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
     cls, refl, _ = mo.classes(r["eta_dir"], r["eta_inv"])
     cm = class_moments(refl, cls)
 
-    keys = ("M_rms", "I2", "abs_I", "M_peak", "I_peak", "E_pos", "E_b", "M_v", "M_v_lim")
+    keys = ("M_rms", "I2", "abs_I", "M_peak", "I_peak", "E_pos", "E_b", "M_v", "M_v_lim", "t_ol")
     out = {k: np.empty(n) for k in keys}
     P_keep = np.empty((n, profile.n)) if keep_power else None
     step = max(1, settings.chunk_values // max(profile.n, 1))
@@ -240,6 +243,7 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
         out["I_peak"][s] = p["I"].max(axis=1)
         out["E_pos"][s], out["E_b"][s] = cycle_energy(p["P_el"], w, "none")  # Eq. 27
         out["M_v"][s], out["M_v_lim"][s] = _voltage_check(p["M"], p["omega_m"], col)
+        out["t_ol"][s] = overload_time(p["I"], w, col["I_drive_n_A"], col["t_drive_max_s"])
         if P_keep is not None:
             P_keep[s] = p["P_el"]
 
@@ -256,6 +260,7 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
             "E_braking_J": out["E_b"],
             "M_volt_Nm": out["M_v"],
             "M_volt_lim_Nm": out["M_v_lim"],
+            "t_overload_s": out["t_ol"],
         }
     )
     # mean motor losses for the loss-based thermal check (copper + iron, Eq. 11)
@@ -273,6 +278,33 @@ def voltage_known(m: dict) -> np.ndarray:
     for k in VOLTAGE_KEYS:
         known &= np.isfinite(m[k])
     return known
+
+
+def overload_known(m: dict) -> np.ndarray:
+    """Pairs whose drive gives an overload time and a continuous current: the ones the
+    check ``drive_overload`` applies to."""
+    return np.isfinite(m["I_drive_n_A"]) & np.isfinite(m["t_drive_max_s"])
+
+
+def overload_time(I, w, I_n, t_max) -> np.ndarray:
+    """Longest stretch of the cycle with |I(t)| > I_n [s] (beyond the paper: a drive
+    delivers more than its continuous current I_n for at most its overload time t_max).
+
+    ``I``: (n, n_t) RMS current samples [A], ``w``: (n_t,) sample weights [s] (the
+    profile's, Σ w = t_c), ``I_n``, ``t_max``: (n, 1). The cycle repeats, so a stretch
+    that runs over its end into its start is one stretch (at most t_c). NaN where I_n or
+    t_max is NaN (no overload time given: unchecked)."""
+    I_n = np.asarray(I_n, dtype=float)
+    out = np.full(np.shape(I)[0], np.nan)
+    rows = np.flatnonzero(np.isfinite(I_n[:, 0]) & np.isfinite(np.asarray(t_max)[:, 0]))
+    if rows.size == 0:
+        return out
+    over = np.abs(I[rows]) > I_n[rows]
+    over2 = np.concatenate([over, over], axis=1)  # the cycle twice: wrapped stretches
+    c = np.cumsum(np.where(over2, np.tile(w, 2), 0.0), axis=1)
+    last_reset = np.maximum.accumulate(np.where(over2, 0.0, c), axis=1)
+    out[rows] = np.minimum((c - last_reset).max(axis=1), float(np.sum(w)))
+    return out
 
 
 def _voltage_check(M, omega_m, col: dict):
@@ -394,6 +426,10 @@ def limit_values(
         "M_max_capped_Nm": m["M_max_eff_Nm"],  # M_max capped by the inverter (Sec. 3.1)
         "M_vertex_Nm": torque_vertex(m["k_t1"], m["k_t2"]),
         "I_inv_max_A": m["I_inv_max_A"],
+        # a drive chosen with the pair: its continuous current and overload time (NaN: none
+        # chosen, or the sheet gives no overload time)
+        "I_drive_n_A": m.get("I_drive_n_A", np.nan * m["M_n_Nm"]),
+        "t_drive_max_s": m.get("t_drive_max_s", np.nan * m["M_n_Nm"]),
         "omega_m_peak_rad_s": r["beta"] * consts["omega_l_peak"],
         "omega_m_max_rad_s": m["omega_max_rad_s"],
         "omega_n_rad_s": m["omega_n_rad_s"],
@@ -450,6 +486,8 @@ __all__ = [
     "limit_columns",
     "limit_values",
     "load_constants",
+    "overload_known",
+    "overload_time",
     "rating_columns",
     "rating_values",
     "score_pairs",

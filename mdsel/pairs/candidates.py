@@ -29,6 +29,7 @@ from mdsel.model.motor import torque_from_current
 from mdsel.model.reducer import DIRECT_DRIVE
 from mdsel.model.voltage import dc_link_from_line, operating_voltage_constant
 from mdsel.objectives import OBJECTIVES
+from mdsel.pairs.drives import attach_drives
 
 DIRECT = "direct"
 TORQUE_ONLY = tuple(name for name, o in OBJECTIVES.items() if not o.needs_losses)
@@ -176,19 +177,25 @@ def attach_inverters(motors: Catalog, inverters: Catalog) -> tuple[pd.DataFrame,
     d["inverter_limited"] = capped
     p["M_max_eff_Nm"] = np.where(capped, "derived:inverter current limit", p["M_max_Nm"])
     p["inverter_limited"] = "derived:Sec. 3.1"
-    _dc_link(d, p, motors, inv, inverters.prov, idx)
+    n = len(d)
+    V_inv = inv["V_DC_V"].to_numpy(dtype=float)[idx] if "V_DC_V" in inv else np.full(n, np.nan)
+    prov_inv = (
+        inverters.prov["V_DC_V"].iloc[idx].to_numpy()
+        if "V_DC_V" in inverters.prov
+        else np.full(n, "")
+    )
+    dc_link_columns(d, p, motors, V_inv, prov_inv)
     return d, p
 
 
-def _dc_link(d, p, motors: Catalog, inv: pd.DataFrame, inv_prov, idx) -> None:
-    """The DC link of each motor's assigned inverter, ``V_DC_V``, for the voltage-limited
-    envelope (:mod:`mdsel.model.voltage`): the drive's where its family gives it, else
-    1.35 × the motor family's rated line voltage (``supply_voltage_V``, a B6 rectifier's
-    mean: an estimate, docs/model.md), else NaN (the check is unchecked); and the motors'
-    k_e at operating temperature (:func:`~mdsel.model.voltage.operating_voltage_constant`)."""
+def dc_link_columns(d, p, motors: Catalog, V_inv, prov_inv) -> None:
+    """The DC link of each motor row's drive, ``V_DC_V``, for the voltage-limited
+    envelope (:mod:`mdsel.model.voltage`): the drive's (``V_inv``, with its provenance
+    ``prov_inv``) where its family gives it, else 1.35 × the motor family's rated line
+    voltage (``supply_voltage_V``, a B6 rectifier's mean: an estimate, docs/model.md),
+    else NaN (the check is unchecked); and the motors' k_e at operating temperature
+    (:func:`~mdsel.model.voltage.operating_voltage_constant`)."""
     n = len(d)
-    V_inv = inv["V_DC_V"].to_numpy(dtype=float)[idx] if "V_DC_V" in inv else np.full(n, np.nan)
-    prov_inv = inv_prov["V_DC_V"].iloc[idx].to_numpy() if "V_DC_V" in inv_prov else np.full(n, "")
     V_line = motors.meta.get("supply_voltage_V")
     V_est = float(dc_link_from_line(V_line)) if V_line else np.nan
     given = np.isfinite(V_inv)
@@ -217,6 +224,7 @@ def build_candidates(
     direct_drive: bool = False,
     losses: bool = True,
     draw: Callable | None = None,
+    drives: list[Catalog] | None = None,
 ) -> Candidates:
     """Complete the families, assign inverters, stack them, add direct drive.
 
@@ -236,6 +244,9 @@ def build_candidates(
     draw : callable, optional
         An uncertainty study's draw of the estimated values (``mdsel.study.draws.Draw``),
         passed to the completion; None: nominal values.
+    drives : list of Catalog, optional
+        Drive families chosen with the pair (:mod:`mdsel.pairs.drives`): each motor is
+        offered every compatible drive instead of the one ``inverters`` assigns.
 
     Returns
     -------
@@ -258,7 +269,11 @@ def build_candidates(
     mlabels: dict[str, str] = {}  # motor name -> paper label (M2, ...)
     for cat in motor_families:
         done = cat if cat.meta.get("completed") is True else complete_motors(cat, losses, draw)
-        d, p = attach_inverters(done, inverters)
+        if drives:
+            d, p, V_inv, V_prov = attach_drives(done, drives)
+            dc_link_columns(d, p, done, V_inv, V_prov)
+        else:
+            d, p = attach_inverters(done, inverters)
         d.insert(0, "family", done.family)
         p.insert(0, "family", "")
         frames.append(d)
@@ -330,6 +345,7 @@ __all__ = [
     "Candidates",
     "attach_inverters",
     "build_candidates",
+    "dc_link_columns",
     "restrict_pairs",
     "uses_losses",
 ]

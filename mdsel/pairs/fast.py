@@ -69,8 +69,8 @@ so ``feasible`` is decided exactly as there.
 Result: the frame of :func:`~mdsel.pairs.evaluate.evaluate_pairs` (same columns, order,
 values to rounding), except that **for pairs proven infeasible, the columns that would need
 per-sample work are NaN ("not computed")**: always ``E_braking_J`` and the voltage check's
-``M_volt_Nm``, ``M_volt_lim_Nm`` (pairs with a voltage envelope that are not pruned all
-go to the exact path); ``energy_J`` with
+``M_volt_Nm``, ``M_volt_lim_Nm`` and the drive's ``t_overload_s`` (pairs with a voltage
+envelope or a drive overload time that are not pruned all go to the exact path); ``energy_J`` with
 regeneration "none"; ``energy_J`` and ``E_inverter_J`` where k_i1 ≠ 0; ``energy_J``,
 ``E_copper_J``, ``P_loss_mean_W`` (and ``E_inverter_J`` if k_i2 ≠ 0) where k_t2 ≠ 0. Every
 margin and ``feasible`` are always computed. (With ``thermal="losses"`` pairs with
@@ -107,6 +107,7 @@ from mdsel.model.pair import (
     class_moments,
     energy_terms,
     limit_columns,
+    overload_known,
     score_pairs,
     voltage_known,
 )
@@ -200,10 +201,11 @@ def evaluate_fast(
     _energy_columns(res, mo, m, r, cf, settings, mode)
 
     pruned, exact, surv = _classify(res, settings, cf)
-    # the voltage-limited torque (LIMITS["voltage_torque"]) is checked at every sample: the
-    # pairs whose motor gives its envelope and are not proven infeasible go to the exact
-    # path (pruned ones keep it NaN, "not computed", like their per-sample energies)
-    volt = voltage_known(m) & ~pruned
+    # the voltage-limited torque (LIMITS["voltage_torque"]) and the drive's overload time
+    # ("drive_overload") are checked at every sample: the pairs that have them and are not
+    # proven infeasible go to the exact path (pruned ones keep them NaN, "not computed",
+    # like their per-sample energies)
+    volt = (voltage_known(m) | overload_known(m)) & ~pruned
     exact |= volt
     surv &= ~volt
     st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()))
@@ -371,7 +373,14 @@ def _closed_columns(profile, mo, m, r, n, settings, cf: _ClosedForms, M_peak, I_
         I_rms = np.where(cf.linear, _linear_current(cf.M_rms, cf.k_t1, m["k_t2"]), np.nan)
     res.update({"M_rms_Nm": cf.M_rms, "I_rms_A": I_rms, "M_peak_Nm": M_peak, "I_peak_A": I_peak})
     # score_pairs' order; the voltage check (M_volt_*) needs the samples: the exact path
-    for k in ("energy_J", *ENERGY_TERMS, "E_braking_J", "M_volt_Nm", "M_volt_lim_Nm"):
+    for k in (
+        "energy_J",
+        *ENERGY_TERMS,
+        "E_braking_J",
+        "M_volt_Nm",
+        "M_volt_lim_Nm",
+        "t_overload_s",
+    ):
         res[k] = np.full(n, np.nan)
     res["P_loss_mean_W"] = np.full(n, np.nan)
     return {k: np.array(v, dtype=float) for k, v in res.items()}  # own, writable columns

@@ -180,6 +180,24 @@ _TERMS = [
         "Voltage-limited peak torque at that sample's speed (I_d = 0, DC link V_DC/√6 "
         "phase RMS; beyond the paper, docs/model.md).",
     ),
+    _t(
+        "I_drive_n_A",
+        "I_n,drive",
+        "A",
+        "Continuous (rated) output current of the drive chosen with the pair, RMS.",
+    ),
+    _t(
+        "t_overload_s",
+        "t_ol",
+        "s",
+        "Longest stretch of the cycle with the current above the drive's continuous current.",
+    ),
+    _t(
+        "t_drive_max_s",
+        "t_max,drive",
+        "s",
+        "The drive's overload time: how long it may deliver more than its continuous current.",
+    ),
     _t("M_max_Nm", "M_max (motor)", "N m", "Peak torque of the motor alone, from its catalog."),
     _t("omega_m_rms_rad_s", "ω_m,RMS", "rad/s", "RMS motor speed, β·ω_l,RMS."),
     _t("omega_m_peak_rad_s", "ω_m,max", "rad/s", "Largest motor speed over the cycle, β·|ω_l|max."),
@@ -375,6 +393,14 @@ _CHECK_MEANINGS = {
         "Mean copper + iron losses ≤ P*, the loss that heats the motor to its limit (Eq. 16-17)."
     ),
     "peak_torque": "|M|max ≤ M_max (Eq. 26).",
+    "drive_rms_current": (
+        "I_RMS ≤ I_n of the drive chosen with the pair: the drive carries the cycle's RMS "
+        "current continuously (beyond the paper, docs/model.md)."
+    ),
+    "drive_overload": (
+        "No stretch of the cycle above the drive's continuous current lasts longer than "
+        "its overload time (where the sheet gives one; beyond the paper, docs/model.md)."
+    ),
     "voltage_torque": (
         "|M(t)| ≤ M_v(ω_m(t)) at every sample: the peak torque the DC link's voltage "
         "can drive against the back-EMF and the winding's R and L (I_d = 0, no field "

@@ -55,6 +55,8 @@ REMEDY = {
     "voltage_torque": "a lower ratio or motors of a higher speed class (lower k_e), or a drive "
     "with a higher DC-link voltage",
     "inverter": "a larger inverter family (more peak current)",
+    "drive_rms_current": "a larger drive (more continuous current)",
+    "drive_overload": "a larger drive (a higher continuous current, so less time above it)",
     "speed": "a lower ratio range or faster motors (higher top speed)",
     "rms_speed": "a lower ratio range or motors with a higher rated speed",
     "reducer_speed": "a reducer family rated for higher input speed, or a lower ratio",

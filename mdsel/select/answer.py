@@ -10,7 +10,7 @@ from dataclasses import replace
 
 import pandas as pd
 
-from mdsel.model.limits import LIMITS, MARGIN_COLUMNS, utilisation
+from mdsel.model.limits import DRIVE_CHECKS, LIMITS, MARGIN_COLUMNS, utilisation
 from mdsel.pairs.candidates import Candidates
 from mdsel.results import Answer, AxisAnswer, Check, Part
 
@@ -24,6 +24,12 @@ def _number(x) -> float | None:
     except (TypeError, ValueError):
         return None
     return x if math.isfinite(x) else None
+
+
+def _chosen_drive(mrow) -> bool:
+    """Whether a candidate motor row carries a drive chosen with the pair."""
+    fam = mrow.get("drive_family")
+    return isinstance(fam, str) and bool(fam)
 
 
 def parts(cand: Candidates, motor: str, reducer: str) -> tuple:
@@ -42,10 +48,13 @@ def parts(cand: Candidates, motor: str, reducer: str) -> tuple:
         else Part("gearbox", reducer, str(rrow["family"]))
     )
     note = NO_RESISTOR
+    chosen = _chosen_drive(mrow)  # a drive chosen with the pair (mdsel.pairs.drives)
     return (
-        Part("motor", motor, str(mrow["family"])),
+        Part("motor", str(mrow["motor_part"]) if chosen else motor, str(mrow["family"])),
         gear,
-        Part("drive", inv, None) if has_inv else Part("drive", None, None, NO_DRIVE),
+        Part("drive", inv, str(mrow["drive_family"]) if chosen else None)
+        if has_inv
+        else Part("drive", None, None, NO_DRIVE),
         Part("braking resistor", None, None, note),
     )
 
@@ -59,6 +68,11 @@ def axis_answer(axis: str, row, cand: Candidates, thermal: str, basis: str) -> A
         for c in utilisation(row, thermal)
         # a direct drive has no gearbox to check (its ratings are not applicable)
         if not (reducer == "direct" and c["check"].startswith("reducer_"))
+        # a drive's checks only where a drive was chosen with the pair
+        and (
+            c["check"] not in DRIVE_CHECKS
+            or _chosen_drive(cand.motors.iloc[cand.motor_index(motor)])
+        )
     )
     drive = parts(cand, motor, reducer)
     if drive[2].part is None:  # no drive selected: its current is not checked

@@ -170,8 +170,11 @@ def test_standing_load_has_finite_energies():
     assert row["energy_J"] == pytest.approx(P * prof.t_c)
     assert row["E_load_J"] == 0.0 and row["E_iron_J"] == 0.0 and row["E_inertia_J"] == 0.0
     assert row["feasible"]
-    for k in row.index:  # NaN only where the catalog gives no such limit (reducer limits)
-        if k.startswith(("E_", "energy", "M_rms", "M_lim", "M_peak", "I_", "P_", "omega_m_rms")):
+    for k in row.index:  # NaN only where the catalog gives no such limit (reducer limits,
+        # the continuous current of a drive chosen with the pair: none here)
+        if k.startswith(
+            ("E_", "energy", "M_rms", "M_lim", "M_peak", "I_", "P_", "omega_m_rms")
+        ) and (k != "I_drive_n_A"):
             assert np.isfinite(row[k]), k
 
 

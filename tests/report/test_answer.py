@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from mdsel.case import load_case
-from mdsel.model.limits import active_limits
+from mdsel.model.limits import DRIVE_CHECKS, active_limits
 from mdsel.report.answer import WIDTH, answer_html, answer_lines, fit_table
 from mdsel.report.axis import axis_text
 from mdsel.report.csvout import clean_frame
@@ -40,8 +40,13 @@ def test_answer_rows_follow_limits_and_agree_with_the_frame(yaskawa):
     a = res.answer.axes[0]
     best = res.shortlist[0]
     assert a.pair == f"{best.motor}+{best.reducer}" and a.energy_J == pytest.approx(best.energy_J)
-    # one row per active check, but a direct drive has no gearbox to check
-    want = [k for k in active_limits("rms_torque") if not k.startswith("reducer_")]
+    # one row per active check, but a direct drive has no gearbox to check, and a case
+    # without drive families no drive chosen with the pair
+    want = [
+        k
+        for k in active_limits("rms_torque")
+        if not k.startswith("reducer_") and k not in DRIVE_CHECKS
+    ]
     assert sorted(c.check for c in a.checks) == sorted(want)
     row = res.pairs[(res.pairs.motor == best.motor) & (res.pairs.reducer == best.reducer)]
     th = next(c for c in a.checks if c.check == "thermal")
