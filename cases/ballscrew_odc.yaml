@@ -5,11 +5,13 @@ description: >
   drive-train catalogue (catalogs/odc/, mdsel catalog import-odc): self-cooled MS2N
   motors of the 6000 rpm class at 400 V, the Neugart PLE060 planetary gearbox (every
   ratio, with its T2N/T2B/n1N/n1max ratings) or direct drive, and the ctrlX DRIVE XCS2
-  single-axis drives (k_i of Eq. 12 estimated, Table 10 of the paper). Energy objective.
+  single-axis drives (k_i of Eq. 12 estimated, Table 10 of the paper), chosen with the
+  pair: each motor is scored with every XCS2 drive up to the first that covers its peak
+  and stall currents (docs/model.md, "Drives chosen with the pair"). Energy objective.
 catalogs:
   motors: ../catalogs/odc/rexroth_ms2n_self_400v_6000rpm.csv
   reducers: ../catalogs/odc/neugart_ple_ple060.csv
-  inverters: ../catalogs/odc/rexroth_ctrlxdrivexcs2_400v.csv
+  drives: ../catalogs/odc/rexroth_ctrlxdrivexcs2_400v.csv   # chosen with the pair
   direct_drive: true
 bus: {V_DC_V: 560, regeneration: net}
 objective: energy

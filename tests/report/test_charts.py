@@ -47,15 +47,17 @@ def test_voltage_limit_drawn_where_the_catalog_gives_it(curves):
     assert curves.M_voltage_Nm is None and "voltage limit" not in " | ".join(_legend(fig))
     assert "no voltage limit drawn" in fig.axes[0].get_xlabel()
     plt.close(fig)
-    # MS2N03-A0BYN on the XCS2's 540 V link: M_v = M_max = 1.71 N m at low speed; at
-    # n_max = 942.5 rad/s, E_ph = 98.73 V, R_ph = 4.48 Ω, X = 29.15 Ω, I_v = 6.195 A:
-    # M_v = 0.28664 · 6.195 − 0.006989 · 6.195² = 1.508 N m (Eq. 6, the completed law),
-    # below M_max (mdsel/model/voltage.py); the grid's last point ≤ n_max is a bit below
+    # MS2N03-A0BYN with the XCS2-W0010 chosen with it (540 V link): M_v = M_max = 1.71 N m
+    # at low speed; at n_max = 942.5 rad/s, with k_e at 100 K = M_0/(√3 I_0) =
+    # 0.53/(√3 · 1.85) = 0.165402 V s/rad: E_ph = 90.00 V, R_ph = 4.48 Ω, X = 29.15 Ω,
+    # I_v = 6.376 A: M_v = 0.28664 · 6.376 − 0.006989 · 6.376² = 1.543 N m (Eq. 6, the
+    # completed law), below M_max (mdsel/model/voltage.py); the grid's last point ≤ n_max
+    # is a bit below n_max, so a bit above
     prob = load_case(CASES / "ballscrew_odc.yaml").axis_problem()
-    odc = pair_curves(prob, "MS2N03-A0BYN", "direct")
+    odc = pair_curves(prob, "MS2N03-A0BYN@XCS2-W0010", "direct")
     assert odc.V_DC_V == 540.0 and odc.M_voltage_Nm[0] == pytest.approx(1.71)
     top = odc.M_voltage_Nm[odc.omega_grid_rad_s <= 942.5][-1]
-    assert 1.508 < top < 1.6
+    assert 1.543 < top < 1.6
     fig = torque_speed_chart(odc)
     assert "voltage limit (V_DC = 540" in " | ".join(_legend(fig))
     plt.close(fig)
