@@ -10,6 +10,7 @@ import pandas as pd
 
 from mdsel.assign.milp import fewest_units, tradeoff
 from mdsel.assign.milp.parts import check_count
+from mdsel.assign.milp.triple import fewest_parts, tradeoff_parts
 from mdsel.exceptions import InfeasibleError
 from mdsel.model.axis import cycle_energy, shared_bus_energy
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
@@ -325,15 +326,22 @@ def solve_machine(
     um = units["motor"].tolist()
     ur = [None if r == "direct" else r for r in units["reducer"]]
     kind = check_count(count)
+    triple = _drive_parts(problem.candidates, units) if kind == "parts" else None
     try:
-        fu = fewest_units(feas, energy, um, ur, count=kind, max_units=max_units)
+        if triple is not None:  # drives chosen with the pair: motor + gearbox + drive
+            fu = fewest_parts(feas, energy, triple, max_units=max_units)
+        else:
+            fu = fewest_units(feas, energy, um, ur, count=kind, max_units=max_units)
     except InfeasibleError as exc:
         fail = Failure(str(exc), "infeasible")
         box = machine_answer(problem, frames, col)
         return MachineResult(**base, fewest_units=fail, tradeoff=(), answer=box)
     label = [f"{m}+{r}" for m, r in zip(units["motor"], units["reducer"], strict=True)]
     fewest = _fewest_record(problem, fu, units, label, max_units)
-    tr = tradeoff(feas, energy, um, ur, count=kind, progress=progress)
+    if triple is not None:
+        tr = tradeoff_parts(feas, energy, triple, progress=progress)
+    else:
+        tr = tradeoff(feas, energy, um, ur, count=kind, progress=progress)
     points = tuple(
         TradeoffPoint(p.max_units, p.energy_J, p.count, tuple(label[u] for u in p.units), p.status)
         for p in tr
@@ -345,6 +353,20 @@ def solve_machine(
         shared_bus=shared_bus(problem, fu.assignment, units),
         answer=machine_answer(problem, frames, col, fu.assignment),
     )
+
+
+def _drive_parts(cand, units: pd.DataFrame) -> list[tuple] | None:
+    """Per unit (motor part, gearbox or None, drive) where the case chooses drives with the
+    pair (:mod:`mdsel.pairs.drives`), for the three-part count
+    (:mod:`mdsel.assign.milp.triple`); None otherwise."""
+    m = cand.motors
+    if "drive_family" not in m:
+        return None
+    im = units["im"].to_numpy()
+    motor = m["motor_part"].to_numpy()[im]
+    drive = m["inverter"].to_numpy()[im]
+    red = [None if r == "direct" else r for r in units["reducer"]]
+    return [(str(a), b, str(c)) for a, b, c in zip(motor, red, drive, strict=True)]
 
 
 __all__ = ["axes_matrix", "machine_demand", "shared_bus", "solve_machine"]
