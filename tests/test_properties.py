@@ -40,6 +40,7 @@ from mdsel.load import builders
 from mdsel.load.csvprofile import COLUMNS, read_csv_profile
 from mdsel.load.profile import Profile
 from mdsel.model.inverter import inverter_loss
+from mdsel.model.limits import CHECK_OF_MARGIN, DRIVE_CHECKS
 from mdsel.model.motor import (
     copper_loss,
     current_from_torque,
@@ -1028,7 +1029,8 @@ def test_fuzz_gearbox_ratings_then_a_pair(fuzz_dir, columns, data, cubic):
         unknown = (
             (key.startswith("reducer_") and res.unchecked)
             or (key == "inertia_ratio" and res.inertia_ratio_max is None)
-            or key == "voltage_torque"  # the fuzz motor gives no k_e, L: unchecked
+            # the fuzz motor gives no k_e, L; no drive is chosen with the pair: unchecked
+            or CHECK_OF_MARGIN["margin_" + key] in ("voltage_torque", *DRIVE_CHECKS)
         )
         assert margin is None or unknown or not math.isnan(margin), key
     assert res.feasible == (not failed)
