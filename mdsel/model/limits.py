@@ -278,6 +278,8 @@ def violations(row) -> list[dict]:
         key = MARGIN_COLUMNS[name]
         if key not in row or (not np.isfinite(row[c.limit]) and not np.isinf(row[c.value])):
             continue
+        if name in DRIVE_CHECKS and np.isnan(row[c.limit]):  # no drive chosen: no such check
+            continue
         margin = row[key]
         if np.isnan(margin) and np.isfinite(row[c.value]):
             continue
