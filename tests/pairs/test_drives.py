@@ -96,3 +96,16 @@ def test_without_drive_families_nothing_changes():
     assert "drive_family" not in cand.motors and "I_drive_n_A" not in cand.motors
     assert list(cand.motors["inverter"]) == ["XCS2-W0010", "XCS2-W0010", "XCS2-W0023",
                                              "XCS2-W0023"]  # fmt: skip
+
+
+def test_cli_voltage_class_error_is_one_line_exit_3(tmp_path, capsys):
+    from mdsel.cli import main
+
+    am480 = ODC / "beckhoff_am8000_self_480v_3000rpm.csv"
+    case = _case(
+        tmp_path, f"catalogs:\n  motors: {am480}\n  drives: {XCS2}\n  direct_drive: true\n"
+    )
+    assert main(["axis", str(case)]) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no drive family fits the 480.0 V motors" in err[0]
+    assert "name a drive family of that voltage class" in err[0]
