@@ -34,6 +34,7 @@ from mdsel.model.motor import (
     torque_vertex,
 )
 from mdsel.model.ratings import idle_energy
+from mdsel.model.voltage import worst_sample
 
 REGENERATION = ("net", "none", "shared_bus")
 ENERGY_TERMS = ("E_reducer_J", "E_inertia_J", "E_copper_J", "E_iron_J", "E_inverter_J")
@@ -61,7 +62,16 @@ MOTOR_KEYS = (
     "omega_n_rad_s",
     "mass_kg",
     "m_inv_kg",
+    # the voltage-limited envelope (mdsel.model.voltage; NaN: unchecked)
+    "k_e_Vs_rad",
+    "L_H",
+    "pole_pairs",
+    "V_DC_V",
+    # a drive chosen with the pair (mdsel.pairs.drives; NaN: no such drive, unchecked)
+    "I_drive_n_A",
+    "t_drive_max_s",
 )
+VOLTAGE_KEYS = ("k_e_Vs_rad", "R_ohm", "L_H", "pole_pairs", "V_DC_V")
 REDUCER_KEYS = (
     "beta",
     "J_r_kgm2",
@@ -214,7 +224,7 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
     cls, refl, _ = mo.classes(r["eta_dir"], r["eta_inv"])
     cm = class_moments(refl, cls)
 
-    keys = ("M_rms", "I2", "abs_I", "M_peak", "I_peak", "E_pos", "E_b")
+    keys = ("M_rms", "I2", "abs_I", "M_peak", "I_peak", "E_pos", "E_b", "M_v", "M_v_lim", "t_ol")
     out = {k: np.empty(n) for k in keys}
     P_keep = np.empty((n, profile.n)) if keep_power else None
     step = max(1, settings.chunk_values // max(profile.n, 1))
@@ -232,6 +242,8 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
         out["M_peak"][s] = np.abs(p["M"]).max(axis=1)
         out["I_peak"][s] = p["I"].max(axis=1)
         out["E_pos"][s], out["E_b"][s] = cycle_energy(p["P_el"], w, "none")  # Eq. 27
+        out["M_v"][s], out["M_v_lim"][s] = _voltage_check(p["M"], p["omega_m"], col)
+        out["t_ol"][s] = overload_time(p["I"], w, col["I_drive_n_A"], col["t_drive_max_s"])
         if P_keep is not None:
             P_keep[s] = p["P_el"]
 
@@ -246,6 +258,9 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
             "energy_J": E["E_net"] if mode == "net" else out["E_pos"],  # Eq. 27
             **{k: E[k] for k in ENERGY_TERMS},
             "E_braking_J": out["E_b"],
+            "M_volt_Nm": out["M_v"],
+            "M_volt_lim_Nm": out["M_v_lim"],
+            "t_overload_s": out["t_ol"],
         }
     )
     # mean motor losses for the loss-based thermal check (copper + iron, Eq. 11)
@@ -254,6 +269,57 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
     if keep_power:
         res["P_el_samples"] = P_keep
     return res
+
+
+def voltage_known(m: dict) -> np.ndarray:
+    """Pairs whose motor and DC link give the voltage envelope (finite k_e, R, L, pole
+    pairs, V_DC): the ones the check ``voltage_torque`` applies to."""
+    known = np.ones(np.shape(m["k_t1"]), dtype=bool)
+    for k in VOLTAGE_KEYS:
+        known &= np.isfinite(m[k])
+    return known
+
+
+def overload_known(m: dict) -> np.ndarray:
+    """Pairs whose drive gives an overload time and a continuous current: the ones the
+    check ``drive_overload`` applies to."""
+    return np.isfinite(m["I_drive_n_A"]) & np.isfinite(m["t_drive_max_s"])
+
+
+def overload_time(I, w, I_n, t_max) -> np.ndarray:
+    """Longest stretch of the cycle with |I(t)| > I_n [s] (beyond the paper: a drive
+    delivers more than its continuous current I_n for at most its overload time t_max).
+
+    ``I``: (n, n_t) RMS current samples [A], ``w``: (n_t,) sample weights [s] (the
+    profile's, Σ w = t_c), ``I_n``, ``t_max``: (n, 1). The cycle repeats, so a stretch
+    that runs over its end into its start is one stretch (at most t_c). NaN where I_n or
+    t_max is NaN (no overload time given: unchecked)."""
+    I_n = np.asarray(I_n, dtype=float)
+    out = np.full(np.shape(I)[0], np.nan)
+    rows = np.flatnonzero(np.isfinite(I_n[:, 0]) & np.isfinite(np.asarray(t_max)[:, 0]))
+    if rows.size == 0:
+        return out
+    over = np.abs(I[rows]) > I_n[rows]
+    over2 = np.concatenate([over, over], axis=1)  # the cycle twice: wrapped stretches
+    c = np.cumsum(np.where(over2, np.tile(w, 2), 0.0), axis=1)
+    last_reset = np.maximum.accumulate(np.where(over2, 0.0, c), axis=1)
+    out[rows] = np.minimum((c - last_reset).max(axis=1), float(np.sum(w)))
+    return out
+
+
+def _voltage_check(M, omega_m, col: dict):
+    """(|M|, M_v) at each pair's sample of least voltage margin (beyond the paper,
+    :func:`mdsel.model.voltage.worst_sample`); NaN for pairs without the envelope's data."""
+    n = M.shape[0]
+    value, limit = np.full(n, np.nan), np.full(n, np.nan)
+    rows = np.flatnonzero(voltage_known({k: v[:, 0] for k, v in col.items()}))
+    if rows.size:
+        c = {k: np.broadcast_to(v, (n, 1))[rows] for k, v in col.items()}
+        value[rows], limit[rows] = worst_sample(
+            M[rows], np.broadcast_to(omega_m, M.shape)[rows], c["k_e_Vs_rad"], c["R_ohm"],
+            c["L_H"], c["pole_pairs"], c["V_DC_V"], c["k_t1"], c["k_t2"], c["M_max_eff_Nm"],
+        )  # fmt: skip
+    return value, limit
 
 
 def vendor_figures(profile: ProfileLike, m: dict, r: dict, settings: EvalSettings) -> dict:
@@ -360,6 +426,10 @@ def limit_values(
         "M_max_capped_Nm": m["M_max_eff_Nm"],  # M_max capped by the inverter (Sec. 3.1)
         "M_vertex_Nm": torque_vertex(m["k_t1"], m["k_t2"]),
         "I_inv_max_A": m["I_inv_max_A"],
+        # a drive chosen with the pair: its continuous current and overload time (NaN: none
+        # chosen, or the sheet gives no overload time)
+        "I_drive_n_A": m.get("I_drive_n_A", np.nan * m["M_n_Nm"]),
+        "t_drive_max_s": m.get("t_drive_max_s", np.nan * m["M_n_Nm"]),
         "omega_m_peak_rad_s": r["beta"] * consts["omega_l_peak"],
         "omega_m_max_rad_s": m["omega_max_rad_s"],
         "omega_n_rad_s": m["omega_n_rad_s"],
@@ -408,6 +478,7 @@ __all__ = [
     "REDUCER_KEYS",
     "REGENERATION",
     "THERMAL",
+    "VOLTAGE_KEYS",
     "EvalSettings",
     "ProfileLike",
     "class_moments",
@@ -415,8 +486,11 @@ __all__ = [
     "limit_columns",
     "limit_values",
     "load_constants",
+    "overload_known",
+    "overload_time",
     "rating_columns",
     "rating_values",
     "score_pairs",
     "vendor_figures",
+    "voltage_known",
 ]

@@ -33,7 +33,16 @@ CASES = Path(__file__).resolve().parents[2] / "cases"
 ENERGY = ("energy_J", "E_load_J", "E_reducer_J", "E_inertia_J", "E_copper_J", "E_iron_J",
           "E_inverter_J", "E_braking_J")  # fmt: skip
 # columns the fast path may leave NaN on pairs it proved infeasible
-NOT_COMPUTED = {"energy_J", "E_copper_J", "E_inverter_J", "E_braking_J", "P_loss_mean_W"}
+NOT_COMPUTED = {
+    "energy_J",
+    "E_copper_J",
+    "E_inverter_J",
+    "E_braking_J",
+    "P_loss_mean_W",
+    "M_volt_Nm",
+    "M_volt_lim_Nm",
+    "margin_voltage_torque_Nm",
+}
 
 
 def assert_same(ref: pd.DataFrame, res: pd.DataFrame):
