@@ -95,3 +95,30 @@ def test_numbers_and_combinations_are_checked_at_parse_time(argv, why, capsys):
     assert exc.value.code == 2
     err = capsys.readouterr().err
     assert why in err and err.startswith("usage: mdsel ") and "Traceback" not in err
+
+
+HEAVY = ("cvxpy", "scipy.spatial", "scipy.optimize", "matplotlib", "dask", "pandas")
+
+
+@pytest.mark.parametrize(
+    ("module", "allowed"),
+    [
+        ("mdsel.cli", ()),
+        ("mdsel.case", ("pandas",)),  # case loading: catalogs are frames
+        # stage 1 needs SLSQP (scipy.optimize, which itself loads scipy.spatial)
+        ("mdsel.commands.axis", ("pandas", "scipy.optimize", "scipy.spatial")),
+        ("mdsel.commands.machine", ("pandas", "scipy.optimize", "scipy.spatial")),
+    ],
+)
+def test_imports_leave_heavy_modules_to_the_code_that_uses_them(module, allowed):
+    """cvxpy (MILP, constrained fits), matplotlib (plots), dask (studies) load on use."""
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[1]
+    code = f"import sys, {module}; print(' '.join(m for m in {HEAVY!r} if m in sys.modules))"
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, cwd=root,
+        env={"PYTHONPATH": str(root)}, check=True,
+    ).stdout  # fmt: skip
+    assert set(out.split()) <= set(allowed), (module, out)

@@ -89,7 +89,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.spatial import ConvexHull
 
 from mdsel.load.profile import Profile
 from mdsel.model.axis import torque_coefficients, torque_square_integral, torque_square_scale
@@ -143,6 +142,8 @@ def _candidates(F: np.ndarray) -> np.ndarray:
         return first[[int(np.argmin(X[:, 0])), int(np.argmax(X[:, 0]))]]
     if X.shape[0] <= X.shape[1] + 1:
         return first
+    from scipy.spatial import ConvexHull  # 0.3 s to import: only when a hull is built
+
     try:
         hull = ConvexHull(X, qhull_options="Qc")
     except Exception:  # degenerate (flat) point set or Qhull precision trouble: all points
