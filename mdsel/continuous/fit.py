@@ -16,7 +16,8 @@ of these methods:
     one sign and no zeros (negative data are fitted as ``−|c1| x**c2``).
 ``constrained``
     a physics-keeping least-squares approximation (the paper's "constrained optimization
-    methods ... to make it compliant with physical constraints", solved with cvxpy/Clarabel):
+    methods ... to make it compliant with physical constraints", solved exactly by
+    :func:`mdsel.continuous.lsq.lsq_inequality`):
 
     * strictly positive quantities (J_m, R, masses, torques, currents, speeds; unless they
       take part in a coupled constraint below) are fitted as ``log y = poly(log x)`` of
@@ -54,6 +55,7 @@ import pandas as pd
 from numpy.polynomial import chebyshev as cheb
 from scipy.interpolate import PchipInterpolator
 
+from mdsel.continuous.lsq import Affine, lsq_inequality
 from mdsel.exceptions import CatalogError, InputError, SolverError
 from mdsel.keys import closest
 
@@ -248,11 +250,8 @@ class _Basis:
 
 
 def _mul(a, b):
-    import cvxpy as cp
-
-    if isinstance(a, cp.Expression) or isinstance(b, cp.Expression):
-        return cp.multiply(a, b)
-    return a * b
+    """Elementwise product of grid values (arrays or :class:`~.lsq.Affine`)."""
+    return b * a if isinstance(b, Affine) else a * b
 
 
 def _sign_class(col: str, y: np.ndarray) -> str | None:
@@ -272,7 +271,7 @@ def _sign_class(col: str, y: np.ndarray) -> str | None:
 def _requirements(vals: Mapping, scales: Mapping, speed, cls: Mapping, omega_fracs):
     """Physical requirements as ``(label, h, margin, strict)``, meaning ``h ≥ 0`` (``> 0``).
 
-    ``vals`` maps columns to grid values (numpy arrays or cvxpy expressions); every ``h`` is
+    ``vals`` maps columns to grid values (numpy arrays or :class:`~.lsq.Affine`); every ``h`` is
     normalised by a column scale. ``speed`` holds ω_top on the grid (or None).
     """
     out = []
@@ -658,17 +657,19 @@ def _curves(frame, x, data: dict, kind: str, methods, degree, n_grid, speed_col,
 
 
 def _fit_group(group, x, data, fixed, cls, tmap, degree, n_grid, speed_col, where):
-    """Joint constrained least squares of the coupled columns ``group`` (a convex QP)."""
-    import cvxpy as cp
-
+    """Joint constrained least squares of the coupled columns ``group`` (a convex QP,
+    solved exactly by :func:`~mdsel.continuous.lsq.lsq_inequality`)."""
     bases = {c: _Basis(c, x, data[c], tmap, degree) for c in group}
-    var = {c: cp.Variable(b.deg + 1, name=c) for c, b in bases.items()}
-    resid = []
+    offset, n_var = {}, 0
+    for c, b in bases.items():
+        offset[c], n_var = n_var, n_var + b.deg + 1
+    rows, rhs = [], []
     for c, b in bases.items():
         y = data[c]
         w = 1.0 / np.maximum(np.abs(y), 1e-3 * b.scale)
-        resid.append(cp.multiply(w, b.matrix(x) @ var[c] - y))
-    objective = cp.Minimize(sum(cp.sum_squares(r) for r in resid))
+        rows.append(Affine.linear(w[:, None] * b.matrix(x), offset[c], n_var).A)
+        rhs.append(w * y)
+    E, f = np.vstack(rows), np.concatenate(rhs)
     # the other columns a requirement of this group involves enter as fixed grid values
     partners = {"k_t1", "k_t2", "I_max_A"} if set(group) & set(_TORQUE) else set()
     if set(group) & set(_THERMAL):
@@ -684,20 +685,17 @@ def _fit_group(group, x, data, fixed, cls, tmap, degree, n_grid, speed_col, wher
     z = np.union1d(np.geomspace(x[0], x[-1], n_grid), x)
     check = np.geomspace(x[0], x[-1], 20 * n_grid)
     for _round in range(6):
-        vals = {c: bases[c].matrix(z) @ var[c] for c in group}
+        vals = {c: Affine.linear(bases[c].matrix(z), offset[c], n_var) for c in group}
         vals |= {c: fixed[c](z) for c in partners}
-        reqs = requirements(z, vals)
-        cons = [h >= m for _, h, m, _ in reqs if isinstance(h, cp.Expression)]
-        prob = cp.Problem(objective, cons)
+        reqs = [(h, m) for _, h, m, _ in requirements(z, vals) if isinstance(h, Affine)]
+        G = np.vstack([h.A for h, _ in reqs]) if reqs else np.zeros((0, n_var))
+        h0 = np.concatenate([m - h.b for h, m in reqs]) if reqs else np.zeros(0)
         try:
-            prob.solve(solver=cp.CLARABEL)
-        except cp.error.SolverError as exc:
+            sol = lsq_inequality(E, f, G, h0)
+        except SolverError as exc:
             raise SolverError(f"{where}: constrained fit of {', '.join(group)}: {exc}") from exc
-        if prob.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE):
-            raise SolverError(
-                f"{where}: constrained fit of {', '.join(group)} failed", str(prob.status)
-            )
-        out = {c: bases[c].curve(c, x, data[c], var[c].value) for c in group}
+        var = {c: sol[offset[c] : offset[c] + b.deg + 1] for c, b in bases.items()}
+        out = {c: bases[c].curve(c, x, data[c], var[c]) for c in group}
         num = {c: k(check) for c, k in out.items()} | {c: fixed[c](check) for c in partners}
         bad = np.zeros(check.size, dtype=bool)
         for _, h, m, _ in requirements(check, num):
