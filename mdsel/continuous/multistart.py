@@ -39,6 +39,7 @@ from collections.abc import Callable, Mapping, Sequence
 import numpy as np
 from scipy.optimize import OptimizeResult, minimize
 
+from mdsel.continuous.lockstep import Lockstep, run_in_lockstep
 from mdsel.continuous.starts import latin_hypercube, sobol
 from mdsel.exceptions import InputError
 
@@ -127,6 +128,8 @@ class _Problem:
         self.nfev = 0
         self._fcache: dict[bytes, float] = {}
         self._gcache: dict[bytes, tuple] = {}
+        self.cache_size = 256  # cleared beyond this many points (not during a lockstep)
+        self.lockstep: Lockstep | None = None
 
     @property
     def d(self) -> int:
@@ -190,7 +193,17 @@ class _Problem:
         return self._gcache[key]
 
     def prefetch(self, us: list[np.ndarray]) -> None:
-        """Objective and constraints at several points in one ``batch`` call (cached)."""
+        """Objective and constraints at several points in one ``batch`` call (cached); from
+        a run in lockstep (:mod:`mdsel.continuous.lockstep`), in its shared round."""
+        if self.lockstep is not None and self.lockstep.serves():
+            self.lockstep.request([np.asarray(u, dtype=float) for u in us])
+            return
+        self._prefetch_now(us)
+
+    def _cached(self, u) -> bool:
+        return np.asarray(u, float).tobytes() in self._gcache
+
+    def _prefetch_now(self, us: list[np.ndarray]) -> None:
         todo = [u for u in us if np.asarray(u, float).tobytes() not in self._gcache]
         if not todo:
             return
@@ -203,7 +216,7 @@ class _Problem:
             G = np.asarray(G, dtype=float).reshape(len(todo), -1)
         except ArithmeticError:
             f, G = np.full(len(todo), math.nan), np.full((len(todo), 1), math.nan)
-        if len(self._gcache) > 256:
+        if len(self._gcache) > self.cache_size:
             self._gcache.clear()
             self._fcache.clear()
         for u, fk, gk in zip(todo, f, G, strict=True):
@@ -356,6 +369,7 @@ def multistart(
     penalty: float = 1e3,
     bad_value: float = 1e10,
     batch: Callable | None = None,
+    lockstep: bool = False,
 ) -> MultistartResult:
     """Global search by multistart SLSQP (see the module docstring for the algorithm).
 
@@ -388,6 +402,9 @@ def multistart(
         SLSQP (step ``eps`` in the scaled variables, as scipy's) evaluate their d + 1
         points in one call: the same derivatives with a third of the calls in 2-D.
         Inequality constraints only.
+    lockstep : with ``batch``, run the local runs side by side, their evaluations of a
+        round in one batch call (:mod:`mdsel.continuous.lockstep`): the same records, fewer
+        calls; a run the basin filter then skips was computed for nothing.
     """
     lo, hi, fix, log = _bounds(x_bounds, fixed, log_scale)
     P = _Problem(fun, lo, hi, fix, log, constraints, tuple(args), bad_value, batch)
@@ -418,13 +435,20 @@ def multistart(
     box = [(0.0, 1.0)] * d
     found = _Minima(dedup_tol, basin_factor, basin_max * math.sqrt(d))
     records: list[OptimizeResult | None] = [None] * len(starts_u)
+    ahead = None
+    if lockstep and batch is not None and len(run_order) > 1:
+        ahead = _runs_in_lockstep(P, run_order, starts_u, starts_x, jac, box, cons, opts,
+                                  feas_tol)  # fmt: skip
     for i in run_order:
         u0 = starts_u[i]
         near = found.near(u0)
         if near:
             records[i] = _skipped(int(i), starts_x[i], u0, near[0])
             continue
-        rec = _local_run(P, int(i), u0, starts_x[i], jac, box, cons, opts, feas_tol)
+        if ahead is not None:
+            rec = ahead[int(i)]
+        else:
+            rec = _local_run(P, int(i), u0, starts_x[i], jac, box, cons, opts, feas_tol)
         if rec.feasible:
             rec.minimum = found.assign(rec, u0)
         records[i] = rec
@@ -606,6 +630,25 @@ def _local_run(P, i: int, u0, x0_i, jac, box, cons, opts, feas_tol: float) -> Op
         converged=bool(status == 0), feasible=feasible, maxcv=cv, nit=int(nit),
         nfev=P.nfev - n_before, skipped=False, minimum=None,
     )  # fmt: skip
+
+
+def _runs_in_lockstep(P, run_order, starts_u, starts_x, jac, box, cons, opts, feas_tol):
+    """:func:`_local_run` from every start of ``run_order`` side by side; {start: record}
+    (``nfev``: the points evaluated for that run)."""
+    order = [int(i) for i in run_order]
+    lock = Lockstep(P._prefetch_now, P._cached, len(order))
+    jobs = [
+        (lambda i=i: _local_run(P, i, starts_u[i], starts_x[i], jac, box, cons, opts, feas_tol))
+        for i in order
+    ]
+    P.lockstep, size, P.cache_size = lock, P.cache_size, 1 << 30
+    try:
+        recs = run_in_lockstep(lock, jobs)
+    finally:
+        P.lockstep, P.cache_size = None, size
+    for slot, rec in enumerate(recs):
+        rec.nfev = lock.nfev[slot]
+    return dict(zip(order, recs, strict=True))
 
 
 def _best_run(ran) -> OptimizeResult:

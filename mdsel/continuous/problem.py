@@ -221,6 +221,7 @@ class ContinuousProblem:
             x0=x0,
             log_scale="auto",
             batch=batch,
+            lockstep=x0 is not None,  # the seeded runs share their batch calls
         )
         names = list(self.evaluate_batch([a_lo], [b_lo])[1])
         x = np.asarray(res.x, float)

@@ -179,3 +179,41 @@ def test_optimal_ratio_of_a_purely_inertial_load():
     # the same with the `fixed` argument and linear scaling
     res2 = multistart(m_rms, [(0.1, 1.0), (1.0, 100.0)], fixed={0: 0.5}, n_starts=6)
     assert res2.success and res2.x[1] == pytest.approx(beta_star, rel=1e-3)
+
+
+def _batched(counter):
+    def batch(X):
+        counter.append(len(X))
+        f = np.array([two_wells(x) for x in X])
+        g = np.array([cut(x) for x in X])
+        return f, g
+
+    return batch
+
+
+@pytest.mark.parametrize(("seed", "basin"), [(0, 0.5), (1, 0.5), (1, 0.0)])
+def test_runs_in_lockstep_give_the_sequential_records_with_fewer_calls(seed, basin):
+    seq_calls, lock_calls = [], []
+    kw = dict(n_starts=8, seed=seed, basin_factor=basin)
+    seq = multistart(two_wells, BOX, [cut], batch=_batched(seq_calls), **kw)
+    lock = multistart(two_wells, BOX, [cut], batch=_batched(lock_calls), lockstep=True, **kw)
+    assert [s.skipped for s in lock.starts] == [s.skipped for s in seq.starts]
+    for a, b in zip(seq.starts, lock.starts, strict=True):
+        assert (a.status, a.message, a.nit, a.minimum) == (b.status, b.message, b.nit, b.minimum)
+        if not a.skipped:
+            assert a.fun == b.fun and np.array_equal(a.x, b.x)  # the same bits
+    assert lock.fun == seq.fun and np.array_equal(lock.x, seq.x)
+    assert len(lock_calls) < len(seq_calls)
+
+
+def test_an_error_in_a_shared_round_reaches_the_caller():
+    calls = []
+
+    def batch(X):
+        calls.append(len(X))
+        if len(calls) > 3:
+            raise KeyError("broken model")
+        return _batched([])(X)
+
+    with pytest.raises(KeyError, match="broken model"):
+        multistart(two_wells, BOX, [cut], n_starts=4, batch=batch, lockstep=True)
