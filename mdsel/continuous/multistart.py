@@ -434,25 +434,8 @@ def multistart(
     jac = (lambda u: P.jac_f(u, eps)) if batch is not None else None
     box = [(0.0, 1.0)] * d
     found = _Minima(dedup_tol, basin_factor, basin_max * math.sqrt(d))
-    records: list[OptimizeResult | None] = [None] * len(starts_u)
-    ahead = None
-    if lockstep and batch is not None and len(run_order) > 1:
-        ahead = _runs_in_lockstep(P, run_order, starts_u, starts_x, jac, box, cons, opts,
-                                  feas_tol)  # fmt: skip
-    for i in run_order:
-        u0 = starts_u[i]
-        near = found.near(u0)
-        if near:
-            records[i] = _skipped(int(i), starts_x[i], u0, near[0])
-            continue
-        if ahead is not None:
-            rec = ahead[int(i)]
-        else:
-            rec = _local_run(P, int(i), u0, starts_x[i], jac, box, cons, opts, feas_tol)
-        if rec.feasible:
-            rec.minimum = found.assign(rec, u0)
-        records[i] = rec
-    done = [r for r in records if r is not None]  # every start has its record now
+    runs = (starts_u, starts_x, jac, box, cons, opts, feas_tol)
+    done = _run_starts(P, run_order, found, runs, lockstep and batch is not None)
 
     ran = [r for r in done if not r.skipped]
     best = _best_run(ran)
@@ -630,6 +613,31 @@ def _local_run(P, i: int, u0, x0_i, jac, box, cons, opts, feas_tol: float) -> Op
         converged=bool(status == 0), feasible=feasible, maxcv=cv, nit=int(nit),
         nfev=P.nfev - n_before, skipped=False, minimum=None,
     )  # fmt: skip
+
+
+def _run_starts(P, run_order, found, runs, lockstep: bool) -> list[OptimizeResult]:
+    """Every start's record in start order: a local run, or skipped by the basin filter
+    (``found``, the minima of the runs before it in ``run_order``). ``runs`` = (starts_u,
+    starts_x, jac, box, cons, opts, feas_tol)."""
+    starts_u, starts_x, jac, box, cons, opts, feas_tol = runs
+    records: list[OptimizeResult | None] = [None] * len(starts_u)
+    ahead = None
+    if lockstep and len(run_order) > 1:
+        ahead = _runs_in_lockstep(P, run_order, *runs)
+    for i in run_order:
+        u0 = starts_u[i]
+        near = found.near(u0)
+        if near:
+            records[i] = _skipped(int(i), starts_x[i], u0, near[0])
+            continue
+        if ahead is not None:
+            rec = ahead[int(i)]
+        else:
+            rec = _local_run(P, int(i), u0, starts_x[i], jac, box, cons, opts, feas_tol)
+        if rec.feasible:
+            rec.minimum = found.assign(rec, u0)
+        records[i] = rec
+    return [r for r in records if r is not None]  # every start has its record now
 
 
 def _runs_in_lockstep(P, run_order, starts_u, starts_x, jac, box, cons, opts, feas_tol):
