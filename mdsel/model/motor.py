@@ -39,11 +39,22 @@ def current_from_torque(M, k_t1, k_t2):
     beyond the vertex) gives the vertex current −k_t1/(2 k_t2); below that, NaN.
     """
     a = np.abs(np.asarray(M, dtype=float))
-    radicand = k_t1**2 + 4 * k_t2 * a
-    at_vertex = (radicand < 0) & (radicand >= -VERTEX_RTOL * k_t1**2)
+    k_t1, k_t2 = np.asarray(k_t1, dtype=float), np.asarray(k_t2, dtype=float)
+    shape = np.broadcast_shapes(a.shape, k_t1.shape, k_t2.shape)
+    # one buffer, updated in place (stage 1 calls this on points x samples): the same
+    # operations in the same order as k_t1² + 4 k_t2 |M| and 2|M| / (k_t1 + √·)
+    radicand = 4 * k_t2 * a
+    if not isinstance(radicand, np.ndarray) or radicand.shape != shape:
+        radicand = np.array(np.broadcast_to(radicand, shape), dtype=float)  # scalars too
+    radicand += k_t1**2
     with np.errstate(invalid="ignore"):
-        root = np.sqrt(np.where(at_vertex, 0.0, np.where(radicand >= 0, radicand, np.nan)))
-    return 2 * a / (k_t1 + root)  # Eq. 8
+        beyond = radicand < -VERTEX_RTOL * k_t1**2  # past the vertex by more than rounding
+        root = np.sqrt(np.maximum(radicand, 0.0, out=radicand), out=radicand)
+        if np.any(beyond):
+            root[beyond] = np.nan
+        root += k_t1
+        current = np.divide(2 * a, root, out=root)  # Eq. 8
+    return current[()] if shape == () else current
 
 
 def fit_torque_current(I, M, concave: bool = True):

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from mdsel.model.motor import (
+    VERTEX_RTOL,
     copper_loss,
     current_from_torque,
     fit_iron_loss,
@@ -211,3 +212,35 @@ def test_current_at_the_vertex_is_the_vertex_current():
     I = current_from_torque(np.array([vertex, float(torque_vertex(k1, k2))]), k1, k2)
     assert I == pytest.approx([1.2297766245, 1.2297766245], rel=1e-8)
     assert np.isnan(current_from_torque(vertex * (1 + 1e-6), k1, k2))
+
+
+def _eq8_reference(M, k_t1, k_t2):
+    """Eq. 8 as written before the in-place form (issue 22): the bits to keep."""
+    a = np.abs(np.asarray(M, dtype=float))
+    radicand = k_t1**2 + 4 * k_t2 * a
+    at_vertex = (radicand < 0) & (radicand >= -VERTEX_RTOL * k_t1**2)
+    with np.errstate(invalid="ignore"):
+        root = np.sqrt(np.where(at_vertex, 0.0, np.where(radicand >= 0, radicand, np.nan)))
+    return 2 * a / (k_t1 + root)
+
+
+def test_eq8_in_place_gives_the_same_bits_on_every_branch():
+    rng = np.random.default_rng(3)
+    k1 = rng.uniform(0.5, 2.0, (40, 1))
+    k2 = -rng.uniform(0.0, 1e-2, (40, 1))
+    k2[:5] = 0.0  # linear law
+    k1[7], k2[8] = np.nan, np.nan  # unknown laws
+    vertex = -(k1**2) / (4 * np.where(k2 < 0, k2, -1.0))
+    M = rng.normal(scale=60.0, size=(40, 300))  # many points beyond the vertex
+    M[:, 0] = vertex[:, 0] * (1 + 1e-15)  # at the vertex within rounding
+    M[:, 1] = -vertex[:, 0]
+    M[:, 2] = 0.0
+    for args in ((M, k1, k2), (M[0], 1.3, -2e-3), (5.0, 1.3, -2e-3), (M[:3], k1[:3], 0.0)):
+        got, want = current_from_torque(*args), _eq8_reference(*args)
+        assert np.shape(got) == np.shape(want)
+        np.testing.assert_array_equal(got, want)
+        g, w = np.asarray(got), np.asarray(want)
+        fin = np.isfinite(w)
+        assert np.array_equal(g[fin].view(np.int64), w[fin].view(np.int64))
+    assert np.isnan(current_from_torque(M, k1, k2)).any()  # the beyond-vertex branch ran
+    assert np.isscalar(current_from_torque(5.0, 1.3, -2e-3))
