@@ -159,9 +159,10 @@ def torque_samples(v: np.ndarray, x: np.ndarray) -> np.ndarray:
     """M = v · x (Eq. 22) on every sample: ``v`` (k, 5), ``x`` (5, N) -> (k, N). Summed
     signal by signal (no BLAS call: deterministic, no threads); all-zero terms skipped."""
     M = np.zeros((v.shape[0], x.shape[1]))
+    term = np.empty_like(M)  # one scratch buffer for the products
     for j in range(x.shape[0]):
         if np.any(v[:, j] != 0):
-            M += v[:, j, None] * x[j]
+            M += np.multiply(v[:, j, None], x[j], out=term)
     return M
 
 
@@ -236,7 +237,7 @@ def _energy_net(load: StackedLoad, m: dict, r: dict, v, M, int_M2, linear: bool)
         int_I = load.integrate(np.abs(M)) / k_t1 if np.any(m["k_i1"] != 0) else 0.0
     else:
         I = current_from_torque(M, k_t1, m["k_t2"])  # Eq. 8 / Eq. 23; NaN beyond the vertex
-        I = np.where(np.isnan(I), np.inf, I)
+        I[np.isnan(I)] = np.inf  # (a fresh array: set in place)
         int_I2, int_I = load.integrate(I * I), load.integrate(I)
     E_cu = copper_energy(int_I2, m["R_ohm"], m["d_r"])  # Eq. 9
     E_inv = inverter_energy(t_c, int_I, int_I2, m["k_i0"], m["k_i1"], m["k_i2"])  # Eq. 12
