@@ -10,8 +10,10 @@ For each source tree (this one, and ``--before DIR``, e.g. ``git archive <commit
 * the whole commands ``mdsel machine cases/ima.yaml`` and ``mdsel axis
   cases/winch_phase_3000.yaml`` (``python -m mdsel.cli``): wall and CPU (user + sys of the
   child, ``resource.getrusage``);
+* ``solve_machine`` on ``cases/ima.yaml`` in process (after a warm-up run): CPU per run
+  and stage 1's batch calls and points (deterministic);
 * ``python -c "import mdsel.cli, mdsel.select.machine"``: wall, CPU, whether cvxpy,
-  scipy.stats or scipy.interpolate got imported.
+  scipy.stats, scipy.interpolate or scipy.spatial got imported.
 
 Every figure is printed with the 1-minute load average measured beside it; ratios
 after/before are of medians from the same rounds. Run from the repository root:
@@ -63,9 +65,34 @@ print(json.dumps({"cpu": cpu, "wall": wall, "calls": counts["calls"], "points": 
                   "path": name, "E": o.value, "M_n": o.M_n_Nm, "beta": o.beta}))
 """
 
+IMA = r"""
+import json, sys, time
+import numpy as np
+from mdsel.case import load_case
+from mdsel.continuous import problem as P
+from mdsel.select import machine as SM
+counts = {"calls": 0, "points": 0}
+orig = P.ContinuousProblem.evaluate_batch
+def counted(self, a, b):
+    counts["calls"] += 1
+    counts["points"] += np.atleast_1d(a).size
+    return orig(self, a, b)
+P.ContinuousProblem.evaluate_batch = counted
+mp = load_case("cases/ima.yaml").machine_problem()
+SM.solve_machine(mp)  # warm-up (cvxpy and HiGHS loaded)
+cpu = []
+for _ in range(int(sys.argv[1])):
+    counts.update(calls=0, points=0)
+    c = time.process_time()
+    SM.solve_machine(mp)
+    cpu.append(time.process_time() - c)
+print(json.dumps({"cpu": cpu, "calls": counts["calls"], "points": counts["points"]}))
+"""
+
 IMPORTS = (
     "import sys, mdsel.cli, mdsel.select.machine; "
-    "print(' '.join(m for m in ('cvxpy', 'scipy.stats', 'scipy.interpolate') if m in sys.modules))"
+    "print(' '.join(m for m in ('cvxpy', 'scipy.stats', 'scipy.interpolate', 'scipy.spatial') "
+    "if m in sys.modules))"
 )
 
 
@@ -97,6 +124,9 @@ def measure(tree: Path, solves: int) -> dict:
     load = _load()
     _, _, s = _child([py, "-c", STAGE1, str(solves)], tree, env)
     out["stage1"] = json.loads(s.strip().splitlines()[-1]) | {"load": load}
+    load = _load()
+    _, _, s = _child([py, "-c", IMA, str(max(1, solves // 2))], tree, env)
+    out["ima"] = json.loads(s.strip().splitlines()[-1]) | {"load": load}
     commands = {
         "machine ima": ["machine", "cases/ima.yaml"],
         "axis winch_phase_3000": ["axis", "cases/winch_phase_3000.yaml"],
@@ -117,6 +147,7 @@ def _summary(rounds: list[dict]) -> dict:
     out = {
         "stage1 cpu": med([med(x["cpu"]) for x in s1]),
         "stage1 wall": med([med(x["wall"]) for x in s1]),
+        "solve_machine ima cpu": med([med(r["ima"]["cpu"]) for r in rounds]),
     }
     for key in ("machine ima", "axis winch_phase_3000", "imports"):
         out[f"{key} wall"] = med([r[key]["wall"] for r in rounds])
@@ -142,6 +173,9 @@ def main() -> None:
                 f"{statistics.median(s1['wall']):.3f} s wall, {s1['calls']} calls / "
                 f"{s1['points']} points ({s1['path']}), E* {s1['E']:.3f} J, M_n* "
                 f"{s1['M_n']:.4f} N m, beta* {s1['beta']:.6f} (load {s1['load']:.2f}); "
+                f"solve_machine IMA {statistics.median(r['ima']['cpu']):.3f} s CPU, stage 1 "
+                f"{r['ima']['calls']} calls / {r['ima']['points']} points "
+                f"(load {r['ima']['load']:.2f}); "
                 + "; ".join(
                     f"{k} {r[k]['wall']:.2f} s wall {r[k]['cpu']:.2f} s CPU "
                     f"(load {r[k]['load']:.2f})"

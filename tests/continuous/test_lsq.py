@@ -64,3 +64,20 @@ def test_affine_arithmetic_matches_numbers():
     np.testing.assert_allclose(e.value(x), expect, rtol=1e-15)
     with pytest.raises(TypeError, match="not affine"):
         _ = a * b
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_no_worse_than_an_interior_point_solver(seed):
+    cp = pytest.importorskip("cvxpy")
+    rng = np.random.default_rng(10 + seed)
+    E = rng.normal(size=(30, 5))
+    f = rng.normal(size=30) * 4
+    G = rng.normal(size=(200, 5))
+    h = np.minimum(rng.normal(size=200) - 1.0, -1e-3)
+    x = lsq_inequality(E, f, G, h)
+    v = cp.Variable(5)
+    cp.Problem(cp.Minimize(cp.sum_squares(E @ v - f)), [G @ v >= h]).solve(solver=cp.CLARABEL)
+    mine, theirs = np.sum((E @ x - f) ** 2), np.sum((E @ v.value - f) ** 2)
+    assert (G @ x - h).min() >= -1e-10
+    assert mine <= theirs * (1 + 1e-9)
+    np.testing.assert_allclose(x, v.value, rtol=1e-5, atol=1e-6)
