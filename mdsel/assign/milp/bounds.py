@@ -155,14 +155,17 @@ class Lagrangian:
         self._set(D[:, alive], self.p1[alive], self.p2[alive], self.col_id[alive])
 
     def run(
-        self, UB, lam, sig, n_cols, max_iter=3000, fix_every=25, patience=150, time_budget_s=None
-    ):
+        self, UB, lam, sig, n_cols, max_iter=3000, fix_every=25, patience=150, time_budget_s=None,
+        stop_gap=0.0,
+    ):  # fmt: skip
         """Subgradient ascent (Polyak steps towards UB, halved after 50 steps without
         progress), shrinking the working matrix every ``fix_every`` steps; stops when L
-        reaches UB, after ``patience`` steps without real progress, or at the budget.
+        reaches UB (within ``stop_gap``: UB is then proven that close to the optimum), after
+        ``patience`` steps without real progress, or at the budget.
         Returns (best L, λ, σ, kept pairs as an (n, n_cols) mask over the original columns)."""
         t_end = None if time_budget_s is None else time.perf_counter() + time_budget_s
         tol = 1e-9 * (1.0 + abs(UB))
+        stop = max(tol, float(stop_gap))
         best = (-np.inf, lam.copy(), sig.copy())
         theta, stall, last_progress, ref = 2.0, 0, 0, -np.inf
         for it in range(max_iter):
@@ -176,7 +179,7 @@ class Lagrangian:
             if best[0] > ref + 1e-6 * (UB - ref if np.isfinite(ref) else 1.0):
                 ref, last_progress = best[0], it
             if (
-                UB - best[0] <= tol
+                UB - best[0] <= stop
                 or theta < 1e-5
                 or it - last_progress > patience
                 or (t_end is not None and time.perf_counter() > t_end)

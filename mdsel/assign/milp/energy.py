@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mdsel.assign.milp.bounds import Lagrangian
-from mdsel.assign.milp.exact import Solve, solve_energy_milp
+from mdsel.assign.milp.exact import DEFAULT_MIP_REL_GAP, Solve, solve_energy_milp
 from mdsel.assign.milp.local_search import local_search
 from mdsel.assign.milp.parts import Structure
 from mdsel.exceptions import SolverError
@@ -60,9 +60,20 @@ def min_energy(
         sig = np.zeros((n, st.n_groups)) if lam0 is None else lam0[1].copy()
         lag = Lagrangian(D, st.p1, st.p2, st.group_kind, caps)
         budget = None if deadline is None else 0.3 * max(deadline - time.perf_counter(), 0)
-        L, lam, sig, keep_pair = lag.run(UB, lam, sig, D.shape[1], time_budget_s=budget)
+        # a gap looser than the default: a bound that proves the heuristic's set within it
+        # ends the K without HiGHS (the exact solves keep HiGHS's own certificate)
+        loose = mip_rel_gap if mip_rel_gap > DEFAULT_MIP_REL_GAP else 0.0
+        L, lam, sig, keep_pair = lag.run(
+            UB, lam, sig, D.shape[1], time_budget_s=budget, stop_gap=loose
+        )
         lam = (lam, sig)
         stats["lagrangian_iterations"] = lag.iterations
+        if loose and UB - L <= loose:  # D is in units of `scale`: the MILP's own stopping rule
+            stats.update(lower_bound=L * scale, fixing_s=round(time.perf_counter() - t1, 4),
+                         milp_pairs=0, milp_columns=0, milp_s=0.0, milp_variables=0,
+                         proved_by_bound=True)  # fmt: skip
+            return EnergyOut(Solve("optimal", None, max(UB - L, 0.0) * scale), open_ub, lam,
+                             stats)  # fmt: skip
     else:
         L, lam, keep_pair = -np.inf, None, finite.copy()
     keep_pair[np.arange(n), best_ub] = True  # the heuristic's solution always stays

@@ -49,3 +49,26 @@ def test_workers_must_be_positive():
     f, e, m, r = machine()
     with pytest.raises(InputError, match="workers"):
         tradeoff(f, e, m, r, workers=0)
+
+
+def test_a_loose_gap_proven_by_the_bound_skips_highs():
+    from mdsel.assign.milp.assign import Machine
+    from mdsel.assign.milp.exact import DEFAULT_MIP_REL_GAP
+
+    f, e, m, r = machine()
+    exact = {p.max_units: p.energy_J for p in tradeoff(f, e, m, r)}
+    mach = Machine(f, e, m, r, count="units", weights=None, allow_uncovered=False,
+                   presolve=True, where="test")  # fmt: skip
+    s1, k_min = mach.min_count(None, False)
+    proved = 0
+    for K in range(k_min, k_min + 6):
+        for gap in (0.05, DEFAULT_MIP_REL_GAP):
+            out = mach.min_energy(K, s1.open_groups, None, gap, False)
+            res = mach.energy_result(out, [out.solve.status])
+            assert out.solve.status == "optimal"
+            assert exact[K] <= res.energy_J * (1 + 1e-9) <= exact[K] * (1 + gap) + 1e-9
+            if out.stats.get("proved_by_bound"):
+                assert gap > DEFAULT_MIP_REL_GAP  # the exact solves always run HiGHS
+                assert out.stats["milp_variables"] == 0 and res.mip_gap <= gap
+                proved += 1
+    assert proved > 0
