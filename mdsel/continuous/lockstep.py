@@ -14,7 +14,9 @@ whatever else is in the batch (every column of
 ``tests/continuous/test_multistart.py`` checks the records against sequential runs). The
 basin filter, which decides from the minima of earlier runs whether a start is run at all,
 is replayed afterwards by :func:`mdsel.continuous.multistart.multistart` in run order; a
-run it would have skipped was computed for nothing and is dropped.
+run it would have skipped was computed for nothing and is dropped. Threads are safe here
+because scipy's SLSQP (the C port of scipy 1.16) keeps its state in a dict per call; with
+an older scipy, multistart runs the starts one after the other.
 """
 
 from __future__ import annotations

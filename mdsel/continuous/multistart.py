@@ -37,11 +37,16 @@ import warnings
 from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
+import scipy
 from scipy.optimize import OptimizeResult, minimize
 
 from mdsel.continuous.lockstep import Lockstep, run_in_lockstep
 from mdsel.continuous.starts import latin_hypercube, sobol
 from mdsel.exceptions import InputError
+
+# SLSQP keeps its state in a per-call dict since scipy 1.16 (the C port): runs in threads
+# cannot disturb each other. On older scipy the runs stay sequential.
+_REENTRANT_SLSQP = tuple(int(v) for v in scipy.__version__.split(".")[:2]) >= (1, 16)
 
 STALL_ITERS = 5
 """SLSQP iterations without progress (iterate and objective unchanged) that end a run."""
@@ -435,7 +440,9 @@ def multistart(
     box = [(0.0, 1.0)] * d
     found = _Minima(dedup_tol, basin_factor, basin_max * math.sqrt(d))
     runs = (starts_u, starts_x, jac, box, cons, opts, feas_tol)
-    done = _run_starts(P, run_order, found, runs, lockstep and batch is not None)
+    done = _run_starts(
+        P, run_order, found, runs, lockstep and batch is not None and _REENTRANT_SLSQP
+    )
 
     ran = [r for r in done if not r.skipped]
     best = _best_run(ran)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.optimize import OptimizeResult, minimize
 
-from mdsel.continuous.multistart import MultistartResult, multistart
+from mdsel.continuous.multistart import _REENTRANT_SLSQP, MultistartResult, multistart
 from mdsel.exceptions import InputError
 
 
@@ -191,6 +191,7 @@ def _batched(counter):
     return batch
 
 
+@pytest.mark.skipif(not _REENTRANT_SLSQP, reason="SLSQP runs sequentially before scipy 1.16")
 @pytest.mark.parametrize(("seed", "basin"), [(0, 0.5), (1, 0.5), (1, 0.0)])
 def test_runs_in_lockstep_give_the_sequential_records_with_fewer_calls(seed, basin):
     seq_calls, lock_calls = [], []
