@@ -68,8 +68,68 @@ def _starts(g: np.ndarray) -> np.ndarray:
     return np.flatnonzero(np.r_[True, g[1:] != g[:-1]]) if len(g) else np.zeros(0, np.int64)
 
 
+def _two_best(ps: _PartSets, open_g: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Exclusive structure: per row the cheapest enabled cost, the part whose column gives
+    it (-1: a part-free column) and the second cheapest (``big`` if none)."""
+    parts = np.flatnonzero(open_g & (ps.col_of_group >= 0))
+    cols = np.r_[ps.col_of_group[parts], np.flatnonzero(ps.free)].astype(np.int64)
+    owner = np.r_[parts, np.full(int(ps.free.sum()), -1)]
+    n = ps.n
+    if len(cols) == 0:
+        big = np.full(n, ps.big)
+        return big, np.full(n, -1), big
+    C = ps.Dp[:, cols]
+    first = np.argmin(C, axis=1)
+    best = C[np.arange(n), first]
+    if len(cols) == 1:
+        return best, owner[first], np.full(n, ps.big)
+    C2 = C.copy()
+    C2[np.arange(n), first] = np.inf
+    return best, owner[first], C2.min(axis=1)
+
+
+def _best_move_exclusive(ps: _PartSets, open_g: np.ndarray, caps: dict, M) -> tuple | None:
+    """:func:`_best_move` for an exclusive structure in O(n·G): removing part g changes the
+    row costs only where g's column is the cheapest (they fall to the second cheapest), so
+    each removal's sums are the no-removal sums plus those rows' differences (issue 22: the
+    same moves up to rounding of the sums, instead of one (n, G) pass per stocked part)."""
+    kinds = ps.st.group_kind
+    base, owner, second = _two_best(ps, open_g)
+    cur = base.sum()
+    kc = np.bincount(kinds[open_g], minlength=2)
+    total = int(open_g.sum())
+    vals0 = np.minimum(base[:, None], M).sum(axis=0)
+    best_val, best_move = cur * (1 - 1e-12), None
+    for g in [None, *np.flatnonzero(open_g).tolist()]:
+        kcg = kc.copy()
+        if g is not None:
+            kcg[kinds[g]] -= 1
+        n_after = total - (g is not None) + 1
+        add_ok = np.array(
+            [caps_ok(kcg + np.eye(2, dtype=int)[k], n_after, caps) for k in (MOTOR, REDUCER)]
+        )
+        if not add_ok.any():
+            continue
+        vals = vals0.copy()
+        if g is not None:
+            rows = np.flatnonzero(owner == g)
+            if len(rows):
+                Mr = M[rows]
+                vals += (np.minimum(second[rows, None], Mr) - np.minimum(base[rows, None], Mr)).sum(
+                    axis=0
+                )
+        vals[open_g] = np.inf
+        vals[~add_ok[kinds]] = np.inf
+        h = int(np.argmin(vals))
+        if vals[h] < best_val:
+            best_val, best_move = vals[h], (g, h)
+    return best_move
+
+
 def _best_move(ps: _PartSets, open_g: np.ndarray, caps: dict, M_full) -> tuple | None:
     """The best (removed part or None, added part) move, if it improves on ``open_g``."""
+    if M_full is not None and ps.exclusive:
+        return _best_move_exclusive(ps, open_g, caps, M_full)
     kinds = ps.st.group_kind
     cur = ps.row_costs(open_g).sum()
     kc = np.bincount(kinds[open_g], minlength=2)
