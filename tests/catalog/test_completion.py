@@ -96,7 +96,7 @@ def test_completed_family_is_physically_consistent(done, stem):
     # the currents are the law's: I = g⁻¹(M) at the stall and peak points
     I_0 = current_from_torque(d["M_0_Nm"], d["k_t1"], d["k_t2"])
     if stem != "siemens_1ft7044_ak7":  # the Siemens has datasheet currents, off its LSQ law
-        assert d["I_0_A"].to_numpy() == pytest.approx(I_0.to_numpy(), rel=1e-9)
+        assert d["I_0_A"].to_numpy() == pytest.approx(np.asarray(I_0), rel=1e-9)
 
 
 @pytest.mark.parametrize("stem", [s for s in PAPER_FAMILIES if s != "br_8lsa_3000rpm"])
