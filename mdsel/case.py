@@ -6,6 +6,7 @@ are errors naming the closest valid key.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -123,7 +124,52 @@ def _read_yaml(path: Path, error=CaseError):
     return parse_yaml(read_text(path, error), str(path), error)
 
 
-def _paths(value, base: Path, where: str) -> list[Path]:
+GLOB_CHARS = frozenset("*?[")
+
+
+_KIND_LINE = re.compile(r"^kind:[ \t]*([a-z_]+)[ \t]*(#.*)?$", re.MULTILINE)
+
+
+def _kind_of_file(csv_path: Path) -> str | None:
+    """The ``kind`` of a catalog file, read off its sidecar's top-level ``kind:`` line (a
+    pattern may match some hundred files: a full YAML parse of each costs seconds); a
+    sidecar written otherwise is parsed. ``load_catalog`` parses every file kept and the
+    case checks its kind again, so a line read wrongly cannot pass."""
+    from mdsel.catalog.io import read_sidecar
+
+    side = csv_path.with_suffix(".yaml")
+    try:
+        text = side.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        text = ""
+    hit = _KIND_LINE.search(text)
+    if hit:
+        return hit.group(1)
+    return read_sidecar(csv_path).get("kind")  # a missing or odd sidecar: its own error
+
+
+def _pattern(item: str, base: Path, where: str, kind: str | None) -> list[Path]:
+    """The catalog files a glob pattern (``../catalogs/odc/*.csv``) names, sorted: with
+    ``kind``, only the CSV files whose sidecar says that kind (one pattern may then serve
+    ``motors`` and ``reducers`` alike); a pattern that yields no file is a CaseError."""
+    try:
+        found = sorted(p.resolve() for p in base.glob(item) if p.is_file())
+    except (OSError, ValueError, NotImplementedError) as exc:  # absolute, '**/x**', NUL …
+        raise CaseError(f"{item!r} is not a usable file pattern ({exc})", where) from None
+    csvs = [p for p in found if p.suffix == ".csv"]
+    if kind is not None:
+        csvs = [p for p in csvs if _kind_of_file(p) == kind]
+    if not csvs:
+        what = f"no {kind} catalog" if kind and found else "no catalog file"
+        raise CaseError(
+            f"pattern {item!r} matches {what} (relative to {base}); check the folder and "
+            "the pattern (e.g. ../catalogs/odc/*.csv)",
+            where,
+        )
+    return csvs
+
+
+def _paths(value, base: Path, where: str, kind: str | None = None) -> list[Path]:
     if value is None:
         return []
     items = value if isinstance(value, list) else [value]
@@ -131,6 +177,9 @@ def _paths(value, base: Path, where: str) -> list[Path]:
     for i, item in enumerate(items):
         if not isinstance(item, str) or not item.strip():
             raise CaseError(f"expected a file path, got {item!r}", f"{where}[{i}]")
+        if GLOB_CHARS & set(item):
+            out += _pattern(item, base, where, kind)
+            continue
         try:
             p = (base / item).resolve()
             found = p.is_file()
@@ -230,8 +279,10 @@ def _catalogs(spec: dict, base: Path, where: str, losses: bool = True):
 
 def _catalogs_inner(spec: dict, base: Path, where: str, losses: bool = True):
     check_keys(spec, CATALOG_KEYS, where)
-    motors = [load_catalog(p) for p in _paths(spec.get("motors"), base, f"{where}.motors")]
-    reducers = [load_catalog(p) for p in _paths(spec.get("reducers"), base, f"{where}.reducers")]
+    motors = [load_catalog(p) for p in _paths(spec.get("motors"), base, f"{where}.motors", "motor")]
+    reducers = [
+        load_catalog(p) for p in _paths(spec.get("reducers"), base, f"{where}.reducers", "reducer")
+    ]
     compat_rows = None
     if spec.get("mgdb") is not None:
         from mdsel.catalog import mgdb

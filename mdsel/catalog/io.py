@@ -90,27 +90,32 @@ class Catalog:
         estimated = records is not None or str(provenance).startswith("estimated:")
         if self.draw is not None and estimated:
             values = self.draw(self, column, values, records, str(provenance))
-        values = pd.Series(np.broadcast_to(values, n), index=self.data.index)
+        # numpy, not .loc: completing a pool of ~800 motors makes ~2,700 of these calls
+        vals = pd.Series(np.broadcast_to(values, n), index=self.data.index).to_numpy()
         if column not in self.data:
             self.data[column] = np.nan
             self.prov[column] = ""
+        col = self.data[column].to_numpy(dtype=float, copy=True)
         if rows is None:
-            rows = self.data[column].isna()
-        rows = pd.Series(np.broadcast_to(rows, n), index=self.data.index)
-        rows &= values.notna()
-        self.data.loc[rows, column] = values[rows].astype(float)
+            rows = np.isnan(col)
+        mask = np.broadcast_to(np.asarray(rows, dtype=bool), n) & pd.notna(vals)
+        col[mask] = vals[mask].astype(float)
+        self.data[column] = col
+        if not mask.any():
+            return
+        prov = self.prov[column].to_numpy(dtype=object, copy=True)
+        idx = np.flatnonzero(mask).tolist()
         if records is None:
-            self.prov.loc[rows, column] = provenance
+            prov[mask] = provenance
             if self.estimates:
-                for name in self.data.index[rows.to_numpy()]:
+                for name in self.data.index[mask]:
                     self.estimates.pop((name, column), None)
         else:
-            idx = np.flatnonzero(rows.to_numpy()).tolist()
             text = {id(r): r.render() for r in records}
-            self.prov.loc[rows, column] = [text[id(records[i])] for i in idx]
+            prov[mask] = np.array([text[id(records[i])] for i in idx], dtype=object)
             names = list(self.data.index)
             self.estimates.update({(str(names[i]), column): records[i] for i in idx})
-        self.data[column] = self.data[column].astype(float)
+        self.prov[column] = prov
 
     def has(self, column: str) -> pd.Series:
         if column not in self.data:
