@@ -120,6 +120,11 @@ class ProfileMoments:
         eff = np.stack([np.asarray(eta_dir, float), np.asarray(eta_inv, float)], axis=1)
         if eff.shape[0] == 1:
             uniq, cls = eff, np.zeros(1, dtype=int)
+        elif np.isfinite(eff).all():
+            # the same classes, in the same (lexicographic) order, as np.unique(axis=0),
+            # which sorts rows as bytes: ~50x slower on a pool's million pairs
+            z, cls = np.unique(eff[:, 0] + 1j * eff[:, 1], return_inverse=True)
+            uniq, cls = np.column_stack([z.real, z.imag]), cls.ravel()
         else:
             uniq, cls = np.unique(eff, axis=0, return_inverse=True)
             cls = cls.ravel()

@@ -168,12 +168,16 @@ def evaluate_fast(
     progress=None,
     stats: dict | None = None,
     moments: ProfileMoments | None = None,
+    prune_all: bool = False,
 ) -> pd.DataFrame:
     """Score pairs (motors.iloc[im], reducers.iloc[ir]) like
     :func:`~mdsel.pairs.evaluate.evaluate_pairs`, pruning infeasible pairs in closed form
     (module docstring). ``progress(done, total)`` is called as pairs are settled;
     ``stats`` (a dict) receives counts and timings; ``moments`` the profile's
-    :class:`~mdsel.model.moments.ProfileMoments` (built here if None)."""
+    :class:`~mdsel.model.moments.ProfileMoments` (built here if None). ``prune_all``:
+    prune pairs with k_t2 ≠ 0 too (their sampled columns, I_RMS and the energies, are then
+    NaN, "not computed"; ``feasible`` is the same): a whole pool, where most real motors
+    have a quadratic torque law."""
     tic = time.perf_counter()
     mo = moments_of(profile, moments)
     im = np.asarray(im, dtype=int)
@@ -196,7 +200,7 @@ def evaluate_fast(
     res = _closed_columns(profile, mo, m, r, n, settings, cf, M_peak, I_peak)
     _energy_columns(res, mo, m, r, cf, settings, mode)
 
-    pruned, exact, surv = _classify(res, settings, cf)
+    pruned, exact, surv = _classify(res, settings, cf, prune_all)
     st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()))
     done = int(pruned.sum())
     if progress is not None:
@@ -380,7 +384,7 @@ def _energy_columns(res, mo, m, r, cf: _ClosedForms, settings, mode) -> None:
         res["I_rms_A"][sampled] = np.sqrt(cf.int_I2[sampled] / mo.t_c)
 
 
-def _classify(res: dict, settings: EvalSettings, cf: _ClosedForms):
+def _classify(res: dict, settings: EvalSettings, cf: _ClosedForms, prune_all: bool = False):
     """(pruned, exact, survivors): pruned violate a closed-form constraint beyond the band;
     the exact path takes those inside the band or not treatable in closed form; the
     survivors get the per-sample kernel."""
@@ -399,7 +403,9 @@ def _classify(res: dict, settings: EvalSettings, cf: _ClosedForms):
                 near |= np.abs(margin) <= band
     # with k_t2 ≠ 0, P_loss (thermal "losses") and I_RMS (thermal_current, under
     # "rms_torque") need the samples: such pairs are never pruned, so all margins are wanted
-    pruned &= cf.linear
+    # (unless ``prune_all``: a pool's feasible pairs are wanted, not every margin)
+    if not prune_all:
+        pruned &= cf.linear
     exact = ~cf.ok | (near & ~pruned)
     pruned &= ~exact
     return pruned, exact, ~pruned & ~exact
