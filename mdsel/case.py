@@ -18,7 +18,14 @@ from mdsel.keys import check_keys, closest, number_hint, parse_yaml, read_text
 from mdsel.model.pair import REGENERATION, THERMAL, EvalSettings
 from mdsel.objectives import OBJECTIVES
 from mdsel.pairs.candidates import Candidates, build_candidates, restrict_pairs, uses_losses
-from mdsel.select.problem import Axis, AxisProblem, MachineProblem, OptimizerCfg
+from mdsel.select.problem import (
+    CONTINUOUS_MODES,
+    STAGE2_MODES,
+    Axis,
+    AxisProblem,
+    MachineProblem,
+    OptimizerCfg,
+)
 
 TOP_KEYS = (
     "name",
@@ -35,7 +42,9 @@ TOP_KEYS = (
 )
 CATALOG_KEYS = ("motors", "reducers", "inverters", "direct_drive", "compatibility", "mgdb")
 BUS_KEYS = ("V_DC_V", "f_s_Hz", "regeneration")
-OPTIMIZER_KEYS = ("n_starts", "seed", "fit", "grid", "seed_grid", "reducer_gaps")
+OPTIMIZER_KEYS = (
+    "n_starts", "seed", "fit", "grid", "seed_grid", "reducer_gaps", "continuous", "stage2",
+)  # fmt: skip
 AXIS_KEYS = ("name", "mechanism", "description", "load")
 
 
@@ -265,6 +274,10 @@ def _optimizer(opt, where: str) -> OptimizerCfg:
         reducer_gaps=_choice(
             opt.get("reducer_gaps", d.reducer_gaps), GAP_MODES, "reducer_gaps", where
         ),
+        continuous=_choice(
+            opt.get("continuous", d.continuous), CONTINUOUS_MODES, "continuous", where
+        ),
+        stage2=_choice(opt.get("stage2", d.stage2), STAGE2_MODES, "stage2", where),
     )
 
 

@@ -1063,6 +1063,11 @@ class MachineResult(ShowsAnswer, Result):
     answer : Answer, optional
         The answer box: per axis the unit of the fewest-units machine, its bill of
         materials, energy and utilisation per check (first in JSON).
+    pool : dict, optional
+        The whole-pool stage 2 (``optimizer.stage2: feasible``,
+        :func:`mdsel.select.pool.pool_stage2`): pairs, pruned, scored and feasible per
+        axis, units kept, chunks, CPU and wall time [s]; ``frames`` then hold the kept
+        units only.
     frames : tuple of DataFrame
         Per axis, every unit scored on it (rows as ``units``; not in JSON);
         ``to_frame()`` stacks them with an ``axis`` column.
@@ -1085,6 +1090,7 @@ class MachineResult(ShowsAnswer, Result):
     shared_bus: SharedBus | Failure | None = field(default=None, metadata=OPTIONAL)
     uncertainty: dict | None = field(default=None, metadata=OPTIONAL)
     answer: Answer | None = field(default=None, metadata=OPTIONAL)
+    pool: dict | None = field(default=None, metadata=OPTIONAL)
     frames: tuple[pd.DataFrame, ...] = field(
         default=(), repr=False, compare=False, metadata=NOT_JSON
     )

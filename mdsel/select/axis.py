@@ -82,6 +82,7 @@ def continuous_optima(
     n_starts: int | None = None,
     grid_seed: int | None = None,
     local_runs: int | None = None,
+    only=None,
 ) -> list[Optimum | StageOneFailure]:
     """Stage 1 for every catalog combination of ``problem`` on ``profiles`` (Eq. 32 over
     them), with the problem's candidates, settings and optimizer.
@@ -94,6 +95,8 @@ def continuous_optima(
     grid_seed : seed stage 1 from a ``grid_seed``² grid (default: the problem's
         ``optimizer.seed_grid``; 0: the paper's multistart)
     local_runs : SLSQP runs from the best seeds of distinct valleys (default 3)
+    only : a set of (motor family, reducer family or None = direct drive): stage 1 for
+        those combinations only (``optimizer.continuous: best``); None: every one
 
     Returns
     -------
@@ -104,6 +107,8 @@ def continuous_optima(
     cand, opt = problem.candidates, problem.optimizer
     unsorted = {f for f, c in cand.families.items() if c.meta.get("sorted", True) is False}
     for fam, red, seg in combinations(problem, direct_only):
+        if only is not None and (fam, red) not in only:
+            continue
         if fam in unsorted:
             out.append(
                 StageOneFailure(

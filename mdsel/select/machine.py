@@ -31,6 +31,7 @@ from mdsel.results import (
 )
 from mdsel.select.answer import answer, axis_answer, least_failing
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
+from mdsel.select.pool import pool_stage2
 from mdsel.select.problem import MachineProblem, check_arguments, chosen_objective, require
 
 
@@ -130,21 +131,34 @@ def shared_bus(
     )
 
 
+def _family_of(row) -> tuple:
+    """The stage-1 combination of a unit: (motor family, reducer family or None)."""
+    red = row["reducer_family"]
+    return (row["motor_family"], None if red == "direct drive" else red)
+
+
 def _axis_records(
     problem: MachineProblem, frames, objective: str, direct_only: bool
 ) -> list[MachineAxis]:
     """Per axis: load figures, theoretical optimum, best commercial pair."""
     col = objective_column(objective)
+    mode = problem.optimizer.continuous
     axes = []
     for a, f in zip(problem.axes, frames, strict=True):
         p = a.profile
-        # per-axis optima are context (the machine's answer is the common unit): SLSQP
-        # runs from the best seeds of distinct valleys of a vectorised 24 x 24 grid
-        opt = best_optimum(continuous_optima(problem, [p], objective, direct_only, 0, 24))
         ok = f[f["feasible"]]
+        b = ok.sort_values([col, "energy_J"]).iloc[0] if len(ok) else None
+        # per-axis optima are context (the machine's answer is the common unit): SLSQP
+        # runs from the best seeds of distinct valleys of a vectorised 24 x 24 grid;
+        # continuous "best": only for the family of the axis's best pair, "off": none
+        only = {_family_of(b)} if mode == "best" and b is not None else None
+        opt = None
+        if mode == "all" or only:
+            opt = best_optimum(
+                continuous_optima(problem, [p], objective, direct_only, 0, 24, only=only)
+            )
         best = None
-        if len(ok):
-            b = ok.sort_values([col, "energy_J"]).iloc[0]
+        if b is not None:
             keys = ("motor", "reducer", "M_n_Nm", "beta", "energy_J", "mass_kg", "inertia_ratio")
             best = PairRecord(**{k: py(b[k]) for k in keys})
         axes.append(
@@ -210,6 +224,27 @@ def _common_unit(
     return CommonUnit(commercial=commercial, **cont), pair_records(sl, ("gap_pct",))
 
 
+def _common_optima(problem: MachineProblem, units, feas, energy, value, objective, direct_only):
+    """Stage 1 of the common unit (Eq. 32 over the axes): for every family combination
+    (``optimizer.continuous: all``), for that of the best common unit only (``best``), or
+    none (``off``)."""
+    mode = problem.optimizer.continuous
+    if mode == "off":
+        return []
+    only = None
+    if mode == "best":
+        first, _ = _common_unit(problem, [], units, feas, energy, value, objective, 1)
+        if first.commercial is None:
+            return []
+        u = int(np.flatnonzero(
+            (units["motor"] == first.commercial.motor)
+            & (units["reducer"] == first.commercial.reducer)
+        )[0])  # fmt: skip
+        only = {_family_of(units.iloc[u])}
+    profiles = [a.profile for a in problem.axes]
+    return continuous_optima(problem, profiles, objective, direct_only, only=only)
+
+
 def machine_answer(problem: MachineProblem, frames, col: str, assignment=None) -> Answer:
     """The answer box: per axis the unit ``assignment`` (unit positions per axis, the
     fewest-units machine) gives it, else its own best feasible unit by ``col``, else the
@@ -263,6 +298,7 @@ def solve_machine(
     direct_only: bool = False,
     top: int = 10,
     progress=None,
+    stage2_map=None,
 ) -> MachineResult:
     """Everything ``mdsel machine`` reports.
 
@@ -277,6 +313,8 @@ def solve_machine(
     direct_only : only direct-drive units
     top : shortlist length
     progress : ``progress(done, total)`` called along the trade-off sweep
+    stage2_map : with ``optimizer.stage2: feasible``, how the whole-pool chunks run
+        (:func:`mdsel.select.pool.pool_stage2`'s ``mapper``; None: in this process)
 
     Returns
     -------
@@ -292,15 +330,20 @@ def solve_machine(
         "(size the axes one by one with mdsel axis)",
     )
     col = objective_column(objective)
+    pool = None
+    if problem.optimizer.stage2 == "feasible":  # the whole pool, kept where feasible
+        exact_for_units = check_count(count) == "units"  # dominance: exact for units only
+        top_n = max(top, 10) if exact_for_units else None
+        problem, pool = pool_stage2(problem, stage2_map, objective=objective, top=top_n)
+        pool = {k: v for k, v in pool.items() if k not in ("cpu_s", "wall_s")}  # JSON: same bits
     frames, units = axes_matrix(problem, direct_only=direct_only)
     feas = np.stack([f["feasible"].to_numpy() for f in frames])
     energy = np.stack([f["energy_J"].to_numpy() for f in frames])
     value = np.stack([f[col].to_numpy() for f in frames])
     axes = _axis_records(problem, frames, objective, direct_only)
-    profiles = [a.profile for a in problem.axes]
-    optima = continuous_optima(problem, profiles, objective, direct_only)
-    ok_optima = [o for o in optima if isinstance(o, Optimum)]
     ratio = np.stack([f["inertia_ratio"].to_numpy(float) for f in frames])
+    optima = _common_optima(problem, units, feas, energy, value, objective, direct_only)
+    ok_optima = [o for o in optima if isinstance(o, Optimum)]
     common, sl = _common_unit(problem, ok_optima, units, feas, energy, value, objective, top, ratio)
     uncovered = tuple(
         UncoveredAxis(a.name, a.binding_constraints or {}, pair_violations(fr))
@@ -318,6 +361,7 @@ def solve_machine(
         frames=tuple(frames),  # in every outcome: --out holds every pair, feasible or not
         units=units,
         optima=tuple(optima),
+        pool=pool,
     )
     if uncovered:
         box = machine_answer(problem, frames, col)

@@ -60,6 +60,12 @@ class OptimizerCfg:
     reducer_gaps : str
         ``interpolate`` (the paper's single family; an optimum in a gap is flagged in
         words) or ``split`` (one continuous family per segment: no invented gearbox).
+    continuous : str
+        Stage 1 for ``all`` family combinations, only those of the winning units
+        (``best``), or none (``off``).
+    stage2 : str
+        ``all`` pairs kept, or only those ``feasible`` on some axis (the pool scored in
+        chunks, :func:`mdsel.select.pool.pool_stage2`).
     """
 
     n_starts: int = 24
@@ -73,6 +79,16 @@ class OptimizerCfg:
     # family, default; an optimum in a gap is flagged in words) | split (one continuous
     # family per segment: no invented gearbox)
     reducer_gaps: str = "interpolate"
+    # stage 1 for every family combination (all), only for the winning units' (best), or
+    # none (off): a pool of ~100 families makes ~20,000 combinations (select/pool.py)
+    continuous: str = "all"
+    # stage 2 keeps every pair (all) or, scoring the pool in chunks, only the pairs
+    # feasible on some axis (feasible; select/pool.py)
+    stage2: str = "all"
+
+
+CONTINUOUS_MODES = ("all", "best", "off")
+STAGE2_MODES = ("all", "feasible")
 
 
 @dataclass(frozen=True)
@@ -175,4 +191,11 @@ def chosen_objective(objective: object, problem: AxisProblem | MachineProblem) -
     return str(chosen)
 
 
-__all__ = ["Axis", "AxisProblem", "MachineProblem", "OptimizerCfg"]
+__all__ = [
+    "CONTINUOUS_MODES",
+    "STAGE2_MODES",
+    "Axis",
+    "AxisProblem",
+    "MachineProblem",
+    "OptimizerCfg",
+]
