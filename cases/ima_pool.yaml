@@ -16,7 +16,7 @@ description: >
   br_acoposp3*, kollmorgen_akd*, lenze_i950*, rexroth_ctrlx*, sew_movidrive*,
   siemens_s210*, yaskawa_sgd7s*. Stage 1 runs only for the families of the winning units
   (optimizer.continuous: best); stage 2 scores the whole pool in chunks and keeps the
-  units feasible on some axis (stage2.keep: feasible). Net energy (Eq. 27).
+  units a machine's answers can use (optimizer.stage2: feasible). Net energy (Eq. 27).
 catalogs:
   motors:
     - ../catalogs/odc/*_400v_*.csv                    # Beckhoff, B&R, Kollmorgen, Lenze,
@@ -34,4 +34,6 @@ objective: energy
 thermal: rms_torque
 optimizer:
   n_starts: 12
+  continuous: best
+  stage2: feasible
 axes_from: ima_axes.yaml

@@ -27,6 +27,7 @@ from mdsel.results import (
 )
 from mdsel.select.answer import answer, axis_answer, failed_words, least_failing
 from mdsel.select.pair import axis_summary
+from mdsel.select.pool import pool_stage2
 from mdsel.select.problem import (
     AxisProblem,
     MachineProblem,
@@ -191,11 +192,32 @@ def pair_records(df, extra=()) -> tuple[PairRecord, ...]:
     return PairRecord.from_frame(df, [*PAIR_KEYS, *extra, "binding"])
 
 
+AXIS_POOL_TOP = 200
+"""Pairs of an axis kept by the whole-pool stage 2 (``optimizer.stage2: feasible``): the
+best by the objective (with the best by energy)."""
+
+
+def _axis_optima(problem: AxisProblem, res, objective: str, col: str) -> list:
+    """Stage 1 of one axis: every family combination (``optimizer.continuous: all``), the
+    best feasible pair's (``best``), or none (``off``)."""
+    mode = problem.optimizer.continuous
+    if mode == "all":
+        return continuous_optima(problem, [problem.axis.profile], objective)
+    ok = res[res["feasible"]]
+    if mode == "off" or not len(ok):
+        return []
+    b = ok.sort_values([col, "energy_J"]).iloc[0]
+    red = None if b["reducer_family"] == "direct drive" else b["reducer_family"]
+    only = {(b["motor_family"], red)}  # evaluate_all's frame carries the families
+    return continuous_optima(problem, [problem.axis.profile], objective, only=only)
+
+
 def solve_axis(
     problem: AxisProblem,
     objective: str | None = None,
     top: int = 10,
     progress=None,
+    stage2_map=None,
 ) -> AxisResult:
     """Stage 1 + stage 2 for one axis.
 
@@ -207,6 +229,10 @@ def solve_axis(
         default the problem's
     top : shortlist length
     progress : ``progress(done, total)`` called as stage 2 settles pairs
+    stage2_map : with ``optimizer.stage2: feasible``, how the whole-pool chunks run
+        (:func:`mdsel.select.pool.pool_stage2`'s ``mapper``; None: in this process); the
+        tables then hold the kept pairs (:data:`AXIS_POOL_TOP` best by the objective and
+        the best by energy)
 
     Returns
     -------
@@ -220,9 +246,12 @@ def solve_axis(
     cand = problem.candidates
     cand.check_losses(objective, settings.thermal)
     col = objective_column(objective)
-    optima = continuous_optima(problem, [ax.profile], objective)
-    best = best_optimum(optima)
+    if problem.optimizer.stage2 == "feasible":  # the whole pool, kept where it can win
+        problem, _ = pool_stage2(problem, stage2_map, objective=objective, top=AXIS_POOL_TOP)
+        cand = problem.candidates
     res = evaluate_all(ax.profile, cand, settings, progress)
+    optima = _axis_optima(problem, res, objective, col)
+    best = best_optimum(optima)
     sl = shortlist(res, objective, top, best.value if best else None)
 
     def with_estimates(records):

@@ -131,10 +131,11 @@ def shared_bus(
     )
 
 
-def _family_of(row) -> tuple:
+def _family_of(problem: MachineProblem, row) -> tuple:
     """The stage-1 combination of a unit: (motor family, reducer family or None)."""
-    red = row["reducer_family"]
-    return (row["motor_family"], None if red == "direct drive" else red)
+    cand = problem.candidates
+    red = cand.reducers.loc[row["reducer"], "family"]
+    return (cand.motors.loc[row["motor"], "family"], None if red == "direct drive" else red)
 
 
 def _axis_records(
@@ -151,7 +152,7 @@ def _axis_records(
         # per-axis optima are context (the machine's answer is the common unit): SLSQP
         # runs from the best seeds of distinct valleys of a vectorised 24 x 24 grid;
         # continuous "best": only for the family of the axis's best pair, "off": none
-        only = {_family_of(b)} if mode == "best" and b is not None else None
+        only = {_family_of(problem, b)} if mode == "best" and b is not None else None
         opt = None
         if mode == "all" or only:
             opt = best_optimum(
@@ -240,7 +241,7 @@ def _common_optima(problem: MachineProblem, units, feas, energy, value, objectiv
             (units["motor"] == first.commercial.motor)
             & (units["reducer"] == first.commercial.reducer)
         )[0])  # fmt: skip
-        only = {_family_of(units.iloc[u])}
+        only = {_family_of(problem, units.iloc[u])}
     profiles = [a.profile for a in problem.axes]
     return continuous_optima(problem, profiles, objective, direct_only, only=only)
 

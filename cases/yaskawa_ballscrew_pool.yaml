@@ -1,0 +1,43 @@
+name: Ball-screw feed (Yaskawa's sizing example) sized from the whole shipped real-maker pool
+description: >
+  The ball-screw feed of cases/yaskawa_ballscrew_feed.yaml (80 kg table, lead 5 mm, 0.25 m
+  at 15 m/min, 40 times a minute; Yaskawa picks the SGM7J-01A) sized from the same pool as
+  cases/ima_pool.yaml: every real maker's motor (the 400 V class where a motor is rated at
+  several supplies) and gearbox shipped with mdsel, and direct drive, on the ideal drive
+  (today's inverter handling: one inverter catalog at most, so none). Energy objective, net
+  (Eq. 27). Stage 1 only for the family of the best pair (optimizer.continuous: best);
+  stage 2 scores the whole pool in chunks and keeps the best pairs (stage2: feasible).
+catalogs:
+  motors:
+    - ../catalogs/odc/*_400v_*.csv                    # Beckhoff, B&R, Kollmorgen, Lenze,
+    - ../catalogs/odc/siemens_*.csv                   # Mitsubishi, Rexroth, SEW; Siemens
+    - ../catalogs/odc/mitsubishi_hkst_self_200v_*.csv # 1FK7/1FT7 (S120, 400 V)
+    - ../catalogs/yaskawa_*.csv
+    - ../catalogs/teco_*.csv
+    - ../catalogs/siemens_1ft7044_ak7.csv
+  reducers: ../catalogs/odc/*.csv
+  direct_drive: true
+bus: {V_DC_V: 560, regeneration: net}
+objective: energy
+thermal: rms_torque
+optimizer: {n_starts: 4, seed: 0, continuous: best, stage2: feasible}
+axes:
+  - name: feed
+    mechanism: horizontal ball screw, direct coupling
+    load:
+      type: ball_screw
+      lead_m: 0.005
+      d_screw_m: 0.016
+      L_screw_m: 0.8
+      rho_screw_kgm3: 7870           # Yaskawa's steel density
+      J_coupling_kgm2: 3.375e-5      # m d^2/8 = 0.3 kg x (0.03 m)^2 / 8
+      m_carriage_kg: 80
+      mu: 0.2
+      eta: 0.9
+      g_m_s2: 9.8
+      inertia_through_eta: false     # vendors' convention: J_L = m (P_B/2 pi)^2
+      dt_s: 1.0e-4
+      segments:
+        - {kind: move, duration_s: 1.1, stroke_m: 0.25, law: const_accel,
+           cruise_fraction: 0.8181818181818182, index: true}   # 0.1 + 0.9 + 0.1 s
+        - {kind: dwell, duration_s: 0.4}
