@@ -122,6 +122,19 @@ def _study_samples(text: str) -> int:
     return _bounded_int(1, MAX_STUDY_SAMPLES)(text)
 
 
+def _pool_case(path) -> bool:
+    """Whether the case file at ``path`` scores its whole pool in chunks
+    (``optimizer.stage2: feasible``), which ``--scheduler``/``--workers`` can run on Dask;
+    a file that cannot be read says so later, when the case is loaded."""
+    from mdsel.keys import parse_yaml, read_text
+
+    try:
+        raw = parse_yaml(read_text(Path(path)), str(path))
+        return raw.get("optimizer", {}).get("stage2") == "feasible"
+    except Exception:  # any problem of the file is the case loader's to report
+        return False
+
+
 def _check_combinations(args) -> None:
     """Options that do nothing without another one are usage errors, not silently ignored."""
     parser = getattr(args, "usage", None)
@@ -132,14 +145,17 @@ def _check_combinations(args) -> None:
             parser.error("--chart draws its pair in the HTML report: give --html FILE too")
         if args.command == "machine" and not args.out:
             parser.error("--chart draws its pair in the --out report: give --out DIR too")
-    if args.command == "machine" and args.uncertainty is None:
+    if args.command == "machine" and args.uncertainty is None and not _pool_case(args.case):
         for opt, given in (
             ("--scheduler", args.scheduler is not None),
             ("--workers", args.workers is not None),
             ("--connect-timeout", args.connect_timeout is not None),
         ):
             if given:
-                parser.error(f"{opt} is for the uncertainty study: give --uncertainty N too")
+                parser.error(
+                    f"{opt} is for the uncertainty study (or a whole-pool case, "
+                    "optimizer.stage2: feasible): give --uncertainty N too"
+                )
         if args.seed is not None:
             parser.error("--seed is the seed of the uncertainty draws: give --uncertainty N too")
     if args.command == "machine" and args.scheduler is not None and args.workers is not None:

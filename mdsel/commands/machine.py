@@ -105,6 +105,18 @@ def with_uncertainty(res: MachineResult, problem: MachineProblem, args) -> Machi
     return replace(res, uncertainty=study)
 
 
+def _stage2_map(problem: MachineProblem, args):
+    """The whole-pool stage 2 on Dask (``--scheduler`` or ``--workers``) for a case with
+    ``optimizer.stage2: feasible`` and no uncertainty study; None: in this process."""
+    if problem.optimizer.stage2 != "feasible" or getattr(args, "uncertainty", None):
+        return None
+    if getattr(args, "scheduler", None) is None and getattr(args, "workers", None) is None:
+        return None
+    from mdsel.study.stage2 import dask_mapper
+
+    return dask_mapper(args.scheduler, args.workers, getattr(args, "connect_timeout", None))
+
+
 def run(args) -> Outcome:
     """Select the units of a multi-axis machine.
 
@@ -133,8 +145,9 @@ def run(args) -> Outcome:
     bar = make_progress(not args.json, "trade-off")
     problem = case.machine_problem()
     res = solve_machine(
-        problem, args.objective, args.max_units, args.count, args.direct_drive, args.top, bar
-    )
+        problem, args.objective, args.max_units, args.count, args.direct_drive, args.top, bar,
+        stage2_map=_stage2_map(problem, args),
+    )  # fmt: skip
     text = "" if args.json else machine_text(res, getattr(args, "verbose", False))
     if getattr(args, "uncertainty", None):
         from mdsel.report.uncertainty import uncertainty_text

@@ -109,7 +109,8 @@ def reduce_units(energy: np.ndarray, value: np.ndarray, objective: str, top: int
 
     keep = ~dominated_columns(energy, np.ones(energy.shape[1]))
     for row in value:
-        keep[np.argsort(row, kind="stable")[:top]] = True
+        best = np.argsort(row, kind="stable")[:top]
+        keep[best[np.isfinite(row[best])]] = True  # feasible ones only
     common = np.isfinite(value).all(axis=0)
     total = value.sum(axis=0) if objective == "energy" else value.max(axis=0)
     keep[np.argsort(np.where(common, total, np.inf), kind="stable")[: min(top, common.sum())]] = (
