@@ -22,7 +22,9 @@ import time
 from dataclasses import dataclass, replace
 
 import numpy as np
+import pandas as pd
 
+from mdsel.model.pair import EvalSettings
 from mdsel.pairs.fast import evaluate_fast
 from mdsel.pairs.stage2 import objective_column
 from mdsel.select.problem import AxisProblem, MachineProblem
@@ -38,11 +40,11 @@ class PoolData:
     candidate tables, the pairs and the model settings."""
 
     profiles: tuple
-    motors: object  # DataFrame
-    reducers: object  # DataFrame
+    motors: pd.DataFrame
+    reducers: pd.DataFrame
     im: np.ndarray
     ir: np.ndarray
-    settings: object  # EvalSettings
+    settings: EvalSettings
     chunk_pairs: int = CHUNK_PAIRS
     value_col: str = "energy_J"  # the objective's column (select/problem objective_column)
 

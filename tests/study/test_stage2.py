@@ -9,9 +9,9 @@ import pytest
 
 pytest.importorskip("distributed")
 
-from mdsel.case import load_case  # noqa: E402
-from mdsel.select.pool import pool_stage2  # noqa: E402
-from mdsel.study.stage2 import dask_mapper  # noqa: E402
+from mdsel.case import load_case
+from mdsel.select.pool import pool_stage2
+from mdsel.study.stage2 import dask_mapper
 
 CASES = Path(__file__).resolve().parents[2] / "cases"
 
