@@ -9,6 +9,7 @@ from pathlib import Path
 from mdsel.case import Case, load_case
 from mdsel.commands import Outcome
 from mdsel.commands.axis import chart_figures, chart_pairs
+from mdsel.exceptions import InputError
 from mdsel.outdir import Bundle, check_folder, file_name, write_folder
 from mdsel.pairs.stage2 import pareto
 from mdsel.report.csvout import csv_text, spread_lists
@@ -117,6 +118,18 @@ def _stage2_map(problem: MachineProblem, args):
     return dask_mapper(args.scheduler, args.workers, getattr(args, "connect_timeout", None))
 
 
+def _pool_line(pool: dict) -> str:
+    """One line on the whole-pool stage 2 (``MachineResult.pool``)."""
+    n, axes = sum(pool["pairs"]), len(pool["pairs"])
+    return (
+        f"whole pool (optimizer.stage2: feasible): {pool['pairs'][0]:,} pairs per axis x "
+        f"{axes} axes, {sum(pool['pruned']):,} pruned in closed form, "
+        f"{sum(pool['scored']):,} scored per sample, {pool['feasible_units']:,} units "
+        f"feasible on some axis, {pool['kept']:,} kept ({n:,} pair-axes in "
+        f"{pool['chunks']} chunks)"
+    )
+
+
 def run(args) -> Outcome:
     """Select the units of a multi-axis machine.
 
@@ -144,11 +157,19 @@ def run(args) -> Outcome:
     chart_pairs(charts, case.candidates)  # before any work
     bar = make_progress(not args.json, "trade-off")
     problem = case.machine_problem()
+    if problem.optimizer.stage2 == "feasible" and getattr(args, "uncertainty", None):
+        raise InputError(
+            "--uncertainty re-scores every unit per sample: not with a whole-pool case "
+            "(optimizer.stage2: feasible); run the study on a case naming the families kept",
+            "--uncertainty",
+        )
     res = solve_machine(
         problem, args.objective, args.max_units, args.count, args.direct_drive, args.top, bar,
         stage2_map=_stage2_map(problem, args),
     )  # fmt: skip
     text = "" if args.json else machine_text(res, getattr(args, "verbose", False))
+    if res.pool is not None and not args.json:
+        text = f"{text}\n{_pool_line(res.pool)}"
     if getattr(args, "uncertainty", None):
         from mdsel.report.uncertainty import uncertainty_text
 
