@@ -24,8 +24,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pandas as pd
 
-from mdsel.model.pair import EvalSettings
-from mdsel.pairs.fast import evaluate_fast
+from mdsel.model.limits import active_limits
+from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, EvalSettings, limit_columns
+from mdsel.pairs.evaluate import gather
+from mdsel.pairs.fast import BAND, evaluate_fast
 from mdsel.pairs.stage2 import objective_column
 from mdsel.select.problem import AxisProblem, MachineProblem
 
@@ -67,22 +69,52 @@ class PoolChunk:
     cpu_s: float = 0.0
 
 
+def _torque_free_ok(profile, m: dict, r: dict, settings: EvalSettings) -> np.ndarray:
+    """Pairs not ruled out by a check that needs no torque (speeds, gearbox speed ratings,
+    the inertia ratio: the model's :func:`~mdsel.model.pair.limit_columns`): a pair that
+    violates one beyond the fast path's band is infeasible there too (it would be pruned
+    after its peak torque over the hull was computed, the costly part on a pool)."""
+    cols = limit_columns(profile, m, r, m["k_t1"].size, settings.inertia_ratio_max)
+    ok = np.ones(m["k_t1"].size, dtype=bool)
+    with np.errstate(invalid="ignore"):
+        for c in active_limits(settings.thermal).values():
+            if c.value not in cols or c.limit not in cols:
+                continue  # a torque, current or energy check: the fast path's
+            v, lim = np.asarray(cols[c.value], float), np.asarray(cols[c.limit], float)
+            band = BAND * (np.abs(lim) + np.abs(v))
+            ok &= ~(lim - v < -np.where(np.isfinite(band), band, 0.0))
+    return ok
+
+
 def score_chunk(data: PoolData, spec=None, seed: int = 0, k: int = 0) -> PoolChunk:
     """Chunk ``k`` of ``data`` scored on every axis (the signature of a
     :func:`mdsel.study.cluster.run_samples` scorer; ``spec`` and ``seed`` unused)."""
     tic = time.process_time()
     lo = k * data.chunk_pairs
     im, ir = data.im[lo : lo + data.chunk_pairs], data.ir[lo : lo + data.chunk_pairs]
-    counts, feas, energy, value = [], [], [], []
+    counts: list[tuple[int, ...]] = []
+    feas: list[np.ndarray] = []
+    energy: list[np.ndarray] = []
+    value: list[np.ndarray] = []
+    m = gather(data.motors, MOTOR_KEYS, im)
+    r = gather(data.reducers, REDUCER_KEYS, ir)
     for prof in data.profiles:
         st: dict = {}
+        sel = np.flatnonzero(_torque_free_ok(prof, m, r, data.settings))
+        if not sel.size:  # the fast path needs pairs: none left, none feasible
+            sel = np.arange(min(1, im.size))
         res = evaluate_fast(
-            prof, data.motors, data.reducers, im, ir, data.settings, stats=st, prune_all=True
-        )
-        f = res["feasible"].to_numpy(bool)
+            prof, data.motors, data.reducers, im[sel], ir[sel], data.settings, stats=st,
+            prune_all=True,
+        )  # fmt: skip
+        f = np.zeros(im.size, dtype=bool)
+        f[sel] = res["feasible"].to_numpy(bool)
         feas.append(f)
-        energy.append(np.where(f, res["energy_J"].to_numpy(float), np.inf))
-        value.append(np.where(f, res[data.value_col].to_numpy(float), np.inf))
+        for out, col in ((energy, "energy_J"), (value, data.value_col)):
+            v = np.full(im.size, np.inf)
+            v[sel] = res[col].to_numpy(float)
+            out.append(np.where(f, v, np.inf))
+        st["pairs"], st["pruned"] = im.size, st.get("pruned", 0) + im.size - sel.size
         counts.append(tuple(int(st.get(c, 0)) for c in COUNTS))
     keep = np.flatnonzero(np.any(feas, axis=0))
     E, V = np.stack(energy)[:, keep], np.stack(value)[:, keep]
