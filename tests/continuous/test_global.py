@@ -30,6 +30,8 @@ def _case(path):
 @pytest.mark.parametrize("path", CASES, ids=[c.stem for c in CASES])
 def test_reported_optimum_is_no_worse_than_a_dense_grid(path):
     case = _case(path)
+    if case.optimizer.continuous != "all":  # a whole pool (~17,000 combinations)
+        pytest.skip(f"{path.name}: stage 1 only for the winners' families (test_cases_pool)")
     profiles = [a.profile for a in case.axes]
     optima = [
         o for o in continuous_optima(case, profiles, case.objective) if isinstance(o, Optimum)

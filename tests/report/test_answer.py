@@ -100,6 +100,8 @@ def test_every_shipped_case_answer_fits_100_columns():
             continue
         case = load_case(path)
         prob = case.machine_problem()
+        if prob.optimizer.stage2 == "feasible":  # a whole pool: tests/test_cases_pool.py
+            continue
         axes = []
         for ax in prob.axes:
             f = evaluate_all(ax.profile, prob.candidates, prob.settings)
