@@ -6,6 +6,7 @@ are errors naming the closest valid key.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -17,7 +18,15 @@ from mdsel.keys import check_keys, closest, number_hint, parse_yaml, read_text
 from mdsel.model.pair import REGENERATION, THERMAL, EvalSettings
 from mdsel.objectives import OBJECTIVES
 from mdsel.pairs.candidates import Candidates, build_candidates, restrict_pairs, uses_losses
-from mdsel.select.problem import Axis, AxisProblem, BrakingParts, MachineProblem, OptimizerCfg
+from mdsel.select.problem import (
+    CONTINUOUS_MODES,
+    STAGE2_MODES,
+    Axis,
+    AxisProblem,
+    BrakingParts,
+    MachineProblem,
+    OptimizerCfg,
+)
 
 TOP_KEYS = (
     "name",
@@ -37,7 +46,9 @@ CATALOG_KEYS = (
     "braking_resistors", "supply",
 )  # fmt: skip
 BUS_KEYS = ("V_DC_V", "f_s_Hz", "regeneration")
-OPTIMIZER_KEYS = ("n_starts", "seed", "fit", "grid", "seed_grid", "reducer_gaps")
+OPTIMIZER_KEYS = (
+    "n_starts", "seed", "fit", "grid", "seed_grid", "reducer_gaps", "continuous", "stage2",
+)  # fmt: skip
 AXIS_KEYS = ("name", "mechanism", "description", "load")
 
 
@@ -150,7 +161,52 @@ def _read_yaml(path: Path, error=CaseError):
     return parse_yaml(read_text(path, error), str(path), error)
 
 
-def _paths(value, base: Path, where: str) -> list[Path]:
+GLOB_CHARS = frozenset("*?[")
+
+
+_KIND_LINE = re.compile(r"^kind:[ \t]*([a-z_]+)[ \t]*(#.*)?$", re.MULTILINE)
+
+
+def _kind_of_file(csv_path: Path) -> str | None:
+    """The ``kind`` of a catalog file, read off its sidecar's top-level ``kind:`` line (a
+    pattern may match some hundred files: a full YAML parse of each costs seconds); a
+    sidecar written otherwise is parsed. ``load_catalog`` parses every file kept and the
+    case checks its kind again, so a line read wrongly cannot pass."""
+    from mdsel.catalog.io import read_sidecar
+
+    side = csv_path.with_suffix(".yaml")
+    try:
+        text = side.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        text = ""
+    hit = _KIND_LINE.search(text)
+    if hit:
+        return hit.group(1)
+    return read_sidecar(csv_path).get("kind")  # a missing or odd sidecar: its own error
+
+
+def _pattern(item: str, base: Path, where: str, kind: str | None) -> list[Path]:
+    """The catalog files a glob pattern (``../catalogs/odc/*.csv``) names, sorted: with
+    ``kind``, only the CSV files whose sidecar says that kind (one pattern may then serve
+    ``motors`` and ``reducers`` alike); a pattern that yields no file is a CaseError."""
+    try:
+        found = sorted(p.resolve() for p in base.glob(item) if p.is_file())
+    except (OSError, ValueError, NotImplementedError) as exc:  # absolute, '**/x**', NUL …
+        raise CaseError(f"{item!r} is not a usable file pattern ({exc})", where) from None
+    csvs = [p for p in found if p.suffix == ".csv"]
+    if kind is not None:
+        csvs = [p for p in csvs if _kind_of_file(p) == kind]
+    if not csvs:
+        what = f"no {kind} catalog" if kind and found else "no catalog file"
+        raise CaseError(
+            f"pattern {item!r} matches {what} (relative to {base}); check the folder and "
+            "the pattern (e.g. ../catalogs/odc/*.csv)",
+            where,
+        )
+    return csvs
+
+
+def _paths(value, base: Path, where: str, kind: str | None = None) -> list[Path]:
     if value is None:
         return []
     items = value if isinstance(value, list) else [value]
@@ -158,6 +214,9 @@ def _paths(value, base: Path, where: str) -> list[Path]:
     for i, item in enumerate(items):
         if not isinstance(item, str) or not item.strip():
             raise CaseError(f"expected a file path, got {item!r}", f"{where}[{i}]")
+        if GLOB_CHARS & set(item):
+            out += _pattern(item, base, where, kind)
+            continue
         try:
             p = (base / item).resolve()
             found = p.is_file()
@@ -243,6 +302,10 @@ def _optimizer(opt, where: str) -> OptimizerCfg:
         reducer_gaps=_choice(
             opt.get("reducer_gaps", d.reducer_gaps), GAP_MODES, "reducer_gaps", where
         ),
+        continuous=_choice(
+            opt.get("continuous", d.continuous), CONTINUOUS_MODES, "continuous", where
+        ),
+        stage2=_choice(opt.get("stage2", d.stage2), STAGE2_MODES, "stage2", where),
     )
 
 
@@ -257,8 +320,10 @@ def _catalogs(spec: dict, base: Path, where: str, losses: bool = True):
 
 def _catalogs_inner(spec: dict, base: Path, where: str, losses: bool = True):
     check_keys(spec, CATALOG_KEYS, where)
-    motors = [load_catalog(p) for p in _paths(spec.get("motors"), base, f"{where}.motors")]
-    reducers = [load_catalog(p) for p in _paths(spec.get("reducers"), base, f"{where}.reducers")]
+    motors = [load_catalog(p) for p in _paths(spec.get("motors"), base, f"{where}.motors", "motor")]
+    reducers = [
+        load_catalog(p) for p in _paths(spec.get("reducers"), base, f"{where}.reducers", "reducer")
+    ]
     compat_rows = None
     if spec.get("mgdb") is not None:
         from mdsel.catalog import mgdb
