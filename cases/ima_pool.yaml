@@ -5,8 +5,8 @@ description: >
   mdsel at once: every motor family imported from the open drive-train catalogue
   (catalogs/odc/, not catalogs/odc/incomplete) at the 400 V class where a maker rates the
   same motor at several supplies (the IMA's 560 V DC bus: Beckhoff's 480 V, Kollmorgen's
-  240 V and Mitsubishi's HK-KT 200 V ratings repeat motors of the 400 V families and are
-  left out, since a motor name is one candidate) plus the makers' own sheets under
+  240 V, Mitsubishi's HK-KT 200 V and Siemens' S120 and S210 230 V ratings of the 1FK2/1FT2
+  repeat motors of the 400 V families and are left out, since a motor name is one candidate) plus the makers' own sheets under
   catalogs/ (Yaskawa Sigma-7 and Sigma-II, TECO JSMA, Siemens 1FT7044), every gearbox
   family of catalogs/odc/ (Apex, Harmonic Drive, Neugart, Siemens, WITTENSTEIN; every
   ratio and bore) and direct drive. Drives: the case keeps today's inverter handling (one
@@ -20,8 +20,11 @@ description: >
 catalogs:
   motors:
     - ../catalogs/odc/*_400v_*.csv                    # Beckhoff, B&R, Kollmorgen, Lenze,
-    - ../catalogs/odc/siemens_*.csv                   # Mitsubishi, Rexroth, SEW; Siemens
-    - ../catalogs/odc/mitsubishi_hkst_self_200v_*.csv # 1FK7/1FT7 (S120, 400 V)
+                                                      # Mitsubishi, Rexroth, SEW, Siemens
+                                                      # 1FK2/1FT2 (S210, 400 V)
+    - ../catalogs/odc/siemens_1fk7_*.csv              # Siemens 1FK7/1FT7 (S120, 400 V)
+    - ../catalogs/odc/siemens_1ft7_*.csv
+    - ../catalogs/odc/mitsubishi_hkst_self_200v_*.csv
     - ../catalogs/yaskawa_*.csv
     - ../catalogs/teco_*.csv
     - ../catalogs/siemens_1ft7044_ak7.csv

@@ -10,8 +10,11 @@ description: >
 catalogs:
   motors:
     - ../catalogs/odc/*_400v_*.csv                    # Beckhoff, B&R, Kollmorgen, Lenze,
-    - ../catalogs/odc/siemens_*.csv                   # Mitsubishi, Rexroth, SEW; Siemens
-    - ../catalogs/odc/mitsubishi_hkst_self_200v_*.csv # 1FK7/1FT7 (S120, 400 V)
+                                                      # Mitsubishi, Rexroth, SEW, Siemens
+                                                      # 1FK2/1FT2 (S210, 400 V)
+    - ../catalogs/odc/siemens_1fk7_*.csv              # Siemens 1FK7/1FT7 (S120, 400 V)
+    - ../catalogs/odc/siemens_1ft7_*.csv
+    - ../catalogs/odc/mitsubishi_hkst_self_200v_*.csv
     - ../catalogs/yaskawa_*.csv
     - ../catalogs/teco_*.csv
     - ../catalogs/siemens_1ft7044_ak7.csv
