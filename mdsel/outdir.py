@@ -603,10 +603,14 @@ def write_folder(out, fill: Callable[[Bundle], None], command: str = "") -> Path
     out = check_folder(out)
     parent = out.absolute().parent
     with terminate_raises():
-        tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.mdsel-", dir=parent))
+        tmp: Path | None = None
         fd = None
         placed = False
         try:
+            # a signal between mkdtemp and the name being kept would leave the folder
+            # behind: it waits until tmp is set, then raises inside this try
+            with _signals_held():
+                tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.mdsel-", dir=parent))
             fd = _claim(tmp)
             fill(Bundle(tmp))
             _write_manifest(tmp, command)
@@ -616,7 +620,7 @@ def write_folder(out, fill: Callable[[Bundle], None], command: str = "") -> Path
                 _swap(tmp, out)
                 placed = True
         except BaseException:
-            if not placed:
+            if tmp is not None and not placed:
                 shutil.rmtree(tmp, ignore_errors=True)  # made by this run, this second
             raise
         finally:

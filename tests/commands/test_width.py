@@ -12,7 +12,7 @@ from tests.commands.cli_helpers import run
 CASES = Path(__file__).resolve().parents[2] / "cases"
 WIDTH = 100
 QUICK = {"yaskawa_ballscrew_feed", "winch_phase_3000"}
-MACHINES = {"ima", "ima_br"}
+MACHINES = {"ima", "ima_br", "ima_pool"}
 
 
 def shipped():
