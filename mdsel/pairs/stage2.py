@@ -56,12 +56,25 @@ def evaluate_all(
     return res
 
 
+TIE_BREAK = ("energy_J", "I_drive_n_A")
+"""Ties of the objective are ordered by energy, then by the drive's continuous current
+(the smaller drive first, where drives are chosen with the pair: pairs differing only by
+drive score alike when the drives' losses are the same). NaN (no drive chosen) sorts last;
+rows still tied keep their candidate order (a stable sort)."""
+
+
+def ranked(res: pd.DataFrame, col: str) -> pd.DataFrame:
+    """``res`` sorted by ``col``, ties broken by :data:`TIE_BREAK` (the columns present)."""
+    keys = [col, *(c for c in TIE_BREAK if c in res and c != col)]
+    return res.sort_values(keys, kind="stable", na_position="last")
+
+
 def shortlist(
     res: pd.DataFrame, objective: str = "energy", top: int = 10, optimum: float | None = None
 ) -> pd.DataFrame:
     """The best feasible pairs by ``objective``, with the gap to the theoretical optimum [%]."""
     col = OBJECTIVE_COLUMN[objective]
-    ok = res[res["feasible"]].sort_values([col, "energy_J"]).head(top).copy()
+    ok = ranked(res[res["feasible"]], col).head(top).copy()
     if optimum is not None and np.isfinite(optimum) and optimum != 0:
         ok["gap_pct"] = (ok[col] - optimum) / abs(optimum) * 100.0
     else:
@@ -108,11 +121,13 @@ def binding(res: pd.DataFrame) -> dict[str, int]:
 
 __all__ = [
     "OBJECTIVE_COLUMN",
+    "TIE_BREAK",
     "binding",
     "evaluate_all",
     "nearest",
     "objective_column",
     "pair_violations",
     "pareto",
+    "ranked",
     "shortlist",
 ]

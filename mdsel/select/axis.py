@@ -15,6 +15,7 @@ from mdsel.pairs.stage2 import (
     objective_column,
     pair_violations,
     pareto,
+    ranked,
     shortlist,
 )
 from mdsel.results import (
@@ -208,7 +209,7 @@ def _axis_optima(problem: AxisProblem, res, objective: str, col: str) -> list:
     ok = res[res["feasible"]]
     if mode == "off" or not len(ok):
         return []
-    b = ok.sort_values([col, "energy_J"]).iloc[0]
+    b = ranked(ok, col).iloc[0]
     red = None if b["reducer_family"] == "direct drive" else b["reducer_family"]
     only = {(b["motor_family"], red)}  # evaluate_all's frame carries the families
     return continuous_optima(problem, [problem.axis.profile], objective, only=only)

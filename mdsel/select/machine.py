@@ -15,7 +15,7 @@ from mdsel.exceptions import InfeasibleError
 from mdsel.model.axis import cycle_energy, shared_bus_energy
 from mdsel.model.limits import LIMITS
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
-from mdsel.pairs.stage2 import binding, objective_column, pair_violations
+from mdsel.pairs.stage2 import binding, objective_column, pair_violations, ranked
 from mdsel.pairs.verdict import add_verdicts, stated_errors
 from mdsel.results import (
     Answer,
@@ -155,7 +155,7 @@ def _axis_records(
     for a, f in zip(problem.axes, frames, strict=True):
         p = a.profile
         ok = f[f["feasible"]]
-        b = ok.sort_values([col, "energy_J"]).iloc[0] if len(ok) else None
+        b = ranked(ok, col).iloc[0] if len(ok) else None
         # per-axis optima are context (the machine's answer is the common unit): SLSQP
         # runs from the best seeds of distinct valleys of a vectorised 24 x 24 grid;
         # continuous "best": only for the family of the axis's best pair, "off": none
@@ -185,6 +185,15 @@ def _axis_records(
     return axes
 
 
+def _unit_order(problem: MachineProblem, units, tot_val, total) -> np.ndarray:
+    """Units by the objective, ties by energy, then by the drive's continuous current (the
+    smaller drive first; :data:`mdsel.pairs.stage2.TIE_BREAK`), then candidate order."""
+    m = problem.candidates.motors
+    im = units["im"].to_numpy(int)
+    I_n = m["I_drive_n_A"].to_numpy(float)[im] if "I_drive_n_A" in m else np.zeros(len(units))
+    return np.lexsort((np.where(np.isnan(I_n), np.inf, I_n), total, tot_val))
+
+
 def _common_unit(
     problem: MachineProblem, optima, units, feas, energy, value, objective, top, ratio=None
 ):
@@ -203,7 +212,8 @@ def _common_unit(
     )
     if not all_ok.any():
         return CommonUnit(commercial=None, **cont), ()
-    u = int(np.argmin(tot_val))
+    order = _unit_order(problem, units, tot_val, total)
+    u = int(order[0])
     row = units.iloc[u]
     commercial = CommercialUnit(
         motor=row["motor"],
@@ -215,7 +225,7 @@ def _common_unit(
         estimated=tuple(problem.candidates.estimated(int(row["im"]), int(row["ir"]))),
         unchecked=tuple(problem.candidates.unchecked(int(row["ir"]))),
     )
-    order = np.argsort(tot_val)[: min(top, int(all_ok.sum()))]
+    order = order[: min(top, int(all_ok.sum()))]
     sl = units.iloc[order][["motor", "reducer", "M_n_Nm", "beta"]].copy()
     sl["energy_J"] = total[order]
     if ratio is not None:  # the largest over the axes (NaN where no axis knows its inertia)
@@ -262,7 +272,7 @@ def machine_answer(problem: MachineProblem, frames, col: str, assignment=None) -
         if assignment is not None:
             pos, basis = int(assignment[a]), "the unit of the fewest-units machine"
         elif f["feasible"].any():
-            ok = f[f["feasible"]].sort_values([col, "energy_J"])
+            ok = ranked(f[f["feasible"]], col)
             pos, basis = int(f.index.get_loc(ok.index[0])), "the axis's own best unit"
         else:
             pos, basis = least_failing(f, col), "no unit is feasible: the one failing least"
