@@ -235,6 +235,21 @@ class AxisAnswer(Result):
         return self.verdict.endswith("within estimate error")
 
 
+NOTED_ROLES = ("braking resistor", "supply")
+"""The parts whose note (why none, what is unchecked) is a column of ``answer.csv``."""
+
+
+def _part_columns(parts) -> dict:
+    """Part numbers by role (``braking_resistor``), and the notes of :data:`NOTED_ROLES`."""
+    out: dict = {}
+    for p in parts:
+        role = p.role.replace(" ", "_")
+        out[role] = p.part
+        if p.role in NOTED_ROLES:
+            out[f"{role}_note"] = p.note
+    return out
+
+
 @dataclass(frozen=True)
 class Answer(Result):
     """The answer box: per axis the chosen unit, and the energy of them all.
@@ -249,23 +264,29 @@ class Answer(Result):
         Every axis's unit passes every check.
     within_estimate_error : int
         How many axes' verdicts are "within estimate error" (:class:`AxisAnswer`).
+    shared_bus : tuple of Part, optional
+        A machine's shared DC bus: its braking resistor and, where the case names a supply
+        catalog, its supply module (:mod:`mdsel.select.bom`).
     """
 
     axes: tuple[AxisAnswer, ...]
     energy_J: float | None
     feasible: bool
     within_estimate_error: int = 0
+    shared_bus: tuple[Part, ...] | None = field(default=None, metadata=OPTIONAL)
 
     def to_frame(self) -> pd.DataFrame:
         """One row per axis and check: the axis's pair, parts (part numbers; empty where
         not selected), energy [J], inertia ratio, then the check's value, limit, unit, % of
         limit and status, under the names of :class:`AxisAnswer`, :class:`Part` (``role``
-        as the column) and :class:`Check` (``answer.csv`` of ``mdsel machine --out``)."""
+        as the column; the braking resistor's and supply's notes as ``<role>_note``, the
+        shared bus's as ``shared_bus_<role>``) and :class:`Check` (``answer.csv`` of
+        ``mdsel machine --out``)."""
         rows = []
+        bus = {f"shared_bus_{k}": v for k, v in _part_columns(self.shared_bus or ()).items()}
         for a in self.axes:
             head = {"axis": a.axis, "pair": a.pair, "feasible": a.feasible,
-                    "verdict": a.verdict,
-                    **{p.role.replace(" ", "_"): p.part for p in a.parts},
+                    "verdict": a.verdict, **_part_columns(a.parts), **bus,
                     "energy_J": a.energy_J, "inertia_ratio": a.inertia_ratio,
                     "braking_J": a.braking_J}  # fmt: skip
             rows += [{**head, **c.to_dict()} for c in a.checks]

@@ -14,7 +14,7 @@ import mdsel.results as _results
 from mdsel.report.glossary import NOT_APPLICABLE, NOT_GIVEN
 from mdsel.report.numbers import fmt, fmt_energy, fmt_unit
 from mdsel.report.words import PLAIN_WORDS, estimated_short
-from mdsel.results import Answer, AxisAnswer, Check, Part
+from mdsel.results import NOTED_ROLES, Answer, AxisAnswer, Check, Part
 
 WIDTH = 100
 """The widest line of a terminal report."""
@@ -47,10 +47,27 @@ def _limit(c: Check) -> str:
 
 
 def part_text(p: Part) -> str:
-    """One bill-of-materials line, e.g. 'motor SH-10030100 (elau_sh_selfcooled)'."""
+    """One bill-of-materials line, e.g. 'motor SH-10030100 (elau_sh_selfcooled)'; a part
+    picked with a note says it after a semicolon ('…; unchecked: …')."""
     if p.part is None:
         return f"{p.role}: {p.note or 'not selected'}"
-    return f"{p.role}: {p.part}" + (f" ({p.family})" if p.family else "")
+    fam = f" ({p.family})" if p.family else ""
+    return f"{p.role}: {p.part}{fam}" + (f"; {p.note}" if p.note else "")
+
+
+def _bus_lines(ans: Answer) -> list[str]:
+    """A machine's braking resistors and supplies: per axis on its own drive (axes with the
+    same line grouped), then the shared bus."""
+    same: dict[str, list[str]] = {}
+    for a in ans.axes:
+        for p in a.parts:
+            if p.role in NOTED_ROLES:
+                same.setdefault(part_text(p), []).append(a.axis)
+    lines = [f"  {text.split(': ', 1)[0]} ({', '.join(axes)} on own drive): "
+             f"{text.split(': ', 1)[1]}" for text, axes in same.items()]  # fmt: skip
+    if ans.shared_bus:
+        lines.append("  shared bus: " + "; ".join(part_text(p) for p in ans.shared_bus))
+    return lines
 
 
 def fit_table(headers, rows, numeric, indent: str = "  ", width: int = WIDTH) -> list[str]:
@@ -111,7 +128,9 @@ def _axis_lines(a: AxisAnswer, verbose: bool) -> list[str]:
     ]
     lines += [f"  {part_text(p)}" for p in a.parts]
     if a.braking_J:
-        lines[-1] += f"; braking energy {fmt_energy(a.braking_J)} per cycle"
+        at = next((i for i, p in enumerate(a.parts) if p.role == "braking resistor"), -1)
+        at = len(lines) - len(a.parts) + at if at >= 0 else -1
+        lines[at] += f"; braking energy {fmt_energy(a.braking_J)} per cycle"
     headers = ("check", "value", "limit", "% of limit", "")
     lines += fit_table(headers, _check_rows(a), (False, True, True, True, False), "    ")
     lines += [f"  ~ {s}" for s in estimated_short(a.estimated)]
@@ -139,10 +158,7 @@ def _machine_lines(ans: Answer) -> list[str]:
     lines.append("  % of limit per check (value / limit):")
     lines += fit_table(("check", *(a.axis for a in ans.axes)), grid,
                        (False, *([True] * len(ans.axes))), "    ")  # fmt: skip
-    resist = {p.note for a in ans.axes for p in a.parts if p.role == "braking resistor"}
-    if resist:
-        lines.append("  braking resistor: not selected (braking resistors are not in the catalogs "
-                     "yet)")  # fmt: skip
+    lines += _bus_lines(ans)
     if ans.within_estimate_error:  # "yes ~": the verdict rests on an estimate's error
         lines.append(f"  ~ {ans.within_estimate_error} of {len(ans.axes)} axes within estimate "
                      "error:")  # fmt: skip
@@ -236,6 +252,9 @@ def answer_html(ans: Answer, title: str = "", heading: bool = True) -> str:
         f"{_e(fmt_energy(ans.energy_J))} per cycle</b>, {_e(state)}</p>"
     )
     cards = "".join(_axis_html(a) for a in ans.axes)
+    if ans.shared_bus:
+        bus = "".join(f"<li>{_e(part_text(p))}</li>" for p in ans.shared_bus)
+        cards += f"<div class='card'><h3>Shared DC bus</h3><ul class='bom'>{bus}</ul></div>"
     h = f"<h2>Answer{' — ' + _e(title) if title else ''}</h2>" if heading else ""
     return f"<div class='answer' id='answer'>{h}{head}{cards}</div>"
 

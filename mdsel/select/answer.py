@@ -14,7 +14,8 @@ from mdsel.model.limits import DRIVE_CHECKS, LIMITS, MARGIN_COLUMNS, utilisation
 from mdsel.pairs.candidates import Candidates
 from mdsel.results import Answer, AxisAnswer, Check, Part
 
-NO_RESISTOR = "not selected (not in the catalogs yet)"
+NO_RESISTOR = "unchecked: braking was not computed for this unit"
+"""The braking resistor's line until the braking check fills it (:mod:`mdsel.select.bom`)."""
 NO_DRIVE = "not selected (the case has no drive catalog; drive losses taken as 0)"
 
 

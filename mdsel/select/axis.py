@@ -28,6 +28,7 @@ from mdsel.results import (
     StageOneFailure,
 )
 from mdsel.select.answer import answer, axis_answer, failed_words, least_failing
+from mdsel.select.bom import with_braking
 from mdsel.select.braking import axis_dc_link
 from mdsel.select.pair import axis_summary
 from mdsel.select.pool import pool_stage2
@@ -270,7 +271,9 @@ def solve_axis(
     else:
         pick = res.iloc[least_failing(res, col)]
         basis = "no pair is feasible: the pair failing the fewest checks"
+    braking = Braking((axis_dc_link(ax.name, ax.profile, cand, pick, settings, problem.braking),))
     box = answer([axis_answer(ax.name, pick, cand, settings.thermal, basis)])
+    box = with_braking(box, braking, problem.braking)
     near = None
     if best:
         nr = nearest(res, best.M_n_Nm, best.beta, 5)
@@ -295,9 +298,7 @@ def solve_axis(
             None if res["feasible"].any() else Infeasible(binding(res), pair_violations(res))
         ),
         answer=box,
-        braking=Braking(
-            (axis_dc_link(ax.name, ax.profile, cand, pick, settings, problem.braking),)
-        ),
+        braking=braking,
         pairs=res,
     )
 

@@ -19,6 +19,7 @@ from mdsel.pairs.stage2 import binding, objective_column, pair_violations, ranke
 from mdsel.pairs.verdict import add_verdicts, stated_errors
 from mdsel.results import (
     Answer,
+    Braking,
     CommercialUnit,
     CommonUnit,
     Failure,
@@ -34,7 +35,8 @@ from mdsel.results import (
 )
 from mdsel.select.answer import answer, axis_answer, least_failing
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
-from mdsel.select.braking import machine_braking
+from mdsel.select.bom import with_braking
+from mdsel.select.braking import axis_dc_link, machine_braking
 from mdsel.select.pool import pool_stage2
 from mdsel.select.problem import MachineProblem, check_arguments, chosen_objective, require
 
@@ -263,11 +265,14 @@ def _common_optima(problem: MachineProblem, units, feas, energy, value, objectiv
     return continuous_optima(problem, profiles, objective, direct_only, only=only)
 
 
-def machine_answer(problem: MachineProblem, frames, col: str, assignment=None) -> Answer:
+def machine_answer(
+    problem: MachineProblem, frames, col: str, assignment=None, braking: Braking | None = None
+) -> Answer:
     """The answer box: per axis the unit ``assignment`` (unit positions per axis, the
     fewest-units machine) gives it, else its own best feasible unit by ``col``, else the
-    unit failing the fewest checks."""
-    axes = []
+    unit failing the fewest checks; its braking resistor (and supply) from ``braking`` (that
+    of the fewest-units machine), else from each axis's unit on its own drive."""
+    axes, links = [], []
     for a, (ax, f) in enumerate(zip(problem.axes, frames, strict=True)):
         if assignment is not None:
             pos, basis = int(assignment[a]), "the unit of the fewest-units machine"
@@ -278,7 +283,10 @@ def machine_answer(problem: MachineProblem, frames, col: str, assignment=None) -
             pos, basis = least_failing(f, col), "no unit is feasible: the one failing least"
         row = f.iloc[pos]
         axes.append(axis_answer(ax.name, row, problem.candidates, problem.settings.thermal, basis))
-    return answer(axes)
+        if braking is None:
+            links.append(axis_dc_link(ax.name, ax.profile, problem.candidates, row,
+                                      problem.settings, problem.braking))  # fmt: skip
+    return with_braking(answer(axes), braking or Braking(tuple(links)), problem.braking)
 
 
 def label_of(units: pd.DataFrame) -> list[str]:
@@ -444,13 +452,14 @@ def solve_machine(
         TradeoffPoint(p.max_units, p.energy_J, p.count, tuple(label[u] for u in p.units), p.status)
         for p in tr
     )
+    braking = machine_braking(problem, fu.assignment, units)
     return MachineResult(
         **base,
         fewest_units=fewest,
         tradeoff=points,
         shared_bus=shared_bus(problem, fu.assignment, units),
-        braking=machine_braking(problem, fu.assignment, units),
-        answer=machine_answer(problem, frames, col, fu.assignment),
+        braking=braking,
+        answer=machine_answer(problem, frames, col, fu.assignment, braking),
     )
 
 

@@ -10,8 +10,18 @@ from mdsel.model.limits import MARGIN_COLUMNS
 from mdsel.model.pair import MOTOR_KEYS, REDUCER_KEYS, vendor_figures
 from mdsel.pairs.evaluate import evaluate_pairs, gather, violations
 from mdsel.pairs.verdict import add_verdicts
-from mdsel.results import AxisLoad, EnergyTerms, PairResult, VendorFigures, Violation, py
+from mdsel.results import (
+    AxisLoad,
+    Braking,
+    EnergyTerms,
+    PairResult,
+    VendorFigures,
+    Violation,
+    py,
+)
 from mdsel.select.answer import answer, axis_answer
+from mdsel.select.bom import with_braking
+from mdsel.select.braking import axis_dc_link
 from mdsel.select.problem import AxisProblem, require
 
 
@@ -92,7 +102,11 @@ def evaluate_pair(problem: AxisProblem, motor: str, reducer: str) -> PairResult:
         unchecked=tuple(cand.unchecked(ir)),
         cycle_rate_note=cycle_rate_note(cand, ir, ax.profile.t_c),
         vendor=VendorFigures(**vendor),
-        answer=answer([axis_answer(ax.name, r, cand, settings.thermal, "the pair asked for")]),
+        answer=with_braking(
+            answer([axis_answer(ax.name, r, cand, settings.thermal, "the pair asked for")]),
+            Braking((axis_dc_link(ax.name, ax.profile, cand, r, settings, problem.braking),)),
+            problem.braking,
+        ),
         verdict=str(r["verdict"]),
     )
 
