@@ -61,8 +61,10 @@ def _dc_missing(link: DCLink) -> str:
 def _missing(link: DCLink, parts: BrakingParts | None) -> str:
     """No resistor could be picked: none of the catalog suffices, or none is named."""
     cat = parts.resistors if parts is not None else None
-    dc = f"the DC link is unchecked ({_dc_missing(link)})" if link.dc_link == "unchecked" else (
-        "the DC link overflows"
+    dc = (
+        f"the DC link is unchecked ({_dc_missing(link)})"
+        if link.dc_link == "unchecked"
+        else "the DC link overflows"
     )
     if cat is not None and len(cat):
         return f"NONE suffices: none of the {len(cat)} braking resistors of the catalog ({dc})"
