@@ -115,3 +115,73 @@ def test_every_shipped_case_answer_fits_100_columns():
         lines = answer_lines(answer(axes), case.name)
         long = [x for x in lines if len(x) > WIDTH]
         assert not long, (path.name, long)
+
+
+def _case_with(tmp_path, name, extra):
+    """A shipped case with catalogs added (absolute paths), in ``tmp_path``."""
+    root = CASES.parent
+    src = (CASES / name).read_text().replace("catalogs:\n", "catalogs:\n" + extra, 1)
+    for other in CASES.glob("*.yaml"):  # axis files a case includes
+        if other.name != name and other.name in src:
+            (tmp_path / other.name).write_text(other.read_text())
+    path = tmp_path / name
+    path.write_text(src.replace("../catalogs", str(root / "catalogs")))
+    return path
+
+
+ODC = CASES.parent / "catalogs" / "odc"
+RESISTORS = f"  braking_resistors: {ODC / 'siemens_brakings120.csv'}\n"
+SUPPLY = f"  supply: {ODC / 'siemens_linemoduless120.csv'}\n"
+
+
+def test_axis_answer_names_the_braking_resistor_in_text_html_and_csv(tmp_path):
+    case = load_case(_case_with(tmp_path, "vertical_axis_counterweight.yaml", RESISTORS))
+    res = solve_axis(case.axis_problem(), None, 3)
+    link = res.braking.axes[0]
+    # the drive gives no DC-link capacitance: a resistor takes every event. 2 s cycle,
+    # braking far below the smallest sheet's 300 W continuous, 25 kW peak, 25 kW · 0.1 s
+    assert link.dc_link == "unchecked" and link.P_brake_mean_W < 300.0
+    assert link.P_brake_peak_W < 25e3 and link.E_event_max_J < 2.5e3
+    text = axis_text(res, case.name)
+    assert "braking resistor: 6SN1113-1AA00-0DA0 (siemens_brakings120); unchecked: R ≥" in text
+    assert all(len(x) <= WIDTH for x in text.splitlines())
+    assert "6SN1113-1AA00-0DA0 (siemens_brakings120)" in answer_html(res.answer)
+    frame = clean_frame(res.answer.to_frame())
+    assert set(frame["braking_resistor"]) == {"6SN1113-1AA00-0DA0"}
+    assert frame["braking_resistor_note"].iloc[0].startswith("unchecked: R ≥ the drive's")
+    assert "supply" not in frame  # no supply catalog named: no supply line
+    d = json.loads(dumps(res))["answer"]["axes"][0]["parts"][3]
+    assert d == {"role": "braking resistor", "part": "6SN1113-1AA00-0DA0",
+                 "family": "siemens_brakings120", "note": frame["braking_resistor_note"][0]}  # fmt: skip
+
+
+def test_a_regenerative_line_module_replaces_the_resistor(tmp_path):
+    case = load_case(_case_with(tmp_path, "vertical_axis_counterweight.yaml", RESISTORS + SUPPLY))
+    res = solve_axis(case.axis_problem(), None, 3)
+    lines = answer_lines(res.answer)
+    assert all(len(x) <= WIDTH for x in lines)
+    text = " ".join(x.strip() for x in lines)  # wrapped lines joined
+    # the 5 kW Smart Line Module (10 kW peak) covers a 2 s cycle of a 1 N m-class motor and
+    # is regenerative: it takes the braking back
+    assert ("supply: 6SL3130-6AE15-0AB1 (siemens_linemoduless120); regenerative: feeds braking "
+            "back to the line") in text  # fmt: skip
+    assert ("braking resistor: none needed: the regenerative supply 6SL3130-6AE15-0AB1 feeds "
+            "the braking back to the line") in text  # fmt: skip
+
+
+def test_machine_answer_groups_the_braking_lines_and_gives_the_shared_bus(tmp_path):
+    from mdsel.select.machine import solve_machine
+
+    case = load_case(_case_with(tmp_path, "ima.yaml", RESISTORS))
+    res = solve_machine(case.machine_problem())
+    lines = answer_lines(res.answer, case.name)
+    assert all(len(x) <= WIDTH for x in lines)
+    text = "\n".join(lines)
+    names = ", ".join(a.axis for a in res.answer.axes)
+    assert "braking resistor (" + names + " on own drive): " in " ".join(x.strip() for x in lines)
+    shared = res.braking.shared_bus.resistor.name
+    assert f"  shared bus: braking resistor: {shared} (siemens_brakings120)" in text
+    assert "Shared DC bus" in answer_html(res.answer) and shared in answer_html(res.answer)
+    frame = res.answer.to_frame()
+    assert set(frame["shared_bus_braking_resistor"]) == {shared}
+    assert json.loads(dumps(res))["answer"]["shared_bus"][0]["part"] == shared
