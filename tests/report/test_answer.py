@@ -151,8 +151,9 @@ def test_axis_answer_names_the_braking_resistor_in_text_html_and_csv(tmp_path):
     assert frame["braking_resistor_note"].iloc[0].startswith("unchecked: R ≥ the drive's")
     assert "supply" not in frame  # no supply catalog named: no supply line
     d = json.loads(dumps(res))["answer"]["axes"][0]["parts"][3]
+    note = frame["braking_resistor_note"][0]
     assert d == {"role": "braking resistor", "part": "6SN1113-1AA00-0DA0",
-                 "family": "siemens_brakings120", "note": frame["braking_resistor_note"][0]}  # fmt: skip
+                 "family": "siemens_brakings120", "note": note}  # fmt: skip
 
 
 def test_a_regenerative_line_module_replaces_the_resistor(tmp_path):
