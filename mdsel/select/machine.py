@@ -15,10 +15,11 @@ from mdsel.exceptions import InfeasibleError
 from mdsel.model.axis import cycle_energy, shared_bus_energy
 from mdsel.model.limits import LIMITS
 from mdsel.pairs.evaluate import EvalSettings, evaluate_pairs
-from mdsel.pairs.stage2 import binding, objective_column, pair_violations
+from mdsel.pairs.stage2 import binding, objective_column, pair_violations, ranked
 from mdsel.pairs.verdict import add_verdicts, stated_errors
 from mdsel.results import (
     Answer,
+    Braking,
     CommercialUnit,
     CommonUnit,
     Failure,
@@ -34,7 +35,8 @@ from mdsel.results import (
 )
 from mdsel.select.answer import answer, axis_answer, least_failing
 from mdsel.select.axis import best_optimum, continuous_optima, pair_records
-from mdsel.select.braking import machine_braking
+from mdsel.select.bom import with_braking
+from mdsel.select.braking import axis_dc_link, machine_braking
 from mdsel.select.pool import pool_stage2
 from mdsel.select.problem import MachineProblem, check_arguments, chosen_objective, require
 
@@ -155,7 +157,7 @@ def _axis_records(
     for a, f in zip(problem.axes, frames, strict=True):
         p = a.profile
         ok = f[f["feasible"]]
-        b = ok.sort_values([col, "energy_J"]).iloc[0] if len(ok) else None
+        b = ranked(ok, col).iloc[0] if len(ok) else None
         # per-axis optima are context (the machine's answer is the common unit): SLSQP
         # runs from the best seeds of distinct valleys of a vectorised 24 x 24 grid;
         # continuous "best": only for the family of the axis's best pair, "off": none
@@ -185,6 +187,15 @@ def _axis_records(
     return axes
 
 
+def _unit_order(problem: MachineProblem, units, tot_val, total) -> np.ndarray:
+    """Units by the objective, ties by energy, then by the drive's continuous current (the
+    smaller drive first; :data:`mdsel.pairs.stage2.TIE_BREAK`), then candidate order."""
+    m = problem.candidates.motors
+    im = units["im"].to_numpy(int)
+    I_n = m["I_drive_n_A"].to_numpy(float)[im] if "I_drive_n_A" in m else np.zeros(len(units))
+    return np.lexsort((np.where(np.isnan(I_n), np.inf, I_n), total, tot_val))
+
+
 def _common_unit(
     problem: MachineProblem, optima, units, feas, energy, value, objective, top, ratio=None
 ):
@@ -203,7 +214,8 @@ def _common_unit(
     )
     if not all_ok.any():
         return CommonUnit(commercial=None, **cont), ()
-    u = int(np.argmin(tot_val))
+    order = _unit_order(problem, units, tot_val, total)
+    u = int(order[0])
     row = units.iloc[u]
     commercial = CommercialUnit(
         motor=row["motor"],
@@ -215,7 +227,7 @@ def _common_unit(
         estimated=tuple(problem.candidates.estimated(int(row["im"]), int(row["ir"]))),
         unchecked=tuple(problem.candidates.unchecked(int(row["ir"]))),
     )
-    order = np.argsort(tot_val)[: min(top, int(all_ok.sum()))]
+    order = order[: min(top, int(all_ok.sum()))]
     sl = units.iloc[order][["motor", "reducer", "M_n_Nm", "beta"]].copy()
     sl["energy_J"] = total[order]
     if ratio is not None:  # the largest over the axes (NaN where no axis knows its inertia)
@@ -253,22 +265,28 @@ def _common_optima(problem: MachineProblem, units, feas, energy, value, objectiv
     return continuous_optima(problem, profiles, objective, direct_only, only=only)
 
 
-def machine_answer(problem: MachineProblem, frames, col: str, assignment=None) -> Answer:
+def machine_answer(
+    problem: MachineProblem, frames, col: str, assignment=None, braking: Braking | None = None
+) -> Answer:
     """The answer box: per axis the unit ``assignment`` (unit positions per axis, the
     fewest-units machine) gives it, else its own best feasible unit by ``col``, else the
-    unit failing the fewest checks."""
-    axes = []
+    unit failing the fewest checks; its braking resistor (and supply) from ``braking`` (that
+    of the fewest-units machine), else from each axis's unit on its own drive."""
+    axes, links = [], []
     for a, (ax, f) in enumerate(zip(problem.axes, frames, strict=True)):
         if assignment is not None:
             pos, basis = int(assignment[a]), "the unit of the fewest-units machine"
         elif f["feasible"].any():
-            ok = f[f["feasible"]].sort_values([col, "energy_J"])
+            ok = ranked(f[f["feasible"]], col)
             pos, basis = int(f.index.get_loc(ok.index[0])), "the axis's own best unit"
         else:
             pos, basis = least_failing(f, col), "no unit is feasible: the one failing least"
         row = f.iloc[pos]
         axes.append(axis_answer(ax.name, row, problem.candidates, problem.settings.thermal, basis))
-    return answer(axes)
+        if braking is None:
+            links.append(axis_dc_link(ax.name, ax.profile, problem.candidates, row,
+                                      problem.settings, problem.braking))  # fmt: skip
+    return with_braking(answer(axes), braking or Braking(tuple(links)), problem.braking)
 
 
 def label_of(units: pd.DataFrame) -> list[str]:
@@ -434,13 +452,14 @@ def solve_machine(
         TradeoffPoint(p.max_units, p.energy_J, p.count, tuple(label[u] for u in p.units), p.status)
         for p in tr
     )
+    braking = machine_braking(problem, fu.assignment, units)
     return MachineResult(
         **base,
         fewest_units=fewest,
         tradeoff=points,
         shared_bus=shared_bus(problem, fu.assignment, units),
-        braking=machine_braking(problem, fu.assignment, units),
-        answer=machine_answer(problem, frames, col, fu.assignment),
+        braking=braking,
+        answer=machine_answer(problem, frames, col, fu.assignment, braking),
     )
 
 
