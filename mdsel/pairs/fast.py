@@ -102,6 +102,7 @@ from mdsel.model.pair import (
     ENERGY_TERMS,
     MOTOR_KEYS,
     REDUCER_KEYS,
+    VOLTAGE_KEYS,
     EvalSettings,
     class_moments,
     energy_terms,
@@ -110,6 +111,8 @@ from mdsel.model.pair import (
     score_pairs,
     voltage_known,
 )
+from mdsel.model.pair import _voltage_check as voltage_check
+from mdsel.model.voltage import voltage_torque
 from mdsel.pairs.evaluate import evaluate_pairs, gather, mark_not_computed
 
 DEFAULT_SETTINGS = EvalSettings()
@@ -118,6 +121,8 @@ RANK_TOL = 1e-12  # relative singular value below which the sample cloud is flat
 HULL_MIN_VALUES = 5_000_000  # pairs × samples of a class below which no hull is built
 BAND = 1e-7  # relative band around a closed-form constraint limit sent to the exact path
 COND_MAX = 1e6  # max (Σ|coef|·rms)² / ∫M²: beyond, ∫M² from moments may lose > 1e-10
+# what the model's voltage check (model.pair) reads of a pair
+VOLTAGE_COLS = (*VOLTAGE_KEYS, "k_t1", "k_t2", "M_max_eff_Nm")
 KERNEL_KEYS = ("k_t1", "k_t2", "R_ohm", "d_r", "k_f1", "k_f2", "k_i0", "k_i1", "k_i2")
 # motor parameters the closed forms need finite (k_t1 > 0, β > 0 checked separately)
 NEEDED = (
@@ -206,19 +211,28 @@ def evaluate_fast(
     _energy_columns(res, mo, m, r, cf, settings, mode)
 
     pruned, exact, surv = _classify(res, settings, cf, prune_all)
-    # the voltage-limited torque (LIMITS["voltage_torque"]) and the drive's overload time
-    # ("drive_overload") are checked at every sample: the pairs that have them and are not
-    # proven infeasible go to the exact path (pruned ones keep them NaN, "not computed",
-    # like their per-sample energies)
-    volt = (voltage_known(m) | overload_known(m)) & ~pruned
-    exact |= volt
-    surv &= ~volt
-    st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()))
+    # the drive's overload time ("drive_overload") is checked at every sample: the pairs
+    # that have one and are not proven infeasible go to the exact path (pruned ones keep
+    # it NaN, "not computed", like their per-sample energies)
+    over = overload_known(m) & ~pruned
+    exact |= over
+    surv &= ~over
+    # the voltage-limited torque (LIMITS["voltage_torque"]): checked sample by sample in
+    # the survivor loop by the model's own function; with ``prune_all``, not where the
+    # closed form proves it passes at every sample (:func:`voltage_passes`)
+    volt = surv & voltage_known(m)
+    if prune_all:
+        passes = volt & voltage_passes(profile, m, cf.beta, M_peak)
+        volt &= ~passes
+        st["voltage_passed"] = int(passes.sum())
+    st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()), voltage_sampled=int(volt.sum()))
     done = int(pruned.sum())
     if progress is not None:
         progress(done, n)
     tic2 = time.perf_counter()
-    done = _score_survivors(profile, m, cf, surv, settings, mode, done, progress)
+    done = _score_survivors(profile, m, cf, surv, settings, mode, done, progress, volt)
+    for k, v in (("M_volt_Nm", cf.M_volt), ("M_volt_lim_Nm", cf.M_volt_lim)):
+        res[k][volt] = v[volt]
     _energy_columns(res, mo, m, r, cf, settings, mode)
     # the check computed from the samples when k_t2 ≠ 0 (P_loss or I_RMS): its band, now
     v_col, l_col = ("P_loss_mean_W", "P_star_W")
@@ -262,6 +276,8 @@ class _ClosedForms:
     int_abs_I: np.ndarray  # ∫ |I| dt where needed (k_i1 ≠ 0): from the samples, else 0/NaN
     E_pos: np.ndarray  # ∫ max(P_el, 0) dt (samples; NaN where not computed)
     E_braking: np.ndarray  # ∫ max(−P_el, 0) dt (samples; NaN where not computed)
+    M_volt: np.ndarray  # |M| at the sample of least voltage margin (samples; else NaN)
+    M_volt_lim: np.ndarray  # M_v there (samples; NaN where not computed)
 
 
 def _linear_current(x, k_t1, k_t2):
@@ -332,6 +348,7 @@ def _closed_forms(mo: ProfileMoments, m: dict, r: dict, settings: EvalSettings) 
         loss=loss, int_I2=int_I2,
         int_abs_I=np.where(m["k_i1"] == 0, 0.0, np.nan),  # ∫|I| needs the samples
         E_pos=np.full(n, np.nan), E_braking=np.full(n, np.nan),
+        M_volt=np.full(n, np.nan), M_volt_lim=np.full(n, np.nan),
     )  # fmt: skip
 
 
@@ -432,8 +449,30 @@ def _classify(res: dict, settings: EvalSettings, cf: _ClosedForms, prune_all: bo
     return pruned, exact, ~pruned & ~exact
 
 
-def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, progress):
-    """The per-sample integrals of the survivors, into ``cf``; returns the pairs settled."""
+def voltage_passes(profile: Profile, m: dict, beta: np.ndarray, M_peak: np.ndarray):
+    """Pairs whose peak |M| is below their voltage-limited torque at the cycle's top motor
+    speed (by a relative ``BAND``): they pass ``voltage_torque`` at every sample.
+
+    Why: the model's envelope (:func:`mdsel.model.voltage.voltage_torque`) falls with
+    |ω_m| when motoring — |V|² = (R I + E)² + (X I)² grows with |ω_m| at any I ≥ 0 (E and
+    X grow), so its largest root I_v shrinks, and Eq. 6 up to its vertex and the cap M_max
+    keep the order — and a generating sample's root (the resistive drop against E) is
+    never below the motoring one at the same speed. So M_v(ω_m(t)) ≥ M_v,motoring(max
+    |ω_m|) at every sample; β max|ω_l| is the largest β|ω_l(t)| to the bit (rounding is
+    monotone). False where the envelope's data are unknown."""
+    w_top = beta * float(np.max(np.abs(profile.omega_l), initial=0.0))
+    Mv = voltage_torque(
+        w_top, m["k_e_Vs_rad"], m["R_ohm"], m["L_H"], m["pole_pairs"], m["V_DC_V"],
+        m["k_t1"], m["k_t2"], m["M_max_eff_Nm"], motoring=True,
+    )  # fmt: skip
+    with np.errstate(invalid="ignore"):
+        return M_peak <= Mv - BAND * (np.abs(Mv) + np.abs(M_peak))
+
+
+def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, progress, volt):
+    """The per-sample integrals of the survivors, into ``cf``, and the voltage check of
+    those of ``volt`` (the model's own, at the same torque samples); returns the pairs
+    settled."""
     n, linear = cf.ok.size, cf.linear
     for u in range(len(cf.uniq)):
         sel_u = np.flatnonzero(surv & (cf.cls == u))
@@ -447,6 +486,13 @@ def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, p
                 ss = sel[s0 : s0 + step]
                 par = {k: m[k][ss] for k in KERNEL_KEYS}
                 M = _torque(cf.coef[ss], X)
+                if volt[ss].any():  # M and ω_m = β ω_l are the exact path's bits
+                    col = {k: m[k][ss, None] for k in VOLTAGE_COLS}
+                    omega_m = cf.beta[ss, None] * profile.omega_l  # ω_m = β ω_l
+                    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+                        v, lim = voltage_check(M, omega_m, col)
+                    sv = volt[ss]
+                    cf.M_volt[ss[sv]], cf.M_volt_lim[ss[sv]] = v[sv], lim[sv]
                 out = _kernel(profile, M, par, cf.beta[ss], cf.loss[ss] if lin else None, mode)
                 cf.E_braking[ss] = out["E_braking_J"]
                 if mode == "none":
