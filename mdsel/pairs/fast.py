@@ -230,7 +230,8 @@ def evaluate_fast(
     if progress is not None:
         progress(done, n)
     tic2 = time.perf_counter()
-    done = _score_survivors(profile, m, cf, surv, settings, mode, done, progress, volt)
+    power = not (prune_all and mode == "net")  # a pool's net energy needs no P_el samples
+    done = _score_survivors(profile, m, cf, surv, settings, mode, done, progress, volt, power)
     for k, v in (("M_volt_Nm", cf.M_volt), ("M_volt_lim_Nm", cf.M_volt_lim)):
         res[k][volt] = v[volt]
     _energy_columns(res, mo, m, r, cf, settings, mode)
@@ -469,10 +470,12 @@ def voltage_passes(profile: Profile, m: dict, beta: np.ndarray, M_peak: np.ndarr
         return M_peak <= Mv - BAND * (np.abs(Mv) + np.abs(M_peak))
 
 
-def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, progress, volt):
+def _score_survivors(
+    profile, m, cf: _ClosedForms, surv, settings, mode, done, progress, volt, power=True
+):
     """The per-sample integrals of the survivors, into ``cf``, and the voltage check of
     those of ``volt`` (the model's own, at the same torque samples); returns the pairs
-    settled."""
+    settled. ``power`` False: only the current integrals (no ``E_braking_J``)."""
     n, linear = cf.ok.size, cf.linear
     for u in range(len(cf.uniq)):
         sel_u = np.flatnonzero(surv & (cf.cls == u))
@@ -485,6 +488,9 @@ def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, p
             for s0 in range(0, sel.size, step):
                 ss = sel[s0 : s0 + step]
                 par = {k: m[k][ss] for k in KERNEL_KEYS}
+                if not (power or volt[ss].any() or not lin or np.any(par["k_i1"] != 0)):
+                    done += ss.size  # linear law, no ∫|I| wanted: all in closed form
+                    continue
                 M = _torque(cf.coef[ss], X)
                 if volt[ss].any():  # M and ω_m = β ω_l are the exact path's bits
                     col = {k: m[k][ss, None] for k in VOLTAGE_COLS}
@@ -493,8 +499,12 @@ def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, p
                         v, lim = voltage_check(M, omega_m, col)
                     sv = volt[ss]
                     cf.M_volt[ss[sv]], cf.M_volt_lim[ss[sv]] = v[sv], lim[sv]
-                out = _kernel(profile, M, par, cf.beta[ss], cf.loss[ss] if lin else None, mode)
-                cf.E_braking[ss] = out["E_braking_J"]
+                loss = cf.loss[ss] if lin else None
+                if power:
+                    out = _kernel(profile, M, par, cf.beta[ss], loss, mode)
+                    cf.E_braking[ss] = out["E_braking_J"]
+                else:
+                    out = _current_integrals(profile, M, par, loss)
                 if mode == "none":
                     cf.E_pos[ss] = out["E_pos"]
                 if "int_abs_I" in out:
@@ -546,6 +556,26 @@ def _torque(coef: np.ndarray, X: np.ndarray) -> np.ndarray:
 def _integral(x: np.ndarray, w: np.ndarray) -> np.ndarray:
     """x @ w row by row, without BLAS (see above)."""
     return np.einsum("ij,j->i", x, w)
+
+
+def _current_integrals(profile: Profile, M: np.ndarray, m: dict, loss) -> dict:
+    """Of :func:`_kernel`'s integrals only ∫ I² dt (k_t2 ≠ 0: Eq. 8 sample by sample, the
+    same bits) and ∫ |I| dt (where some k_i1 ≠ 0): what the net energy (Eq. 27) and I_RMS
+    need when the braking energy is not wanted."""
+    w = profile.w
+    out = {}
+    if loss is not None:  # linear law: ∫ I² dt is closed form
+        if np.any(m["k_i1"] != 0):
+            out["int_abs_I"] = _linear_current(_integral(np.abs(M), w), m["k_t1"], m["k_t2"])
+        return out
+    with np.errstate(invalid="ignore"):
+        I = current_from_torque(M, m["k_t1"][:, None], m["k_t2"][:, None])  # Eq. 23
+    I = np.where(np.isnan(I), np.inf, I)
+    with np.errstate(invalid="ignore"):
+        out["int_I2"] = _integral(I * I, w)  # ∫ I² dt, for I_RMS, Eq. 9, 12
+        if np.any(m["k_i1"] != 0):
+            out["int_abs_I"] = _integral(I, w)  # ∫ |I| dt (I ≥ 0), Eq. 12
+    return out
 
 
 def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, loss, mode: str):
