@@ -87,7 +87,7 @@ memory-bound arithmetic.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
@@ -224,7 +224,13 @@ def evaluate_fast(
     if prune_all:
         passes = volt & voltage_passes(profile, m, cf.beta, M_peak)
         volt &= ~passes
-        st["voltage_passed"] = int(passes.sum())
+        fails = _voltage_fails(profile, m, cf, volt)
+        for k, v in (("M_volt_Nm", cf.M_volt), ("M_volt_lim_Nm", cf.M_volt_lim)):
+            res[k][fails] = v[fails]
+        volt &= ~fails
+        surv &= ~fails
+        pruned |= fails
+        st.update(voltage_passed=int(passes.sum()), voltage_failed=int(fails.sum()))
     st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()), voltage_sampled=int(volt.sum()))
     done = int(pruned.sum())
     if progress is not None:
@@ -279,6 +285,7 @@ class _ClosedForms:
     E_braking: np.ndarray  # ∫ max(−P_el, 0) dt (samples; NaN where not computed)
     M_volt: np.ndarray  # |M| at the sample of least voltage margin (samples; else NaN)
     M_volt_lim: np.ndarray  # M_v there (samples; NaN where not computed)
+    cand: dict = field(default_factory=dict)  # (class, damped) -> the peak's candidate samples
 
 
 def _linear_current(x, k_t1, k_t2):
@@ -377,6 +384,7 @@ def _peak_torque(profile: Profile, cf: _ClosedForms, settings: EvalSettings, st:
             else:  # a hull costs more than scanning the samples of these few pairs
                 K = np.flatnonzero(np.r_[True, np.any(F[1:] != F[:-1], axis=1)])
             n_cand.append(K.size)
+            cf.cand[(u, damped)] = K
             X = np.stack([profile.omega_l_dot[K], profile.omega_l[K], L_hat_u[u][K]])
             step = max(1, min(settings.chunk_values, CACHE_VALUES) // K.size)
             for s0 in range(0, sel.size, step):
@@ -468,6 +476,33 @@ def voltage_passes(profile: Profile, m: dict, beta: np.ndarray, M_peak: np.ndarr
     )  # fmt: skip
     with np.errstate(invalid="ignore"):
         return M_peak <= Mv - BAND * (np.abs(Mv) + np.abs(M_peak))
+
+
+def _voltage_fails(profile: Profile, m: dict, cf: _ClosedForms, volt: np.ndarray):
+    """Pairs of ``volt`` that fail ``voltage_torque`` at one of the candidate samples of
+    their peak torque (``cf.cand``): the model's own check there (the torque samples are
+    the exact path's bits), so the least margin over all samples is negative too — the
+    pair is infeasible. Their ``cf.M_volt``, ``cf.M_volt_lim`` get (|M|, M_v) at that
+    sample (a violation; not necessarily the least margin)."""
+    out = np.zeros(volt.size, dtype=bool)
+    damped = cf.coef[:, 1] != 0
+    for (u, d), K in cf.cand.items():
+        sel = np.flatnonzero(volt & (cf.cls == u) & (damped == d))
+        if not sel.size:
+            continue
+        X = np.stack([profile.omega_l_dot[K], profile.omega_l[K], cf.L_hat_u[u][K]])
+        step = max(1, CACHE_VALUES // K.size)
+        for s0 in range(0, sel.size, step):
+            ss = sel[s0 : s0 + step]
+            M = _torque(cf.coef[ss], X)
+            col = {k: m[k][ss, None] for k in VOLTAGE_COLS}
+            omega_m = cf.beta[ss, None] * profile.omega_l[K]  # ω_m = β ω_l
+            with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+                v, lim = voltage_check(M, omega_m, col)
+                bad = v > lim
+            cf.M_volt[ss[bad]], cf.M_volt_lim[ss[bad]] = v[bad], lim[bad]
+            out[ss[bad]] = True
+    return out
 
 
 def _score_survivors(
