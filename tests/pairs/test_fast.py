@@ -441,3 +441,55 @@ def test_fast_path_leaves_the_profile_untouched(synthetic):
     evaluate_fast(profile, motors, reducers, *all_pairs(motors, reducers))
     assert vars(profile).keys() == before.keys()
     assert all(vars(profile)[k] is v for k, v in before.items())
+
+
+# --- the voltage-limited torque (model.voltage) in the fast path ------------------------
+
+
+def test_voltage_passes_by_hand():
+    """L = 0, linear law: M_v(ω_m) = k_t1 (V − E)/R_ph with V = V_DC/√6, E = k_e ω_m/√3.
+    k_e = √3, R = 2 (R_ph = 1), V_DC = 100 √6, β = 10, top |ω_l| = 3: E = 30 V, I_v = 70 A,
+    M_v = 0.5 · 70 = 35 N·m at the top speed."""
+    from types import SimpleNamespace
+
+    prof = SimpleNamespace(omega_l=np.array([0.0, 1.0, 3.0, -2.0]))
+    one = np.ones(3)
+    m = {
+        "k_e_Vs_rad": np.sqrt(3) * one, "R_ohm": 2 * one, "L_H": 0 * one, "pole_pairs": 4 * one,
+        "V_DC_V": 100 * np.sqrt(6) * one, "k_t1": 0.5 * one, "k_t2": 0 * one,
+        "M_max_eff_Nm": np.array([100.0, 100.0, 30.0]),
+    }  # fmt: skip
+    got = fast.voltage_passes(prof, m, 10 * one, np.array([34.9, 35.1, 30.5]))
+    # 34.9 < 35 passes; 35.1 > 35 may fail; the cap M_max = 30 < 30.5 may fail
+    assert got.tolist() == [True, False, False]
+    m["k_e_Vs_rad"] = np.array([np.nan, np.sqrt(3), np.sqrt(3)])  # unknown envelope: no proof
+    assert not fast.voltage_passes(prof, m, 10 * one, np.array([1.0, 1.0, 1.0]))[0]
+
+
+def test_voltage_envelope_equals_the_model(synthetic):
+    """A DC link low enough that the envelope decides some pairs: the survivor loop's check
+    gives the model's columns; the pool's closed-form pass and candidate-sample failure
+    (``prune_all``) give the model's ``feasible``, each branch taken."""
+    profile, motors, reducers = synthetic
+    m = motors.copy()
+    m["k_e_Vs_rad"] = m["k_t1"] / np.sqrt(3)
+    m["L_H"], m["pole_pairs"], m["V_DC_V"] = 4e-3, 4.0, 90.0
+    im, ir = all_pairs(m, reducers)
+    ref = evaluate_pairs(profile, m, reducers, im, ir)
+    free = evaluate_pairs(profile, motors, reducers, im, ir)  # no envelope data
+    assert ref["feasible"].sum() < free["feasible"].sum()  # the envelope binds
+    stats: dict = {}
+    assert_same(ref, evaluate_fast(profile, m, reducers, im, ir, stats=stats))
+    assert stats["voltage_sampled"] == stats["survivors"]
+    stats = {}
+    res = evaluate_fast(profile, m, reducers, im, ir, stats=stats, prune_all=True)
+    np.testing.assert_array_equal(res["feasible"].to_numpy(), ref["feasible"].to_numpy())
+    assert stats["voltage_passed"] > 0 and stats["voltage_failed"] > 0
+    assert stats["voltage_sampled"] > 0
+    got = res["margin_voltage_torque_Nm"].to_numpy(float)
+    want = ref["margin_voltage_torque_Nm"].to_numpy(float)
+    fails = got < 0
+    assert fails.sum() >= stats["voltage_failed"]
+    assert (want[fails] < 0).all()  # a failure shown is a failure of the model
+    both = ~np.isnan(got) & ~fails
+    np.testing.assert_allclose(got[both], want[both], rtol=1e-12)
