@@ -88,6 +88,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -230,7 +231,13 @@ def evaluate_fast(
         volt &= ~fails
         surv &= ~fails
         pruned |= fails
-        st.update(voltage_passed=int(passes.sum()), voltage_failed=int(fails.sum()))
+        binned = _voltage_passes_binned(profile, m, cf, volt)
+        volt &= ~binned
+        st.update(
+            voltage_passed=int(passes.sum() + binned.sum()),
+            voltage_passed_bands=int(binned.sum()),
+            voltage_failed=int(fails.sum()),
+        )
     st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()), voltage_sampled=int(volt.sum()))
     done = int(pruned.sum())
     if progress is not None:
@@ -476,6 +483,43 @@ def voltage_passes(profile: Profile, m: dict, beta: np.ndarray, M_peak: np.ndarr
     )  # fmt: skip
     with np.errstate(invalid="ignore"):
         return M_peak <= Mv - BAND * (np.abs(Mv) + np.abs(M_peak))
+
+
+def _voltage_passes_binned(profile: Profile, m: dict, cf: _ClosedForms, volt, bins: int = 16):
+    """Pairs of ``volt`` that pass ``voltage_torque`` at every sample by
+    :func:`voltage_passes` applied to each of ``bins`` equal spans of |ω_l|: within a
+    band, the peak |M| over its samples (exact, over the hull vertices of its points, as
+    :func:`_peak_torque`) below the envelope at the band's top speed."""
+    out = np.zeros(volt.size, dtype=bool)
+    if not volt.any():
+        return out
+    speed = np.abs(profile.omega_l)
+    edges = np.linspace(0.0, float(speed.max(initial=0.0)), bins + 1)[1:-1]
+    band_of = np.searchsorted(edges, speed)  # equal spans of |ω_l|
+    bands = [b for b in (np.flatnonzero(band_of == j) for j in range(bins)) if b.size]
+    damped = cf.coef[:, 1] != 0
+    for u in range(len(cf.uniq)):
+        for d in (False, True):
+            sel = np.flatnonzero(volt & (cf.cls == u) & (damped == d))
+            if not sel.size:
+                continue
+            ok = np.ones(sel.size, dtype=bool)
+            for b in bands:
+                F = np.column_stack(
+                    [profile.omega_l_dot[b], cf.L_hat_u[u][b]] + ([profile.omega_l[b]] if d else [])
+                )
+                K = b[_candidates(F)]
+                X = np.stack([profile.omega_l_dot[K], profile.omega_l[K], cf.L_hat_u[u][K]])
+                peak = np.empty(sel.size)
+                step = max(1, CACHE_VALUES // K.size)
+                for s0 in range(0, sel.size, step):
+                    Mk = _torque(cf.coef[sel[s0 : s0 + step]], X)
+                    peak[s0 : s0 + step] = np.maximum(Mk.max(axis=1), -Mk.min(axis=1))
+                top = SimpleNamespace(omega_l=speed[b])  # the band's top speed
+                mm = {k: m[k][sel] for k in VOLTAGE_COLS}
+                ok &= voltage_passes(top, mm, cf.beta[sel], peak)
+            out[sel[ok]] = True
+    return out
 
 
 def _voltage_fails(profile: Profile, m: dict, cf: _ClosedForms, volt: np.ndarray):

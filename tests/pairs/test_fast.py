@@ -493,3 +493,26 @@ def test_voltage_envelope_equals_the_model(synthetic):
     assert (want[fails] < 0).all()  # a failure shown is a failure of the model
     both = ~np.isnan(got) & ~fails
     np.testing.assert_allclose(got[both], want[both], rtol=1e-12)
+
+
+def test_voltage_speed_bands_prove_what_the_top_speed_cannot(synthetic):
+    """A torque kick near standstill, then a light cruise at speed: the kick's peak is above
+    the envelope at the top speed (no proof there) but each speed band's peak is below the
+    envelope at that band's top: passed without samples, ``feasible`` as the model's."""
+    _, motors, reducers = synthetic
+    t = np.linspace(0.0, 2.0, 2001)
+    kick = t < 0.5
+    omega = np.where(kick, 0.1 * np.sin(40 * np.pi * t), 2.5)
+    omega_dot = np.where(kick, 4 * np.pi * np.cos(40 * np.pi * t), 0.0)
+    profile = Profile(t, omega, omega_dot, 0.3 + 0.0 * t, name="kick, then cruise")
+    m = motors.copy()
+    m["k_e_Vs_rad"] = m["k_t1"] / np.sqrt(3)
+    m["L_H"], m["pole_pairs"], m["V_DC_V"] = 4e-3, 4.0, 30.0
+    im, ir = all_pairs(m, reducers)
+    ref = evaluate_pairs(profile, m, reducers, im, ir)
+    stats: dict = {}
+    res = evaluate_fast(profile, m, reducers, im, ir, stats=stats, prune_all=True)
+    np.testing.assert_array_equal(res["feasible"].to_numpy(), ref["feasible"].to_numpy())
+    assert stats["voltage_passed_bands"] > 0
+    passed = res["M_volt_Nm"].isna().to_numpy() & ref["M_volt_Nm"].notna().to_numpy()
+    assert (ref["margin_voltage_torque_Nm"].to_numpy()[passed & res["feasible"]] >= 0).all()
