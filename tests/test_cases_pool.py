@@ -2,7 +2,7 @@
 (docs/validation.md, "The IMA and the ball screw from the whole real-maker pool").
 
 The figures were taken from the whole commands (``mdsel machine cases/ima_pool.yaml``,
-``mdsel axis cases/yaskawa_ballscrew_pool.yaml``). The IMA's whole pool takes ~30 s of CPU,
+``mdsel axis cases/yaskawa_ballscrew_pool.yaml``). The IMA's whole pool takes ~20 s of CPU,
 too long for a test: its winner is a direct drive, so the test sizes the IMA from the
 pool's direct-drive units (every motor of the pool) by both paths — the whole-pool stage 2
 with its reduction, and the plain path keeping every unit — and checks both against the
@@ -39,7 +39,7 @@ def test_the_pool_case_holds_every_maker(ima_direct):
     makers = {f.split("_")[0] for f in fam}
     assert makers >= {"beckhoff", "br", "kollmorgen", "lenze", "mitsubishi", "rexroth",
                       "sew", "siemens", "yaskawa", "teco"}  # fmt: skip
-    assert len(ima_direct.candidates.motors) == 779
+    assert len(ima_direct.candidates.motors) == 864
     red = ima_direct.candidates.reducers
     assert len(red) == 1895 and red["family"].nunique() == 159  # 158 gearbox families + direct
 
@@ -55,9 +55,9 @@ def test_ima_from_the_pool(ima_direct):
         assert cu.energy_J == pytest.approx(30.3713, abs=1e-3)
         assert res.fewest_units.count == 1
         assert res.fewest_units.units == ("8LSA56.ee030+direct",)
-        assert [round(p.energy_J, 2) for p in res.tradeoff[:4]] == [30.37, 28.05, 27.31, 27.26]
-    assert pooled.pool["pairs"] == [779] * 8
-    assert pooled.pool["kept"] < pooled.pool["feasible_units"] < 779
+        assert [round(p.energy_J, 2) for p in res.tradeoff[:4]] == [30.37, 28.05, 27.16, 27.10]
+    assert pooled.pool["pairs"] == [864] * 8
+    assert pooled.pool["kept"] < pooled.pool["feasible_units"] < 864
     assert [a.best_pair.motor for a in pooled.axes] == [a.best_pair.motor for a in plain.axes]
 
 
@@ -65,7 +65,7 @@ def test_ball_screw_from_the_pool():
     problem = load_case(CASES / "yaskawa_ballscrew_pool.yaml").axis_problem()
     res = solve_axis(problem)
     best = res.shortlist[0]
-    assert (best.motor, best.reducer) == ("AM8031-0D", "direct")
-    assert best.energy_J == pytest.approx(49.13, abs=0.01)
-    assert res.continuous_optimum.motor_family == "beckhoff_am8000_self_400v_6000rpm"
+    assert (best.motor, best.reducer) == ("1FK2104-6AF", "direct")
+    assert best.energy_J == pytest.approx(44.25, abs=0.01)
+    assert res.continuous_optimum.motor_family == "siemens_1fk2_self_400v_3000rpm"
     assert len(res.continuous_optima) == 1  # continuous "best"
