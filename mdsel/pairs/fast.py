@@ -69,14 +69,26 @@ so ``feasible`` is decided exactly as there.
 Result: the frame of :func:`~mdsel.pairs.evaluate.evaluate_pairs` (same columns, order,
 values to rounding), except that **for pairs proven infeasible, the columns that would need
 per-sample work are NaN ("not computed")**: always ``E_braking_J`` and the voltage check's
-``M_volt_Nm``, ``M_volt_lim_Nm`` and the drive's ``t_overload_s`` (pairs with a voltage
-envelope or a drive overload time that are not pruned all go to the exact path); ``energy_J`` with
+``M_volt_Nm``, ``M_volt_lim_Nm`` and the drive's ``t_overload_s`` (pairs with a drive
+overload time that are not pruned all go to the exact path; the voltage-limited torque of
+the survivors is checked in their per-sample loop by the model's own check, on the same
+torque samples); ``energy_J`` with
 regeneration "none"; ``energy_J`` and ``E_inverter_J`` where k_i1 ≠ 0; ``energy_J``,
 ``E_copper_J``, ``P_loss_mean_W`` (and ``E_inverter_J`` if k_i2 ≠ 0) where k_t2 ≠ 0. Every
 margin and ``feasible`` are always computed. (With ``thermal="losses"`` pairs with
 k_t2 ≠ 0 are never pruned: their mean-loss margin needs the samples.) ``fill_exact``
 re-scores chosen rows (e.g. the pairs nearest the continuous optimum) the plain way when
 their energy is wanted.
+
+With ``prune_all`` (a whole pool, :mod:`mdsel.select.pool`, which reads ``feasible`` and
+the objective's column only) the voltage check is decided without the samples where it
+can be: passed where the peak |M| is below the envelope at the cycle's top speed, or in
+each of 16 speed bands below the envelope at the band's top (:func:`voltage_passes`:
+``M_volt_*`` are then NaN, "not computed", on feasible pairs too), failed where the
+model's check fails at one of the candidate samples of the peak torque (``M_volt_*`` then
+hold that sample's values, a violation but not necessarily the least margin, and the pair
+counts as pruned); and with net regeneration the survivors integrate only their current,
+so ``E_braking_J`` is NaN on every pair.
 
 Memory: each chunk holds at most ``settings.chunk_values`` values per intermediate array;
 the closed-form and kernel loops use chunks of ``CACHE_VALUES`` values (≈ 0.5 MB per array),
@@ -88,7 +100,6 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -188,7 +199,8 @@ def evaluate_fast(
     :class:`~mdsel.model.moments.ProfileMoments` (built here if None). ``prune_all``:
     prune pairs with k_t2 ≠ 0 too (their sampled columns, I_RMS and the energies, are then
     NaN, "not computed"; ``feasible`` is the same): a whole pool, where most real motors
-    have a quadratic torque law."""
+    have a quadratic torque law; also the voltage check's proofs without samples and, with
+    net regeneration, no ``E_braking_J`` (module docstring)."""
     tic = time.perf_counter()
     mo = moments_of(profile, moments)
     im = np.asarray(im, dtype=int)
@@ -223,7 +235,7 @@ def evaluate_fast(
     # closed form proves it passes at every sample (:func:`voltage_passes`)
     volt = surv & voltage_known(m)
     if prune_all:
-        passes = volt & voltage_passes(profile, m, cf.beta, M_peak)
+        passes = volt & voltage_passes(profile.omega_l, m, cf.beta, M_peak)
         volt &= ~passes
         fails = _voltage_fails(profile, m, cf, volt)
         for k, v in (("M_volt_Nm", cf.M_volt), ("M_volt_lim_Nm", cf.M_volt_lim)):
@@ -465,9 +477,10 @@ def _classify(res: dict, settings: EvalSettings, cf: _ClosedForms, prune_all: bo
     return pruned, exact, ~pruned & ~exact
 
 
-def voltage_passes(profile: Profile, m: dict, beta: np.ndarray, M_peak: np.ndarray):
-    """Pairs whose peak |M| is below their voltage-limited torque at the cycle's top motor
-    speed (by a relative ``BAND``): they pass ``voltage_torque`` at every sample.
+def voltage_passes(omega_l: np.ndarray, m: dict, beta: np.ndarray, M_peak: np.ndarray):
+    """Pairs whose peak |M| is below their voltage-limited torque at the top motor speed of
+    the load speeds ``omega_l`` (by a relative ``BAND``): they pass ``voltage_torque`` at
+    every sample of those speeds.
 
     Why: the model's envelope (:func:`mdsel.model.voltage.voltage_torque`) falls with
     |ω_m| when motoring — |V|² = (R I + E)² + (X I)² grows with |ω_m| at any I ≥ 0 (E and
@@ -476,7 +489,7 @@ def voltage_passes(profile: Profile, m: dict, beta: np.ndarray, M_peak: np.ndarr
     never below the motoring one at the same speed. So M_v(ω_m(t)) ≥ M_v,motoring(max
     |ω_m|) at every sample; β max|ω_l| is the largest β|ω_l(t)| to the bit (rounding is
     monotone). False where the envelope's data are unknown."""
-    w_top = beta * float(np.max(np.abs(profile.omega_l), initial=0.0))
+    w_top = beta * float(np.max(np.abs(omega_l), initial=0.0))
     Mv = voltage_torque(
         w_top, m["k_e_Vs_rad"], m["R_ohm"], m["L_H"], m["pole_pairs"], m["V_DC_V"],
         m["k_t1"], m["k_t2"], m["M_max_eff_Nm"], motoring=True,
@@ -515,9 +528,8 @@ def _voltage_passes_binned(profile: Profile, m: dict, cf: _ClosedForms, volt, bi
                 for s0 in range(0, sel.size, step):
                     Mk = _torque(cf.coef[sel[s0 : s0 + step]], X)
                     peak[s0 : s0 + step] = np.maximum(Mk.max(axis=1), -Mk.min(axis=1))
-                top = SimpleNamespace(omega_l=speed[b])  # the band's top speed
                 mm = {k: m[k][sel] for k in VOLTAGE_COLS}
-                ok &= voltage_passes(top, mm, cf.beta[sel], peak)
+                ok &= voltage_passes(speed[b], mm, cf.beta[sel], peak)
             out[sel[ok]] = True
     return out
 

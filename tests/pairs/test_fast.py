@@ -450,20 +450,18 @@ def test_voltage_passes_by_hand():
     """L = 0, linear law: M_v(ω_m) = k_t1 (V − E)/R_ph with V = V_DC/√6, E = k_e ω_m/√3.
     k_e = √3, R = 2 (R_ph = 1), V_DC = 100 √6, β = 10, top |ω_l| = 3: E = 30 V, I_v = 70 A,
     M_v = 0.5 · 70 = 35 N·m at the top speed."""
-    from types import SimpleNamespace
-
-    prof = SimpleNamespace(omega_l=np.array([0.0, 1.0, 3.0, -2.0]))
+    omega_l = np.array([0.0, 1.0, 3.0, -2.0])
     one = np.ones(3)
     m = {
         "k_e_Vs_rad": np.sqrt(3) * one, "R_ohm": 2 * one, "L_H": 0 * one, "pole_pairs": 4 * one,
         "V_DC_V": 100 * np.sqrt(6) * one, "k_t1": 0.5 * one, "k_t2": 0 * one,
         "M_max_eff_Nm": np.array([100.0, 100.0, 30.0]),
     }  # fmt: skip
-    got = fast.voltage_passes(prof, m, 10 * one, np.array([34.9, 35.1, 30.5]))
+    got = fast.voltage_passes(omega_l, m, 10 * one, np.array([34.9, 35.1, 30.5]))
     # 34.9 < 35 passes; 35.1 > 35 may fail; the cap M_max = 30 < 30.5 may fail
     assert got.tolist() == [True, False, False]
     m["k_e_Vs_rad"] = np.array([np.nan, np.sqrt(3), np.sqrt(3)])  # unknown envelope: no proof
-    assert not fast.voltage_passes(prof, m, 10 * one, np.array([1.0, 1.0, 1.0]))[0]
+    assert not fast.voltage_passes(omega_l, m, 10 * one, np.array([1.0, 1.0, 1.0]))[0]
 
 
 def test_voltage_envelope_equals_the_model(synthetic):
