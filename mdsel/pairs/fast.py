@@ -69,14 +69,26 @@ so ``feasible`` is decided exactly as there.
 Result: the frame of :func:`~mdsel.pairs.evaluate.evaluate_pairs` (same columns, order,
 values to rounding), except that **for pairs proven infeasible, the columns that would need
 per-sample work are NaN ("not computed")**: always ``E_braking_J`` and the voltage check's
-``M_volt_Nm``, ``M_volt_lim_Nm`` and the drive's ``t_overload_s`` (pairs with a voltage
-envelope or a drive overload time that are not pruned all go to the exact path); ``energy_J`` with
+``M_volt_Nm``, ``M_volt_lim_Nm`` and the drive's ``t_overload_s`` (pairs with a drive
+overload time that are not pruned all go to the exact path; the voltage-limited torque of
+the survivors is checked in their per-sample loop by the model's own check, on the same
+torque samples); ``energy_J`` with
 regeneration "none"; ``energy_J`` and ``E_inverter_J`` where k_i1 ≠ 0; ``energy_J``,
 ``E_copper_J``, ``P_loss_mean_W`` (and ``E_inverter_J`` if k_i2 ≠ 0) where k_t2 ≠ 0. Every
 margin and ``feasible`` are always computed. (With ``thermal="losses"`` pairs with
 k_t2 ≠ 0 are never pruned: their mean-loss margin needs the samples.) ``fill_exact``
 re-scores chosen rows (e.g. the pairs nearest the continuous optimum) the plain way when
 their energy is wanted.
+
+With ``prune_all`` (a whole pool, :mod:`mdsel.select.pool`, which reads ``feasible`` and
+the objective's column only) the voltage check is decided without the samples where it
+can be: passed where the peak |M| is below the envelope at the cycle's top speed, or in
+each of 16 speed bands below the envelope at the band's top (:func:`voltage_passes`:
+``M_volt_*`` are then NaN, "not computed", on feasible pairs too), failed where the
+model's check fails at one of the candidate samples of the peak torque (``M_volt_*`` then
+hold that sample's values, a violation but not necessarily the least margin, and the pair
+counts as pruned); and with net regeneration the survivors integrate only their current,
+so ``E_braking_J`` is NaN on every pair.
 
 Memory: each chunk holds at most ``settings.chunk_values`` values per intermediate array;
 the closed-form and kernel loops use chunks of ``CACHE_VALUES`` values (≈ 0.5 MB per array),
@@ -87,7 +99,7 @@ memory-bound arithmetic.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
@@ -102,6 +114,7 @@ from mdsel.model.pair import (
     ENERGY_TERMS,
     MOTOR_KEYS,
     REDUCER_KEYS,
+    VOLTAGE_KEYS,
     EvalSettings,
     class_moments,
     energy_terms,
@@ -110,6 +123,8 @@ from mdsel.model.pair import (
     score_pairs,
     voltage_known,
 )
+from mdsel.model.pair import _voltage_check as voltage_check
+from mdsel.model.voltage import voltage_torque
 from mdsel.pairs.evaluate import evaluate_pairs, gather, mark_not_computed
 
 DEFAULT_SETTINGS = EvalSettings()
@@ -118,6 +133,8 @@ RANK_TOL = 1e-12  # relative singular value below which the sample cloud is flat
 HULL_MIN_VALUES = 5_000_000  # pairs × samples of a class below which no hull is built
 BAND = 1e-7  # relative band around a closed-form constraint limit sent to the exact path
 COND_MAX = 1e6  # max (Σ|coef|·rms)² / ∫M²: beyond, ∫M² from moments may lose > 1e-10
+# what the model's voltage check (model.pair) reads of a pair
+VOLTAGE_COLS = (*VOLTAGE_KEYS, "k_t1", "k_t2", "M_max_eff_Nm")
 KERNEL_KEYS = ("k_t1", "k_t2", "R_ohm", "d_r", "k_f1", "k_f2", "k_i0", "k_i1", "k_i2")
 # motor parameters the closed forms need finite (k_t1 > 0, β > 0 checked separately)
 NEEDED = (
@@ -182,7 +199,8 @@ def evaluate_fast(
     :class:`~mdsel.model.moments.ProfileMoments` (built here if None). ``prune_all``:
     prune pairs with k_t2 ≠ 0 too (their sampled columns, I_RMS and the energies, are then
     NaN, "not computed"; ``feasible`` is the same): a whole pool, where most real motors
-    have a quadratic torque law."""
+    have a quadratic torque law; also the voltage check's proofs without samples and, with
+    net regeneration, no ``E_braking_J`` (module docstring)."""
     tic = time.perf_counter()
     mo = moments_of(profile, moments)
     im = np.asarray(im, dtype=int)
@@ -206,19 +224,41 @@ def evaluate_fast(
     _energy_columns(res, mo, m, r, cf, settings, mode)
 
     pruned, exact, surv = _classify(res, settings, cf, prune_all)
-    # the voltage-limited torque (LIMITS["voltage_torque"]) and the drive's overload time
-    # ("drive_overload") are checked at every sample: the pairs that have them and are not
-    # proven infeasible go to the exact path (pruned ones keep them NaN, "not computed",
-    # like their per-sample energies)
-    volt = (voltage_known(m) | overload_known(m)) & ~pruned
-    exact |= volt
-    surv &= ~volt
-    st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()))
+    # the drive's overload time ("drive_overload") is checked at every sample: the pairs
+    # that have one and are not proven infeasible go to the exact path (pruned ones keep
+    # it NaN, "not computed", like their per-sample energies)
+    over = overload_known(m) & ~pruned
+    exact |= over
+    surv &= ~over
+    # the voltage-limited torque (LIMITS["voltage_torque"]): checked sample by sample in
+    # the survivor loop by the model's own function; with ``prune_all``, not where the
+    # closed form proves it passes at every sample (:func:`voltage_passes`)
+    volt = surv & voltage_known(m)
+    if prune_all:
+        passes = volt & voltage_passes(profile.omega_l, m, cf.beta, M_peak)
+        volt &= ~passes
+        fails = _voltage_fails(profile, m, cf, volt)
+        for k, v in (("M_volt_Nm", cf.M_volt), ("M_volt_lim_Nm", cf.M_volt_lim)):
+            res[k][fails] = v[fails]
+        volt &= ~fails
+        surv &= ~fails
+        pruned |= fails
+        binned = _voltage_passes_binned(profile, m, cf, volt)
+        volt &= ~binned
+        st.update(
+            voltage_passed=int(passes.sum() + binned.sum()),
+            voltage_passed_bands=int(binned.sum()),
+            voltage_failed=int(fails.sum()),
+        )
+    st.update(pruned=int(pruned.sum()), survivors=int(surv.sum()), voltage_sampled=int(volt.sum()))
     done = int(pruned.sum())
     if progress is not None:
         progress(done, n)
     tic2 = time.perf_counter()
-    done = _score_survivors(profile, m, cf, surv, settings, mode, done, progress)
+    power = not (prune_all and mode == "net")  # a pool's net energy needs no P_el samples
+    done = _score_survivors(profile, m, cf, surv, settings, mode, done, progress, volt, power)
+    for k, v in (("M_volt_Nm", cf.M_volt), ("M_volt_lim_Nm", cf.M_volt_lim)):
+        res[k][volt] = v[volt]
     _energy_columns(res, mo, m, r, cf, settings, mode)
     # the check computed from the samples when k_t2 ≠ 0 (P_loss or I_RMS): its band, now
     v_col, l_col = ("P_loss_mean_W", "P_star_W")
@@ -262,6 +302,9 @@ class _ClosedForms:
     int_abs_I: np.ndarray  # ∫ |I| dt where needed (k_i1 ≠ 0): from the samples, else 0/NaN
     E_pos: np.ndarray  # ∫ max(P_el, 0) dt (samples; NaN where not computed)
     E_braking: np.ndarray  # ∫ max(−P_el, 0) dt (samples; NaN where not computed)
+    M_volt: np.ndarray  # |M| at the sample of least voltage margin (samples; else NaN)
+    M_volt_lim: np.ndarray  # M_v there (samples; NaN where not computed)
+    cand: dict = field(default_factory=dict)  # (class, damped) -> the peak's candidate samples
 
 
 def _linear_current(x, k_t1, k_t2):
@@ -332,6 +375,7 @@ def _closed_forms(mo: ProfileMoments, m: dict, r: dict, settings: EvalSettings) 
         loss=loss, int_I2=int_I2,
         int_abs_I=np.where(m["k_i1"] == 0, 0.0, np.nan),  # ∫|I| needs the samples
         E_pos=np.full(n, np.nan), E_braking=np.full(n, np.nan),
+        M_volt=np.full(n, np.nan), M_volt_lim=np.full(n, np.nan),
     )  # fmt: skip
 
 
@@ -359,6 +403,7 @@ def _peak_torque(profile: Profile, cf: _ClosedForms, settings: EvalSettings, st:
             else:  # a hull costs more than scanning the samples of these few pairs
                 K = np.flatnonzero(np.r_[True, np.any(F[1:] != F[:-1], axis=1)])
             n_cand.append(K.size)
+            cf.cand[(u, damped)] = K
             X = np.stack([profile.omega_l_dot[K], profile.omega_l[K], L_hat_u[u][K]])
             step = max(1, min(settings.chunk_values, CACHE_VALUES) // K.size)
             for s0 in range(0, sel.size, step):
@@ -432,8 +477,96 @@ def _classify(res: dict, settings: EvalSettings, cf: _ClosedForms, prune_all: bo
     return pruned, exact, ~pruned & ~exact
 
 
-def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, progress):
-    """The per-sample integrals of the survivors, into ``cf``; returns the pairs settled."""
+def voltage_passes(omega_l: np.ndarray, m: dict, beta: np.ndarray, M_peak: np.ndarray):
+    """Pairs whose peak |M| is below their voltage-limited torque at the top motor speed of
+    the load speeds ``omega_l`` (by a relative ``BAND``): they pass ``voltage_torque`` at
+    every sample of those speeds.
+
+    Why: the model's envelope (:func:`mdsel.model.voltage.voltage_torque`) falls with
+    |ω_m| when motoring — |V|² = (R I + E)² + (X I)² grows with |ω_m| at any I ≥ 0 (E and
+    X grow), so its largest root I_v shrinks, and Eq. 6 up to its vertex and the cap M_max
+    keep the order — and a generating sample's root (the resistive drop against E) is
+    never below the motoring one at the same speed. So M_v(ω_m(t)) ≥ M_v,motoring(max
+    |ω_m|) at every sample; β max|ω_l| is the largest β|ω_l(t)| to the bit (rounding is
+    monotone). False where the envelope's data are unknown."""
+    w_top = beta * float(np.max(np.abs(omega_l), initial=0.0))
+    Mv = voltage_torque(
+        w_top, m["k_e_Vs_rad"], m["R_ohm"], m["L_H"], m["pole_pairs"], m["V_DC_V"],
+        m["k_t1"], m["k_t2"], m["M_max_eff_Nm"], motoring=True,
+    )  # fmt: skip
+    with np.errstate(invalid="ignore"):
+        return M_peak <= Mv - BAND * (np.abs(Mv) + np.abs(M_peak))
+
+
+def _voltage_passes_binned(profile: Profile, m: dict, cf: _ClosedForms, volt, bins: int = 16):
+    """Pairs of ``volt`` that pass ``voltage_torque`` at every sample by
+    :func:`voltage_passes` applied to each of ``bins`` equal spans of |ω_l|: within a
+    band, the peak |M| over its samples (exact, over the hull vertices of its points, as
+    :func:`_peak_torque`) below the envelope at the band's top speed."""
+    out = np.zeros(volt.size, dtype=bool)
+    if not volt.any():
+        return out
+    speed = np.abs(profile.omega_l)
+    edges = np.linspace(0.0, float(speed.max(initial=0.0)), bins + 1)[1:-1]
+    band_of = np.searchsorted(edges, speed)  # equal spans of |ω_l|
+    bands = [b for b in (np.flatnonzero(band_of == j) for j in range(bins)) if b.size]
+    damped = cf.coef[:, 1] != 0
+    for u in range(len(cf.uniq)):
+        for d in (False, True):
+            sel = np.flatnonzero(volt & (cf.cls == u) & (damped == d))
+            if not sel.size:
+                continue
+            ok = np.ones(sel.size, dtype=bool)
+            for b in bands:
+                F = np.column_stack(
+                    [profile.omega_l_dot[b], cf.L_hat_u[u][b]] + ([profile.omega_l[b]] if d else [])
+                )
+                K = b[_candidates(F)]
+                X = np.stack([profile.omega_l_dot[K], profile.omega_l[K], cf.L_hat_u[u][K]])
+                peak = np.empty(sel.size)
+                step = max(1, CACHE_VALUES // K.size)
+                for s0 in range(0, sel.size, step):
+                    Mk = _torque(cf.coef[sel[s0 : s0 + step]], X)
+                    peak[s0 : s0 + step] = np.maximum(Mk.max(axis=1), -Mk.min(axis=1))
+                mm = {k: m[k][sel] for k in VOLTAGE_COLS}
+                ok &= voltage_passes(speed[b], mm, cf.beta[sel], peak)
+            out[sel[ok]] = True
+    return out
+
+
+def _voltage_fails(profile: Profile, m: dict, cf: _ClosedForms, volt: np.ndarray):
+    """Pairs of ``volt`` that fail ``voltage_torque`` at one of the candidate samples of
+    their peak torque (``cf.cand``): the model's own check there (the torque samples are
+    the exact path's bits), so the least margin over all samples is negative too — the
+    pair is infeasible. Their ``cf.M_volt``, ``cf.M_volt_lim`` get (|M|, M_v) at that
+    sample (a violation; not necessarily the least margin)."""
+    out = np.zeros(volt.size, dtype=bool)
+    damped = cf.coef[:, 1] != 0
+    for (u, d), K in cf.cand.items():
+        sel = np.flatnonzero(volt & (cf.cls == u) & (damped == d))
+        if not sel.size:
+            continue
+        X = np.stack([profile.omega_l_dot[K], profile.omega_l[K], cf.L_hat_u[u][K]])
+        step = max(1, CACHE_VALUES // K.size)
+        for s0 in range(0, sel.size, step):
+            ss = sel[s0 : s0 + step]
+            M = _torque(cf.coef[ss], X)
+            col = {k: m[k][ss, None] for k in VOLTAGE_COLS}
+            omega_m = cf.beta[ss, None] * profile.omega_l[K]  # ω_m = β ω_l
+            with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+                v, lim = voltage_check(M, omega_m, col)
+                bad = v > lim
+            cf.M_volt[ss[bad]], cf.M_volt_lim[ss[bad]] = v[bad], lim[bad]
+            out[ss[bad]] = True
+    return out
+
+
+def _score_survivors(
+    profile, m, cf: _ClosedForms, surv, settings, mode, done, progress, volt, power=True
+):
+    """The per-sample integrals of the survivors, into ``cf``, and the voltage check of
+    those of ``volt`` (the model's own, at the same torque samples); returns the pairs
+    settled. ``power`` False: only the current integrals (no ``E_braking_J``)."""
     n, linear = cf.ok.size, cf.linear
     for u in range(len(cf.uniq)):
         sel_u = np.flatnonzero(surv & (cf.cls == u))
@@ -446,9 +579,23 @@ def _score_survivors(profile, m, cf: _ClosedForms, surv, settings, mode, done, p
             for s0 in range(0, sel.size, step):
                 ss = sel[s0 : s0 + step]
                 par = {k: m[k][ss] for k in KERNEL_KEYS}
+                if not (power or volt[ss].any() or not lin or np.any(par["k_i1"] != 0)):
+                    done += ss.size  # linear law, no ∫|I| wanted: all in closed form
+                    continue
                 M = _torque(cf.coef[ss], X)
-                out = _kernel(profile, M, par, cf.beta[ss], cf.loss[ss] if lin else None, mode)
-                cf.E_braking[ss] = out["E_braking_J"]
+                if volt[ss].any():  # M and ω_m = β ω_l are the exact path's bits
+                    col = {k: m[k][ss, None] for k in VOLTAGE_COLS}
+                    omega_m = cf.beta[ss, None] * profile.omega_l  # ω_m = β ω_l
+                    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+                        v, lim = voltage_check(M, omega_m, col)
+                    sv = volt[ss]
+                    cf.M_volt[ss[sv]], cf.M_volt_lim[ss[sv]] = v[sv], lim[sv]
+                loss = cf.loss[ss] if lin else None
+                if power:
+                    out = _kernel(profile, M, par, cf.beta[ss], loss, mode)
+                    cf.E_braking[ss] = out["E_braking_J"]
+                else:
+                    out = _current_integrals(profile, M, par, loss)
                 if mode == "none":
                     cf.E_pos[ss] = out["E_pos"]
                 if "int_abs_I" in out:
@@ -500,6 +647,26 @@ def _torque(coef: np.ndarray, X: np.ndarray) -> np.ndarray:
 def _integral(x: np.ndarray, w: np.ndarray) -> np.ndarray:
     """x @ w row by row, without BLAS (see above)."""
     return np.einsum("ij,j->i", x, w)
+
+
+def _current_integrals(profile: Profile, M: np.ndarray, m: dict, loss) -> dict:
+    """Of :func:`_kernel`'s integrals only ∫ I² dt (k_t2 ≠ 0: Eq. 8 sample by sample, the
+    same bits) and ∫ |I| dt (where some k_i1 ≠ 0): what the net energy (Eq. 27) and I_RMS
+    need when the braking energy is not wanted."""
+    w = profile.w
+    out = {}
+    if loss is not None:  # linear law: ∫ I² dt is closed form
+        if np.any(m["k_i1"] != 0):
+            out["int_abs_I"] = _linear_current(_integral(np.abs(M), w), m["k_t1"], m["k_t2"])
+        return out
+    with np.errstate(invalid="ignore"):
+        I = current_from_torque(M, m["k_t1"][:, None], m["k_t2"][:, None])  # Eq. 23
+    I = np.where(np.isnan(I), np.inf, I)
+    with np.errstate(invalid="ignore"):
+        out["int_I2"] = _integral(I * I, w)  # ∫ I² dt, for I_RMS, Eq. 9, 12
+        if np.any(m["k_i1"] != 0):
+            out["int_abs_I"] = _integral(I, w)  # ∫ |I| dt (I ≥ 0), Eq. 12
+    return out
 
 
 def _kernel(profile: Profile, M: np.ndarray, m: dict, beta: np.ndarray, loss, mode: str):
