@@ -17,27 +17,13 @@ from mdsel.select.bom import NOT_COMPUTED, bus_parts, resistor_part, supply_part
 from mdsel.select.braking import dc_link
 from mdsel.select.machine import solve_machine
 from mdsel.select.problem import BrakingParts
+from tests.select.test_braking import drives, stop
 
 ROOT = Path(__file__).resolve().parents[2]
 CASES = ROOT / "cases"
 ODC = ROOT / "catalogs" / "odc"
 RESISTORS = load_catalog(ODC / "siemens_brakings120.csv")
 SUPPLY = load_catalog(ODC / "siemens_linemoduless120.csv")
-
-
-def stop(E_J: float, t_c: float = 2.0, n: int = 2001):
-    """0.5 s of acceleration to 100 rad/s, a 0.5 s stop returning ``E_J``, then at rest,
-    lossless (P_el = J ω ω̇): mean braking power E_J / t_c, peak 4 E_J / 1 s."""
-    J = 2 * E_J / 100.0**2
-    t1, t2, t3 = np.linspace(0, 0.5, n), np.linspace(0.5, 1.0, n), np.linspace(1.0, t_c, n)
-    t = np.concatenate((t1, t2, t3))
-    w = np.concatenate((200 * t1, 100 - 200 * (t2 - 0.5), 0 * t3))
-    wd = np.concatenate((np.full(n, 200.0), np.full(n, -200.0), np.zeros(n)))
-    return t, J * w * wd
-
-
-def drives(**cols):
-    return pd.DataFrame({k: [v] for k, v in cols.items()}, index=pd.Index(["D1"], name="name"))
 
 
 BUS = {"C_DC_F": 470e-6, "V_DC_trip_V": 820.0}  # ½ · 470 µF · (820² − 560²) = 84.3 J
