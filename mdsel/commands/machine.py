@@ -3,6 +3,7 @@ text or JSON, the uncertainty study, and the ``--out`` bundle (JSON, CSV, maps, 
 
 from __future__ import annotations
 
+import textwrap
 from dataclasses import replace
 from pathlib import Path
 
@@ -122,15 +123,16 @@ def _stage2_map(problem: MachineProblem, args):
 
 
 def _pool_line(pool: dict) -> str:
-    """One line on the whole-pool stage 2 (``MachineResult.pool``)."""
+    """The whole-pool stage 2 (``MachineResult.pool``) in words, wrapped to 100 columns."""
     n, axes = sum(pool["pairs"]), len(pool["pairs"])
-    return (
+    text = (
         f"whole pool (optimizer.stage2: feasible): {pool['pairs'][0]:,} pairs per axis x "
         f"{axes} axes, {sum(pool['pruned']):,} pruned in closed form, "
         f"{sum(pool['scored']):,} scored per sample, {pool['feasible_units']:,} units "
         f"feasible on some axis, {pool['kept']:,} kept ({n:,} pair-axes in "
         f"{pool['chunks']} chunks)"
     )
+    return "\n".join(textwrap.wrap(text, 100, subsequent_indent="  "))
 
 
 def run(args) -> Outcome:
