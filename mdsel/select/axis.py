@@ -8,6 +8,7 @@ from dataclasses import replace
 from mdsel.continuous.problem import build_problem
 from mdsel.continuous.segments import Segment, gap_note, segments
 from mdsel.exceptions import InputError
+from mdsel.objectives import OBJECTIVES
 from mdsel.pairs.stage2 import (
     binding,
     evaluate_all,
@@ -267,7 +268,7 @@ def solve_axis(
         )  # fmt: skip
 
     if len(sl):
-        pick, basis = sl.iloc[0], f"the best feasible pair by {objective}"
+        pick, basis = sl.iloc[0], f"the best feasible pair by {OBJECTIVES[objective].words}"
     else:
         pick = res.iloc[least_failing(res, col)]
         basis = "no pair is feasible: the pair failing the fewest checks"
