@@ -242,7 +242,7 @@ def _score(profile, mo, m, r, n, settings, keep_power) -> dict:
         out["M_peak"][s] = np.abs(p["M"]).max(axis=1)
         out["I_peak"][s] = p["I"].max(axis=1)
         out["E_pos"][s], out["E_b"][s] = cycle_energy(p["P_el"], w, "none")  # Eq. 27
-        out["M_v"][s], out["M_v_lim"][s] = _voltage_check(p["M"], p["omega_m"], col)
+        out["M_v"][s], out["M_v_lim"][s] = voltage_check(p["M"], p["omega_m"], col)
         out["t_ol"][s] = overload_time(p["I"], w, col["I_drive_n_A"], col["t_drive_max_s"])
         if P_keep is not None:
             P_keep[s] = p["P_el"]
@@ -307,7 +307,7 @@ def overload_time(I, w, I_n, t_max) -> np.ndarray:
     return out
 
 
-def _voltage_check(M, omega_m, col: dict):
+def voltage_check(M, omega_m, col: dict):
     """(|M|, M_v) at each pair's sample of least voltage margin (beyond the paper,
     :func:`mdsel.model.voltage.worst_sample`); NaN for pairs without the envelope's data."""
     n = M.shape[0]
@@ -492,5 +492,6 @@ __all__ = [
     "rating_values",
     "score_pairs",
     "vendor_figures",
+    "voltage_check",
     "voltage_known",
 ]

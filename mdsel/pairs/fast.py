@@ -121,9 +121,9 @@ from mdsel.model.pair import (
     limit_columns,
     overload_known,
     score_pairs,
+    voltage_check,
     voltage_known,
 )
-from mdsel.model.pair import _voltage_check as voltage_check
 from mdsel.model.voltage import voltage_torque
 from mdsel.pairs.evaluate import evaluate_pairs, gather, mark_not_computed
 
